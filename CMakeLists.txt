@@ -1,0 +1,113 @@
+cmake_minimum_required(VERSION 3.20)
+# The one version number of the project: headers, library, pkg-config and
+# CMake package all take it from here. SOVERSION is the ABI major.
+project(ihi VERSION 0.1.0 DESCRIPTION "Ship manoeuvring in level ice" LANGUAGES C)
+set(IHI_SOVERSION 0)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(IHI_BUILD_SHARED "Build libihi.so" ON)
+option(IHI_BUILD_STATIC "Build libihi.a" ON)
+option(IHI_BUILD_TESTS "Build the cmocka tests" ON)
+option(IHI_BUILD_EXAMPLES "Build the example programs" ON)
+option(IHI_BUILD_BENCH "Build the benchmark programs" ON)
+option(IHI_WERROR "Treat warnings as errors" ON)
+set(IHI_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+
+# Determinism: no contraction into FMA, never -ffast-math.
+add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+                    -ffp-contract=off -fno-fast-math)
+if(IHI_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(IHI_SANITIZE)
+  add_compile_options(-fsanitize=${IHI_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${IHI_SANITIZE})
+endif()
+
+configure_file(include/ihi/version.h.in ${PROJECT_BINARY_DIR}/include/ihi/version.h @ONLY)
+
+set(IHI_SOURCES
+  lib/core/core.c
+  lib/core/status.c
+  lib/core/version.c
+  lib/hull/hull.c
+  lib/hull/waterline.c
+)
+
+# One compilation of the sources, used by the shared and static libraries and
+# by the internal tests.
+add_library(ihi_obj OBJECT ${IHI_SOURCES})
+set_target_properties(ihi_obj PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                         C_VISIBILITY_PRESET hidden)
+target_compile_definitions(ihi_obj PRIVATE IHI_SHARED_BUILD _POSIX_C_SOURCE=200809L)
+target_include_directories(ihi_obj
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/lib)
+
+set(IHI_INSTALL_TARGETS)
+if(IHI_BUILD_SHARED)
+  add_library(ihi SHARED $<TARGET_OBJECTS:ihi_obj>)
+  set_target_properties(ihi PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${IHI_SOVERSION}
+                                       C_VISIBILITY_PRESET hidden)
+  target_link_options(ihi PRIVATE
+    -Wl,--version-script=${PROJECT_SOURCE_DIR}/lib/libihi.map -Wl,--no-undefined)
+  set_property(TARGET ihi APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/lib/libihi.map)
+  target_link_libraries(ihi PRIVATE m)
+  target_include_directories(ihi PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  list(APPEND IHI_INSTALL_TARGETS ihi)
+endif()
+if(IHI_BUILD_STATIC)
+  add_library(ihi_static STATIC $<TARGET_OBJECTS:ihi_obj>)
+  set_target_properties(ihi_static PROPERTIES OUTPUT_NAME ihi)
+  target_link_libraries(ihi_static PUBLIC m)
+  target_include_directories(ihi_static PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  list(APPEND IHI_INSTALL_TARGETS ihi_static)
+endif()
+if(IHI_BUILD_SHARED)
+  add_library(ihi::ihi ALIAS ihi)
+else()
+  add_library(ihi::ihi ALIAS ihi_static)
+endif()
+
+# ---- install: headers, libraries, pkg-config, CMake package ----
+install(DIRECTORY include/ihi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES ${PROJECT_BINARY_DIR}/include/ihi/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ihi)
+install(TARGETS ${IHI_INSTALL_TARGETS} EXPORT ihiTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT ihiTargets NAMESPACE ihi:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ihi)
+configure_package_config_file(cmake/ihiConfig.cmake.in ${PROJECT_BINARY_DIR}/ihiConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ihi)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ihiConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ihiConfig.cmake ${PROJECT_BINARY_DIR}/ihiConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ihi)
+configure_file(pkgconfig/libihi.pc.in ${PROJECT_BINARY_DIR}/libihi.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/libihi.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+if(IHI_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(IHI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

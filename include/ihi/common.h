@@ -1,0 +1,90 @@
+/// @file common.h
+/// Shared definitions of the libihi public API: export macro, status codes,
+/// version query, allocator hook and the threading contract.
+///
+/// Threading contract: the library has no global mutable state. Distinct
+/// handles are independent and may be used from different threads at the same
+/// time. One handle must be used by one thread at a time. A hull is immutable
+/// after creation and may be shared (read) by ships on different threads; its
+/// reference count is atomic.
+///
+/// Units: SI throughout (m, s, kg, N, N m, W, Pa, rad). Angles are radians.
+#ifndef IHI_COMMON_H
+#define IHI_COMMON_H
+
+#ifndef IHI_CDEF
+#include <stddef.h>
+#include <stdint.h>
+#endif
+
+#if defined(IHI_CDEF)
+#define IHI_API
+#elif defined(_WIN32) && defined(IHI_SHARED_BUILD)
+#define IHI_API __declspec(dllexport)
+#elif defined(_WIN32) && defined(IHI_SHARED)
+#define IHI_API __declspec(dllimport)
+#elif defined(__GNUC__)
+#define IHI_API __attribute__((visibility("default")))
+#else
+#define IHI_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// The status list: name, pinned value, description. Values never change.
+/// 0 is success, every error is negative.
+#define IHI_STATUS_LIST(X)                                                                 \
+    X(IHI_OK, 0, "success")                                                                \
+    X(IHI_ERR_NULL, -1, "a required pointer argument is NULL")                             \
+    X(IHI_ERR_STRUCT_SIZE, -2, "struct_size is not that of a known version of the struct") \
+    X(IHI_ERR_NOMEM, -3, "memory allocation failed")                                       \
+    X(IHI_ERR_NOT_FINITE, -4, "a value is NaN or infinite")                                \
+    X(IHI_ERR_OUT_OF_RANGE, -5, "a value is outside its valid range")                      \
+    X(IHI_ERR_INCONSISTENT, -6, "values are inconsistent with each other")                 \
+    X(IHI_ERR_NOT_MONOTONIC, -7, "table abscissae are not strictly increasing")            \
+    X(IHI_ERR_SELF_INTERSECTING, -8, "the waterline polygon intersects itself")            \
+    X(IHI_ERR_BUFFER_TOO_SMALL, -9, "the caller's buffer is too small")                    \
+    X(IHI_ERR_INVALID_KIND, -10, "an enumerated kind or id has an unknown value")          \
+    X(IHI_ERR_STEP_FAILED, -11, "the step produced a non-finite state; state unchanged")   \
+    X(IHI_ERR_UNSUPPORTED, -12, "the requested combination is not supported")             \
+    X(IHI_ERR_BUSY, -13, "the handle is in use by a running simulation callback")          \
+    X(IHI_ERR_NOT_FOUND, -14, "no item with that name or index")                           \
+    X(IHI_ERR_NO_CONVERGENCE, -15, "an iterative solution did not converge")               \
+    X(IHI_ERR_CALLBACK, -16, "a user callback returned an error")                          \
+    X(IHI_ERR_TOO_FEW, -17, "too few points or items")
+
+#define IHI__STATUS_ENUM(name, value, text) name = value,
+/// Status codes returned as int32_t by every fallible function.
+enum { IHI_STATUS_LIST(IHI__STATUS_ENUM) IHI__STATUS_END = -1000 };
+#undef IHI__STATUS_ENUM
+
+/// A short, static, English description of a status code. Never NULL; an
+/// unknown code gives "unknown status". The string is owned by the library.
+IHI_API const char *ihi_status_string(int32_t status);
+
+/// The symbolic name of a status code ("IHI_ERR_NULL"), or "IHI_UNKNOWN".
+IHI_API const char *ihi_status_name(int32_t status);
+
+/// The library's version as (major << 16) | (minor << 8) | patch.
+IHI_API uint32_t ihi_version_number(void);
+
+/// The library's version as "major.minor.patch". Static storage.
+IHI_API const char *ihi_version_string(void);
+
+/// Allocator hook, carried in every def. One function does everything:
+/// new_size > 0 allocates or resizes (ptr may be NULL), new_size == 0 frees
+/// ptr and returns NULL. old_size is the size of the block being resized or
+/// freed (0 when ptr is NULL). Returning NULL for new_size > 0 is an
+/// allocation failure, which the library reports as IHI_ERR_NOMEM and
+/// survives. A def whose `realloc_fn` is NULL uses the C library's realloc/free.
+typedef struct ihi_allocator {
+    void *(*realloc_fn)(void *ptr, size_t old_size, size_t new_size, void *user_data);
+    void *user_data;
+} ihi_allocator;
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,8 @@
+/// @file ihi.h
+/// Umbrella header of libihi: ship manoeuvring in level ice.
+#ifndef IHI_IHI_H
+#define IHI_IHI_H
+#include "common.h"
+#include "ihi/version.h"
+#include "hull.h"
+#endif

@@ -1,0 +1,42 @@
+/* Internal helpers shared by every module: allocation through the user's
+ * hook, error messages, reference counts and value checks. Not installed. */
+#ifndef IHI_CORE_H
+#define IHI_CORE_H
+
+#include <stdarg.h>
+#include <stdatomic.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "ihi/common.h"
+
+#define IHI__HIDDEN __attribute__((visibility("hidden")))
+#define IHI__PI 3.14159265358979323846
+#define IHI__G 9.80665
+#define IHI__MSG_CAP 256
+
+/* Memory through the def's hook (or the C library). ihi__alloc zeroes. */
+IHI__HIDDEN void *ihi__alloc(const ihi_allocator *a, size_t size);
+IHI__HIDDEN void *ihi__realloc(const ihi_allocator *a, void *ptr, size_t old_size, size_t new_size);
+IHI__HIDDEN void ihi__free(const ihi_allocator *a, void *ptr, size_t size);
+
+/* Format a message into a caller buffer (NULL/0 allowed). Returns status. */
+IHI__HIDDEN int32_t ihi__fail(char *msg, size_t cap, int32_t status, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+/* Field checks: each returns IHI_OK or the error status with a message that
+ * names `what`, its value and the rule. */
+IHI__HIDDEN int32_t ihi__check_finite(char *msg, size_t cap, const char *what, double v);
+IHI__HIDDEN int32_t ihi__check_positive(char *msg, size_t cap, const char *what, double v);
+IHI__HIDDEN int32_t ihi__check_nonneg(char *msg, size_t cap, const char *what, double v);
+IHI__HIDDEN int32_t ihi__check_range(char *msg, size_t cap, const char *what, double v, double lo,
+                                     double hi, int lo_open, int hi_open);
+
+static inline double ihi__sq(double x) { return x * x; }
+static inline double ihi__clampd(double x, double lo, double hi)
+{
+    return x < lo ? lo : (x > hi ? hi : x);
+}
+static inline double ihi__deg(double d) { return d * (IHI__PI / 180.0); }
+
+#endif

@@ -1,0 +1,41 @@
+find_package(PkgConfig REQUIRED)
+# Debian's cmocka 1.1.5 ships no CMake target: use pkg-config.
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+# Public-API tests link the library (shared when built).
+function(ihi_api_test name)
+  add_executable(${name} unit/${name}.c)
+  target_link_libraries(${name} PRIVATE ihi::ihi PkgConfig::CMOCKA m)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+# Internal tests compile against the object library and reach hidden functions.
+function(ihi_internal_test name)
+  add_executable(${name} unit/${name}.c $<TARGET_OBJECTS:ihi_obj>)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib
+    ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
+  target_link_libraries(${name} PRIVATE PkgConfig::CMOCKA m)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+ihi_api_test(test_status)
+ihi_api_test(test_version)
+ihi_api_test(test_hull_def)
+ihi_api_test(test_waterline)
+
+if(IHI_BUILD_SHARED)
+  add_test(NAME exported_symbols
+           COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:ihi> -DSONAME_MAJOR=${IHI_SOVERSION}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+  find_program(IHI_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(IHI_SYSTEM_PYTHON)
+    add_test(NAME python_cffi
+             COMMAND ${IHI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_cffi.py
+                     $<TARGET_FILE:ihi> ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
+                     ${CMAKE_C_COMPILER})
+  endif()
+endif()
+
+if(IHI_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# Benchmarks: programs that print figures; built by CI, never timed tests.
