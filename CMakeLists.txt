@@ -42,6 +42,20 @@ set(IHI_SOURCES
   lib/core/version.c
   lib/hull/hull.c
   lib/hull/waterline.c
+  lib/hydrodynamics/hull_forces.c
+  lib/hydrodynamics/estimate.c
+  lib/resistance/holtrop.c
+  lib/resistance/models_api.c
+  lib/propulsion/bseries.c
+  lib/propulsion/propeller.c
+  lib/rudder/rudder.c
+  lib/integrators/rk4.c
+  lib/integrators/semi_implicit_euler.c
+  lib/integrators/stepper.c
+  lib/motion_solver/ship.c
+  lib/presets/presets.c
+  lib/manoeuvres/autopilot.c
+  lib/manoeuvres/run.c
 )
 
 # One compilation of the sources, used by the shared and static libraries and
@@ -104,10 +118,12 @@ install(FILES ${PROJECT_BINARY_DIR}/ihiConfig.cmake ${PROJECT_BINARY_DIR}/ihiCon
 configure_file(pkgconfig/libihi.pc.in ${PROJECT_BINARY_DIR}/libihi.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/libihi.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+if(IHI_BUILD_TESTS)
+  enable_testing()
+endif()
 if(IHI_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(IHI_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

@@ -22,6 +22,7 @@ ihi_api_test(test_status)
 ihi_api_test(test_version)
 ihi_api_test(test_hull_def)
 ihi_api_test(test_waterline)
+ihi_api_test(test_resistance)
 
 if(IHI_BUILD_SHARED)
   add_test(NAME exported_symbols

@@ -5,4 +5,8 @@
 #include "common.h"
 #include "ihi/version.h"
 #include "hull.h"
+#include "ship.h"
+#include "models.h"
+#include "presets.h"
+#include "manoeuvre.h"
 #endif

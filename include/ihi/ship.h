@@ -1,0 +1,240 @@
+/// @file ship.h
+/// The ship handle: a hull plus its manoeuvring model (hull hydrodynamic
+/// derivatives, resistance, propellers, rudders), its state (pose,
+/// velocities, actuators, time) and its controls; the step and force-query
+/// functions of the motion solver (seed Figure 1, "OSIS").
+///
+/// Equations of motion (MMG form, body frame at midship):
+///   (m + m_x) du/dt - (m + m_y) v r - x_G m r^2        = X
+///   (m + m_y) dv/dt + x_G m dr/dt + (m + m_x) u r      = Y
+///   (I_zG + x_G^2 m + J_z) dr/dt + x_G m (dv/dt + u r) = N
+/// with X = X_H + X_R0 + X_P + X_R + X_ice + X_ext (and Y, N alike).
+#ifndef IHI_SHIP_H
+#define IHI_SHIP_H
+
+#include "common.h"
+#include "hull.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Opaque ship handle. Holds a reference on its hull.
+typedef struct ihi_ship ihi_ship;
+
+/// Hull hydrodynamic derivatives (THEORY 3). Non-dimensional (MMG primes,
+/// forces on 0.5 rho L d U^2, moments on 0.5 rho L^2 d U^2, v' = v/U,
+/// r' = r L/U, added masses on 0.5 rho L^2 d and 0.5 rho L^4 d) unless
+/// `dimensional` is 1: then each coefficient is the dimensional derivative of
+/// the seed's eq. 2 (N, N m per power of m/s and rad/s, added masses in kg and
+/// kg m^2) measured at speed `u_ref`, converted to primes at create.
+typedef struct ihi_hydro_def {
+    int32_t dimensional; ///< 0 = non-dimensional primes, 1 = dimensional at u_ref
+    int32_t estimate;    ///< 1 = estimate those of mx, my, jz, yv, yr, nv, nr that are 0 (Clarke, Inoue)
+    double u_ref;        ///< m/s, > 0 when dimensional
+    double mx, my, jz;   ///< added mass in surge, sway; added yaw inertia
+    double xvv, xvr, xrr, xvvvv;
+    double yv, yr, yvvv, yvvr, yvrr, yrrr, yvav, yrar; ///< yvav = Y'_v|v|, yrar = Y'_r|r|
+    double nv, nr, nvvv, nvvr, nvrr, nrrr, nvav, nrar;
+} ihi_hydro_def;
+
+/// Straight-ahead resistance models for R_0 (THEORY 4).
+enum {
+    IHI_RESISTANCE_HOLTROP_1984 = 0, ///< Holtrop 1984
+    IHI_RESISTANCE_HOLTROP_1982 = 1, ///< Holtrop & Mennen 1982
+    IHI_RESISTANCE_PRIME = 2,        ///< constant R'_0 on 0.5 rho L d U^2 (MMG)
+    IHI_RESISTANCE_TABLE = 3         ///< user table R(V), linearly interpolated, R(0) = 0
+};
+
+typedef struct ihi_resistance_def {
+    int32_t model;               ///< IHI_RESISTANCE_*
+    double r0_prime;             ///< R'_0 for IHI_RESISTANCE_PRIME
+    const double *table_speed;   ///< m/s, strictly increasing, > 0 (copied)
+    const double *table_force;   ///< N, >= 0 (copied)
+    int32_t table_count;         ///< >= 1
+    double appendage_area;       ///< S_APP, m^2 (Holtrop)
+    double appendage_k2;         ///< (1 + k2)_eq, >= 1 (Holtrop); default 1.5
+    double correlation_allowance; ///< C_A override; 0 = Holtrop formula
+    double kinematic_viscosity;  ///< nu, m^2/s; default 1.18831e-6 (sea water 15 deg C)
+} ihi_resistance_def;
+
+/// Open-water K_T/K_Q models (THEORY 5).
+enum {
+    IHI_PROPELLER_QUADRATIC = 0, ///< K_T = k0 + k1 J + k2 J^2, K_Q = q0 + q1 J + q2 J^2
+    IHI_PROPELLER_TABLE = 1,     ///< user table of (J, K_T, K_Q), linear
+    IHI_PROPELLER_BSERIES = 2    ///< Wageningen B-series polynomials
+};
+/// Wake fraction models.
+enum {
+    IHI_WAKE_CONSTANT = 0,    ///< w_P = wake
+    IHI_WAKE_MMG_DRIFT = 1,   ///< MMG 2015: 1 - w_P = (1 - w_P0)[1 + (1 - exp(-C1 |beta_P|))(C2 - 1)]
+    IHI_WAKE_HOLTROP = 2      ///< Holtrop 1984 w, t, eta_R estimates (replace wake, thrust_deduction, eta_r)
+};
+
+typedef struct ihi_propeller_def {
+    int32_t count;             ///< 1 (centreline) or 2 (at +-y); 0 = no propeller
+    int32_t model;             ///< IHI_PROPELLER_*
+    double diameter;           ///< D, m, > 0
+    double x_prime;            ///< x'_P, position / L_pp from midship (for beta_P); default -0.48
+    double y;                  ///< lateral offset of a twin screw, m (0 for count 1)
+    double kt[3], kq[3];       ///< quadratic coefficients
+    const double *table_j, *table_kt, *table_kq; ///< table model (copied)
+    int32_t table_count;
+    double pitch_ratio;        ///< P/D for B-series, [0.5, 1.4]
+    double area_ratio;         ///< A_E/A_0 for B-series, [0.3, 1.05]
+    int32_t blades;            ///< Z for B-series, [2, 7]
+    int32_t reynolds_correction; ///< 1 = Oosterveld & van Oossanen correction above Rn 2e6 (B-series)
+    double ittc78_dcd;         ///< ITTC-1978 scale correction dC_D = C_DM - C_DS; 0 = none
+    double ittc78_cz_d;        ///< chord * Z / D at 0.75 R for the ITTC-1978 correction
+    int32_t wake_model;        ///< IHI_WAKE_*
+    double wake;               ///< w_P0, [0, 1)
+    double thrust_deduction;   ///< t_P, [0, 1)
+    double wake_c1, wake_c2_pos, wake_c2_neg; ///< MMG drift wake constants
+    double eta_r;              ///< relative rotative efficiency; default 1
+    double eta_s;              ///< shafting efficiency; default 0.98
+    double astern_kt_ratio;    ///< astern bollard thrust as a fraction of K_T(0) ahead; default 0.7 [R]
+    double max_rps;            ///< |n| limit, rev/s, > 0 (an order beyond it is an error)
+    double rps_rate;           ///< |dn/dt| limit, rev/s^2; 0 = instantaneous
+} ihi_propeller_def;
+
+typedef struct ihi_rudder_def {
+    int32_t count;       ///< 0, 1 (centreline) or 2 (at +-y, one behind each propeller)
+    double area;         ///< A_R, m^2
+    double span;         ///< H_R, m
+    double aspect_ratio; ///< Lambda; 0 = span^2 / area
+    double f_alpha;      ///< lift slope; 0 = Fujii 6.13 Lambda / (Lambda + 2.25)
+    double x_prime;      ///< x'_R, position / L_pp from midship; default -0.5
+    double y;            ///< lateral offset of twin rudders, m
+    double t_r;          ///< steering resistance deduction t_R
+    double a_h;          ///< a_H, hull force induced by the rudder
+    double xh_prime;     ///< x'_H, where the induced hull force acts, / L_pp; default -0.464
+    double gamma_neg, gamma_pos; ///< flow straightening for beta_R < 0 and > 0
+    double l_r;          ///< l'_R, non-dimensional effective lever (on L)
+    double epsilon;      ///< wake ratio (1 - w_R)/(1 - w_P)
+    double kappa;        ///< slipstream factor
+    double max_angle;    ///< rad, (0, pi/2)
+    double rate;         ///< rad/s, > 0 (2.32 deg/s full scale per IMO)
+} ihi_rudder_def;
+
+/// State of a ship: earth-fixed pose, body velocities at midship, actuators.
+typedef struct ihi_state {
+    double t;            ///< time, s
+    double x0, y0;       ///< position of midship, m (x0 north, y0 east)
+    double psi;          ///< heading, rad
+    double u, v, r;      ///< surge m/s, sway at midship m/s, yaw rate rad/s
+    double rudder;       ///< rudder angle, rad (positive turns to starboard)
+    double rps;          ///< propeller revolutions, rev/s
+} ihi_state;
+
+/// External force hook: wind, tow line, DP, mooring. Called at every force
+/// evaluation with the evaluated state; writes body-axis X, Y (N) and N (N m
+/// about midship). Return 0 for success, > 0 to reject the step
+/// (IHI_ERR_CALLBACK), < 0 fatal (IHI_ERR_CALLBACK). user_data last.
+typedef int32_t (*ihi_external_force_fn)(const ihi_state *state, double *x, double *y, double *n,
+                                         void *user_data);
+
+/// Integrators (THEORY 7).
+enum {
+    IHI_INTEGRATOR_RK4 = 0,                 ///< classical 4th-order Runge-Kutta (default)
+    IHI_INTEGRATOR_SEMI_IMPLICIT_EULER = 1  ///< 1st-order symplectic Euler
+};
+
+typedef struct ihi_ship_def {
+    uint32_t struct_size;   ///< set by ihi_ship_def_init()
+    ihi_allocator allocator;
+    const ihi_hull *hull;   ///< required; the ship takes its own reference
+    ihi_hydro_def hydro;
+    ihi_resistance_def resistance;
+    ihi_propeller_def propeller;
+    ihi_rudder_def rudder;
+    int32_t integrator;     ///< IHI_INTEGRATOR_*
+    double low_speed_floor; ///< m/s; U used to scale v', r' in terms of order > 2; 0 = 0.005 sqrt(g L)
+    double max_dt;          ///< largest accepted step, s; 0 = 0.02 L / max(U, 1 m/s) at create
+    ihi_state initial;      ///< initial state (time, pose, velocities, actuators)
+    ihi_external_force_fn external_force; ///< optional
+    void *external_user_data;
+} ihi_ship_def;
+
+/// Control modes of the propeller.
+enum {
+    IHI_PROPULSION_RPS = 0,    ///< order n; moves at rps_rate
+    IHI_PROPULSION_POWER = 1,  ///< order delivered power P_D per propeller; n solved each evaluation
+    IHI_PROPULSION_THRUST = 2  ///< order thrust T per propeller; n solved each evaluation
+};
+
+/// Every force component in body axes at one state, and derived quantities.
+typedef struct ihi_forces {
+    uint32_t struct_size;        ///< caller sets sizeof(ihi_forces)
+    double hull[3];              ///< X_H (without R_0), Y_H, N_H
+    double resistance[3];        ///< X_R0 = -R_0, 0, 0
+    double propeller[3];         ///< X_P, Y_P, N_P (all propellers)
+    double rudder[3];            ///< X_R, Y_R, N_R (all rudders)
+    double external[3];          ///< from the hook / ihi_ship_set_external_force
+    double ice[3];               ///< ice forces (0 in open water)
+    double total[3];             ///< sum
+    double accel[3];             ///< du/dt, dv/dt, dr/dt
+    double speed;                ///< U, m/s
+    double drift;                ///< beta = atan2(-v, u), rad
+    double advance_ratio;        ///< J_P
+    double kt, kq;               ///< open-water coefficients at J_P (after corrections)
+    double rps;                  ///< n, rev/s
+    double wake;                 ///< w_P
+    double thrust;               ///< T per propeller, N
+    double torque;               ///< Q per propeller (behind: Q_0 / eta_R), N m
+    double resistance_total;     ///< R_0(U), N
+    double effective_power;      ///< P_E = R_0 U, W
+    double delivered_power;      ///< P_D = 2 pi n Q, all propellers, W
+    double shaft_power;          ///< P_S = P_D / eta_S, W
+    double shaft_power_eq6;      ///< seed eq. 6: P_E (1 - w) / ((1 - t) eta_0 eta_R eta_S), W
+    double rudder_angle;         ///< delta, rad
+    double rudder_inflow_u, rudder_inflow_v; ///< u_R, v_R, m/s
+    double rudder_attack_angle;  ///< alpha_R, rad
+    double rudder_normal_force;  ///< F_N per rudder, N
+} ihi_forces;
+
+/// Fill *def with defaults: RK4, Holtrop 1984, one propeller and rudder
+/// with MMG-typical interaction constants; hull NULL (required).
+IHI_API void ihi_ship_def_init(ihi_ship_def *def);
+
+/// Validate a def, as ihi_ship_create() would; message as ihi_hull_def_check().
+IHI_API int32_t ihi_ship_def_check(const ihi_ship_def *def, char *msg, size_t capacity);
+
+/// Create a ship. *out = NULL on failure, nothing left allocated.
+IHI_API int32_t ihi_ship_create(const ihi_ship_def *def, ihi_ship **out);
+
+/// Destroy a ship (releases its hull reference). NULL is a no-op.
+IHI_API void ihi_ship_destroy(ihi_ship *ship);
+
+/// Message of the last failed call on this ship ("" if none). Owned by the ship.
+IHI_API const char *ihi_ship_last_error(const ihi_ship *ship);
+
+/// The hydrodynamic derivatives in use (estimates filled in, as primes).
+IHI_API int32_t ihi_ship_get_hydro(const ihi_ship *ship, ihi_hydro_def *out);
+
+IHI_API int32_t ihi_ship_get_state(const ihi_ship *ship, ihi_state *out);
+/// Replace the state (all fields validated; the rudder within its limit).
+IHI_API int32_t ihi_ship_set_state(ihi_ship *ship, const ihi_state *state);
+
+/// Rudder order, rad. |order| > max_angle is IHI_ERR_OUT_OF_RANGE.
+IHI_API int32_t ihi_ship_set_rudder_order(ihi_ship *ship, double order);
+/// Propeller order: mode IHI_PROPULSION_*, value n (rev/s), P_D (W) or T (N) per propeller.
+IHI_API int32_t ihi_ship_set_propulsion(ihi_ship *ship, int32_t mode, double value);
+/// Constant external force in body axes (added to the hook's), N and N m.
+IHI_API int32_t ihi_ship_set_external_force(ihi_ship *ship, double x, double y, double n);
+
+/// Advance the ship by dt (0 < dt <= max_dt). On failure the state is unchanged.
+IHI_API int32_t ihi_ship_step(ihi_ship *ship, double dt);
+
+/// Forces at `state` (NULL: the ship's own state) with the ship's controls,
+/// without stepping. out->struct_size must be set.
+IHI_API int32_t ihi_ship_query_forces(const ihi_ship *ship, const ihi_state *state, ihi_forces *out);
+
+/// Propeller revolutions for a straight-ahead surge balance (self-propulsion)
+/// at speed u > 0 in open water, with rudder amidships. IHI_ERR_NO_CONVERGENCE
+/// if no n within max_rps balances the resistance.
+IHI_API int32_t ihi_ship_self_propulsion_rps(const ihi_ship *ship, double u, double *rps);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

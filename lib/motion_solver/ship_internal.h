@@ -1,0 +1,37 @@
+/* The ship's internal layout, shared by the motion solver, the manoeuvres
+ * and (later) the ice coupling. */
+#ifndef IHI_SHIP_INTERNAL_H
+#define IHI_SHIP_INTERNAL_H
+
+#include "core/core.h"
+#include "hull/hull_internal.h"
+#include "ihi/ship.h"
+#include "integrators/integrator.h"
+#include "propulsion/propulsion.h"
+#include "resistance/resistance.h"
+
+struct ihi_ship {
+    ihi_allocator alloc;
+    ihi_hull *hull;
+    ihi_ship_def def;        /* copy; table pointers point into `tables` */
+    double *tables;
+    size_t tables_bytes;
+    double L, d, rho, m, xg, izg, mx, my, jz; /* dimensional constants */
+    double u_floor, max_dt, f_alpha;
+    ihi_hydro_def hydro;     /* primes, estimates filled in */
+    ihi__holtrop_in hin;
+    ihi__prop prop;
+    const ihi__stepper *stepper;
+    ihi_state st;
+    double rudder_order;
+    int32_t prop_mode;
+    double prop_value;
+    double ext[3];
+    int32_t busy;            /* inside a user callback */
+    char err[IHI__MSG_CAP];
+};
+
+/* Forces and accelerations at a full state (actuators included). */
+IHI__HIDDEN int32_t ihi__ship_eval(const ihi_ship *s, const ihi_state *st, ihi_forces *f);
+
+#endif

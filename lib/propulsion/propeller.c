@@ -1,0 +1,128 @@
+/* Propeller thrust and torque, wake models and control-mode solvers. */
+#include <math.h>
+
+#include "propulsion.h"
+
+static double interp(const double *x, const double *y, int32_t n, double v)
+{
+    if (v <= x[0])
+        return y[0] + (n > 1 ? (v - x[0]) * (y[1] - y[0]) / (x[1] - x[0]) : 0.0);
+    for (int32_t i = 1; i < n; i++)
+        if (v <= x[i])
+            return y[i - 1] + (v - x[i - 1]) * (y[i] - y[i - 1]) / (x[i] - x[i - 1]);
+    return y[n - 1] + (n > 1 ? (v - x[n - 1]) * (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]) : 0.0);
+}
+
+void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *kt, double *kq)
+{
+    const ihi_propeller_def *d = &p->d;
+    double t = 0.0, q = 0.0;
+    switch (d->model) {
+    case IHI_PROPELLER_QUADRATIC:
+        t = d->kt[0] + d->kt[1] * j + d->kt[2] * j * j;
+        q = d->kq[0] + d->kq[1] * j + d->kq[2] * j * j;
+        break;
+    case IHI_PROPELLER_TABLE:
+        t = interp(d->table_j, d->table_kt, d->table_count, j);
+        q = interp(d->table_j, d->table_kq, d->table_count, j);
+        break;
+    default: {
+        double rn = 0.0;
+        if (d->reynolds_correction) {
+            /* Rn at 0.75 R: chord c_0.75 = 2.073 (A_E/A_0) D / Z */
+            double c = 2.073 * d->area_ratio * d->diameter / d->blades;
+            double vr = hypot(va, 0.75 * IHI__PI * n * d->diameter);
+            rn = c * vr / p->nu;
+        }
+        ihi__bseries(j, d->pitch_ratio, d->area_ratio, d->blades, rn, &t, &q);
+        break;
+    }
+    }
+    if (d->ittc78_dcd != 0.0) {
+        /* ITTC-1978: K_TS = K_TM + dC_D 0.3 (P/D)(cZ/D), K_QS = K_QM - dC_D 0.25 (cZ/D) */
+        t += d->ittc78_dcd * 0.3 * d->pitch_ratio * d->ittc78_cz_d;
+        q -= d->ittc78_dcd * 0.25 * d->ittc78_cz_d;
+    }
+    *kt = t;
+    *kq = q;
+}
+
+double ihi__prop_wake(const ihi__prop *p, double beta, double r_prime)
+{
+    if (p->d.wake_model != IHI_WAKE_MMG_DRIFT)
+        return p->w0;
+    double bp = beta - p->d.x_prime * r_prime;
+    double c2 = bp > 0.0 ? p->d.wake_c2_pos : p->d.wake_c2_neg;
+    double one_minus_w = (1.0 - p->w0) * (1.0 + (1.0 - exp(-p->d.wake_c1 * fabs(bp))) * (c2 - 1.0));
+    return 1.0 - one_minus_w;
+}
+
+void ihi__prop_eval(const ihi__prop *p, double n, double va, ihi__prop_out *o)
+{
+    double D = p->d.diameter, D4 = D * D * D * D;
+    o->j = 0.0;
+    if (n > 0.0) {
+        double j = va > 0.0 ? va / (n * D) : 0.0; /* astern motion: the bollard point */
+        double kt, kq;
+        ihi__prop_kt_kq(p, j, va, n, &kt, &kq);
+        o->j = j;
+        o->kt = kt;
+        o->kq = kq;
+        o->thrust = p->rho * n * n * D4 * kt;
+        o->torque = p->rho * n * n * D4 * D * kq;
+    } else if (n < 0.0) {
+        /* astern: a fraction of the bollard K_T, torque at the bollard K_Q [R] */
+        o->kt = -p->d.astern_kt_ratio * p->kt0;
+        o->kq = -p->kq0;
+        o->thrust = p->rho * n * n * D4 * o->kt;
+        o->torque = p->rho * n * n * D4 * D * o->kq;
+    } else {
+        o->kt = p->kt0;
+        o->kq = p->kq0;
+        o->thrust = 0.0;
+        o->torque = 0.0;
+    }
+}
+
+/* Solve g(n) = target for n in [0, nmax] (g increasing from g(0) = 0) by
+ * bisection with a secant step; returns nmax when g(nmax) < target. */
+static double solve_rps(const ihi__prop *p, double va, double target, int power)
+{
+    double nmax = p->d.max_rps, lo = 0.0, hi = nmax;
+    ihi__prop_out o;
+    ihi__prop_eval(p, hi, va, &o);
+    double ghi = power ? 2.0 * IHI__PI * hi * o.torque / p->eta_r : o.thrust;
+    if (ghi <= target)
+        return nmax;
+    double n = 0.5 * (lo + hi);
+    for (int it = 0; it < 200 && hi - lo > 1e-12 * nmax; it++) {
+        n = 0.5 * (lo + hi);
+        ihi__prop_eval(p, n, va, &o);
+        double g = power ? 2.0 * IHI__PI * n * o.torque / p->eta_r : o.thrust;
+        if (g < target)
+            lo = n;
+        else
+            hi = n;
+    }
+    return 0.5 * (lo + hi);
+}
+
+double ihi__prop_rps_for_power(const ihi__prop *p, double va, double power)
+{
+    if (power <= 0.0)
+        return 0.0;
+    return solve_rps(p, va, power, 1);
+}
+
+double ihi__prop_rps_for_thrust(const ihi__prop *p, double va, double thrust)
+{
+    double D = p->d.diameter, D4 = D * D * D * D;
+    if (thrust < 0.0) {
+        double kt = p->d.astern_kt_ratio * p->kt0;
+        double n = kt > 0.0 ? sqrt(-thrust / (p->rho * D4 * kt)) : p->d.max_rps;
+        return -fmin(n, p->d.max_rps);
+    }
+    if (thrust == 0.0)
+        return 0.0;
+    return solve_rps(p, va, thrust, 0);
+}

@@ -1,0 +1,45 @@
+/* Propulsion (THEORY 5): open-water K_T/K_Q (quadratic, table, B-series with
+ * Reynolds and ITTC-1978 corrections), wake and thrust deduction, thrust and
+ * torque in all four quadrants, and the revolutions for a given power or
+ * thrust. */
+#ifndef IHI_PROPULSION_H
+#define IHI_PROPULSION_H
+
+#include "core/core.h"
+#include "ihi/ship.h"
+
+IHI__HIDDEN void ihi__bseries(double j, double pd, double ae, int z, double rn, double *kt,
+                              double *kq);
+
+/* Propeller model ready for evaluation (tables owned by the ship). */
+typedef struct ihi__prop {
+    ihi_propeller_def d;
+    double rho, nu, L;
+    double w0, t, eta_r; /* effective (Holtrop estimates filled in) */
+    double kt0, kq0;     /* open-water K_T, K_Q at J = 0 */
+} ihi__prop;
+
+/* Open-water K_T, K_Q at J >= 0 including corrections; va, n for the
+ * Reynolds number. */
+IHI__HIDDEN void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *kt,
+                                 double *kq);
+
+/* Effective wake fraction for drift beta and r' (MMG model) or constant. */
+IHI__HIDDEN double ihi__prop_wake(const ihi__prop *p, double beta, double r_prime);
+
+/* One propeller at revolutions n with axial inflow va = u (1 - w). Returns
+ * thrust T and open-water torque Q0 (N, N m), and J, K_T, K_Q. Finite for
+ * every n and va: n = 0 gives 0; va < 0 with n > 0 uses the J = 0 values;
+ * n < 0 gives the astern bollard model. */
+typedef struct ihi__prop_out {
+    double j, kt, kq, thrust, torque;
+} ihi__prop_out;
+IHI__HIDDEN void ihi__prop_eval(const ihi__prop *p, double n, double va, ihi__prop_out *o);
+
+/* Revolutions giving delivered power P_D (= 2 pi n Q0 / eta_R) or thrust T,
+ * within |n| <= max_rps (the limit is the machine's: at the limit the ordered
+ * value is not reached, as on a real ship). */
+IHI__HIDDEN double ihi__prop_rps_for_power(const ihi__prop *p, double va, double power);
+IHI__HIDDEN double ihi__prop_rps_for_thrust(const ihi__prop *p, double va, double thrust);
+
+#endif
