@@ -23,6 +23,9 @@ ihi_api_test(test_version)
 ihi_api_test(test_hull_def)
 ihi_api_test(test_waterline)
 ihi_api_test(test_resistance)
+ihi_api_test(test_propulsion)
+ihi_api_test(test_ship)
+ihi_api_test(test_manoeuvres)
 
 if(IHI_BUILD_SHARED)
   add_test(NAME exported_symbols
@@ -39,4 +42,12 @@ endif()
 
 if(IHI_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+# The golden trajectory, linked once against each library build.
+ihi_api_test(test_golden)
+if(IHI_BUILD_STATIC AND IHI_BUILD_SHARED)
+  add_executable(test_golden_static unit/test_golden.c)
+  target_link_libraries(test_golden_static PRIVATE ihi_static PkgConfig::CMOCKA m)
+  add_test(NAME test_golden_static COMMAND test_golden_static)
 endif()

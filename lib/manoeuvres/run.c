@@ -185,7 +185,10 @@ static void record(runner *R, int force)
     const ihi_run_def *d = R->d;
     if (!d->buffer)
         return;
-    if (!force && (R->rec_count++ % d->stride) != 0)
+    /* the start state is sample 0; then every stride-th step */
+    if (force)
+        R->rec_count = 0;
+    else if ((++R->rec_count % d->stride) != 0)
         return;
     if (R->res->samples < d->capacity)
         d->buffer[R->res->samples++] = R->s->st;

@@ -1,0 +1,43 @@
+/* KVLCC2 L7 fixtures shared by the ship tests. */
+#ifndef IHI_SHIP_FIXTURE_H
+#define IHI_SHIP_FIXTURE_H
+
+#include "test_util.h"
+
+#define KV_U0 1.179
+
+static inline ihi_hull *kv_hull(void)
+{
+    ihi_hull_def hd;
+    ASSERT_OK(ihi_preset_hull_def("kvlcc2_l7", &hd));
+    ihi_hull *h = NULL;
+    ASSERT_OK(ihi_hull_create(&hd, &h));
+    return h;
+}
+
+static inline void kv_def(ihi_hull *h, ihi_ship_def *sd)
+{
+    ASSERT_OK(ihi_preset_ship_def("kvlcc2_l7", h, sd));
+    sd->initial.u = KV_U0;
+    sd->initial.rps = 11.8516;
+}
+
+static inline ihi_ship *kv_ship_from(const ihi_ship_def *sd)
+{
+    ihi_ship *s = NULL;
+    char msg[256];
+    int32_t st = ihi_ship_def_check(sd, msg, sizeof msg);
+    if (st)
+        fail_msg("ship def rejected: %s", msg);
+    ASSERT_OK(ihi_ship_create(sd, &s));
+    return s;
+}
+
+static inline ihi_ship *kv_ship(ihi_hull *h)
+{
+    ihi_ship_def sd;
+    kv_def(h, &sd);
+    return kv_ship_from(&sd);
+}
+
+#endif

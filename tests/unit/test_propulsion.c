@@ -1,0 +1,168 @@
+/* Propeller models: B-series spot values, Reynolds correction, the four
+ * quadrants (bollard, n = 0, astern) and the power and thrust control modes. */
+#include "ship_fixture.h"
+
+static void bseries_spot(void **state)
+{
+    (void)state;
+    double kt, kq;
+    ASSERT_OK(ihi_bseries(0.5, 1.0, 0.70, 4, 0.0, &kt, &kq));
+    ASSERT_NEAR(kt, 0.27103, 5e-6);
+    ASSERT_NEAR(10.0 * kq, 0.43433, 5e-6);
+    /* K_T falls with J, K_Q too; efficiency peaks between */
+    double kt2, kq2;
+    ASSERT_OK(ihi_bseries(0.8, 1.0, 0.70, 4, 0.0, &kt2, &kq2));
+    assert_true(kt2 < kt && kq2 < kq);
+    ASSERT_STATUS(ihi_bseries(0.5, 2.0, 0.7, 4, 0.0, &kt, &kq), IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_bseries(0.5, 1.0, 0.7, 9, 0.0, &kt, &kq), IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_bseries(NAN, 1.0, 0.7, 4, 0.0, &kt, &kq), IHI_ERR_NOT_FINITE);
+}
+
+static void reynolds_correction(void **state)
+{
+    (void)state;
+    double kt0, kq0, kt, kq;
+    ASSERT_OK(ihi_bseries(0.5, 1.0, 0.70, 4, 0.0, &kt0, &kq0));
+    /* just above Rn = 2e6 the correction is small: it is relative to 2e6 */
+    ASSERT_OK(ihi_bseries(0.5, 1.0, 0.70, 4, 2.0000001e6, &kt, &kq));
+    ASSERT_NEAR(kt, kt0, 2e-3);
+    ASSERT_NEAR(kq, kq0, 2e-4);
+    /* at full-scale Rn thrust rises and torque falls (less friction on the blades) */
+    ASSERT_OK(ihi_bseries(0.5, 1.0, 0.70, 4, 5e7, &kt, &kq));
+    assert_true(kt > kt0);
+    assert_true(kq < kq0);
+    assert_true(fabs(kt - kt0) < 0.02 && fabs(kq - kq0) < 0.003);
+}
+
+static ihi_ship *bseries_ship(ihi_hull *h, double n)
+{
+    ihi_ship_def sd;
+    kv_def(h, &sd);
+    sd.propeller.model = IHI_PROPELLER_BSERIES;
+    sd.propeller.pitch_ratio = 1.0;
+    sd.propeller.area_ratio = 0.7;
+    sd.propeller.blades = 4;
+    sd.initial.rps = n;
+    return kv_ship_from(&sd);
+}
+
+static void quadrants_finite(void **state)
+{
+    (void)state;
+    ihi_hull *h = kv_hull();
+    ihi_ship *s = bseries_ship(h, 10.0);
+    double rho = 1000.0, D = 0.216, D4 = D * D * D * D;
+    double kt0, kq0;
+    ASSERT_OK(ihi_bseries(0.0, 1.0, 0.7, 4, 0.0, &kt0, &kq0));
+    ihi_forces f = {.struct_size = sizeof f};
+    ihi_state st = {0};
+    /* bollard: J = 0, thrust rho n^2 D^4 K_T(0), finite rudder inflow */
+    st.rps = 10.0;
+    ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+    ASSERT_NEAR(f.advance_ratio, 0.0, 0.0);
+    ASSERT_REL(f.thrust, rho * 100.0 * D4 * kt0, 1e-12);
+    assert_true(f.rudder_inflow_u > 0.0); /* slipstream at J = 0 */
+    ASSERT_REL(f.delivered_power, 2.0 * 3.14159265358979 * 10.0 * rho * 100.0 * D4 * D * kq0, 1e-9);
+    /* n = 0: no thrust, no torque */
+    st.rps = 0.0;
+    st.u = 1.0;
+    ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+    ASSERT_NEAR(f.thrust, 0.0, 0.0);
+    ASSERT_NEAR(f.delivered_power, 0.0, 0.0);
+    /* astern revolutions: negative thrust, the documented fraction of the bollard value */
+    st.rps = -10.0;
+    ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+    ASSERT_REL(f.thrust, -0.7 * rho * 100.0 * D4 * kt0, 1e-12);
+    assert_true(f.delivered_power > 0.0);
+    /* going astern with ahead revolutions: the J = 0 point, finite everything */
+    st.rps = 10.0;
+    st.u = -0.5;
+    st.v = 0.1;
+    st.r = 0.05;
+    st.rudder = 0.3;
+    ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+    ASSERT_REL(f.thrust, rho * 100.0 * D4 * kt0, 1e-12);
+    assert_true(f.total[0] > -1e3 && f.total[0] < 1e3);
+    /* at rest, all off: every force exactly 0 */
+    memset(&st, 0, sizeof st);
+    ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+    for (int k = 0; k < 3; k++) {
+        ASSERT_NEAR(f.total[k], 0.0, 0.0);
+        ASSERT_NEAR(f.accel[k], 0.0, 0.0);
+    }
+    /* pure rotation at rest: finite, and the yaw moment opposes r */
+    st.r = 0.2;
+    ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+    assert_true(isfinite(f.total[2]) && f.total[2] < 0.0);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+static void power_and_thrust_modes(void **state)
+{
+    (void)state;
+    ihi_hull *h = kv_hull();
+    ihi_ship *s = bseries_ship(h, 10.0);
+    ihi_forces f = {.struct_size = sizeof f};
+    /* power order below the rpm limit is met exactly */
+    ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, 50.0));
+    ASSERT_OK(ihi_ship_query_forces(s, NULL, &f));
+    ASSERT_REL(f.delivered_power, 50.0, 1e-9);
+    assert_true(f.rps > 0.0 && f.rps < 30.0);
+    /* an order beyond the machine: the rpm limit holds, and the shortfall is visible */
+    ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, 1e6));
+    ASSERT_OK(ihi_ship_query_forces(s, NULL, &f));
+    ASSERT_NEAR(f.rps, 30.0, 0.0);
+    assert_true(f.delivered_power < 1e6);
+    /* thrust mode */
+    ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_THRUST, 40.0));
+    ASSERT_OK(ihi_ship_query_forces(s, NULL, &f));
+    ASSERT_REL(f.thrust, 40.0, 1e-9);
+    ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_THRUST, -20.0));
+    ASSERT_OK(ihi_ship_query_forces(s, NULL, &f));
+    ASSERT_REL(f.thrust, -20.0, 1e-9);
+    /* bad orders */
+    ASSERT_STATUS(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, -1.0), IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_ship_set_propulsion(s, IHI_PROPULSION_RPS, 31.0), IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_ship_set_propulsion(s, 9, 1.0), IHI_ERR_INVALID_KIND);
+    ASSERT_STATUS(ihi_ship_set_propulsion(s, IHI_PROPULSION_RPS, NAN), IHI_ERR_NOT_FINITE);
+    assert_non_null(strstr(ihi_ship_last_error(s), "propulsion"));
+    ihi_ship_destroy(s);
+    /* the MMG quadratic KVLCC2 propeller has no K_Q: power mode is refused, clearly */
+    s = kv_ship(h);
+    ASSERT_STATUS(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, 10.0), IHI_ERR_UNSUPPORTED);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+static void quadratic_kt_and_wake(void **state)
+{
+    (void)state;
+    ihi_hull *h = kv_hull();
+    ihi_ship *s = kv_ship(h);
+    ihi_forces f = {.struct_size = sizeof f};
+    ASSERT_OK(ihi_ship_query_forces(s, NULL, &f));
+    double J = KV_U0 * (1.0 - 0.40) / (11.8516 * 0.216);
+    ASSERT_NEAR(f.advance_ratio, J, 1e-12);
+    ASSERT_NEAR(f.kt, 0.2931 - 0.2753 * J - 0.1385 * J * J, 1e-12);
+    ASSERT_NEAR(f.wake, 0.40, 1e-12); /* straight ahead: beta_P = 0 */
+    /* drifting: the MMG wake changes with the sign of beta_P (C2 1.6 / 1.1) */
+    ihi_state st;
+    ihi_ship_get_state(s, &st);
+    st.v = -0.1;
+    ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+    double bp = atan2(0.1, KV_U0);
+    ASSERT_NEAR(1.0 - f.wake, 0.6 * (1.0 + (1.0 - exp(-2.0 * bp)) * 0.6), 1e-12);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(bseries_spot),          cmocka_unit_test(reynolds_correction),
+        cmocka_unit_test(quadrants_finite),      cmocka_unit_test(power_and_thrust_modes),
+        cmocka_unit_test(quadratic_kt_and_wake),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
