@@ -1,1 +1,4 @@
-# Benchmarks: programs that print figures; built by CI, never timed tests.
+# Benchmarks: programs that print figures; built by CI and run there, never
+# timed tests.
+add_executable(bench_open_water bench_open_water.c)
+target_link_libraries(bench_open_water PRIVATE ihi::ihi m)
