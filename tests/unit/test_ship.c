@@ -339,7 +339,8 @@ static void convergence_order(void **state)
     double f1 = pos_err(turn_with(h, IHI_INTEGRATOR_SEMI_IMPLICIT_EULER, 0.02), refe);
     double f2 = pos_err(turn_with(h, IHI_INTEGRATOR_SEMI_IMPLICIT_EULER, 0.01), refe);
     double o2 = log2(f1 / f2);
-    print_message("semi-implicit Euler: order %.3f\n", o2);
+    print_message("semi-implicit Euler: error %.3e m at dt 0.02, %.3e m at dt 0.01: order %.3f\n",
+                  f1, f2, o2);
     ASSERT_NEAR(o2, 1.0, 0.3);
     /* both converge to the same answer */
     assert_true(pos_err(ref, refe) < 0.01);
