@@ -56,6 +56,13 @@ set(IHI_SOURCES
   lib/presets/presets.c
   lib/manoeuvres/autopilot.c
   lib/manoeuvres/run.c
+  lib/channel_geometry/channel.c
+  lib/ice_forces/ice_field.c
+  lib/ice_forces/breaking.c
+  lib/ice_forces/buoyancy.c
+  lib/ice_forces/clearing.c
+  lib/ice_forces/regressions.c
+  lib/captive/captive.c
 )
 
 # One compilation of the sources, used by the shared and static libraries and

@@ -9,4 +9,5 @@
 #include "models.h"
 #include "presets.h"
 #include "manoeuvre.h"
+#include "ice.h"
 #endif

@@ -1,0 +1,251 @@
+/// @file ice.h
+/// The IHI static ice-force solver (seed: "Ice force prediction module"):
+/// the ice field handle with its channel geometry, the force query at one
+/// pose and velocity (breaking, buoyancy, clearing), the explicit commit of
+/// the breaks found at an accepted state, closed-form ice resistance
+/// regressions, and captive runs. Frames and units as in ship.h.
+///
+/// A query never changes the field. ihi_ice_field_commit() applies the breaks
+/// found at a state: the free run calls it once per accepted step.
+#ifndef IHI_ICE_H
+#define IHI_ICE_H
+
+#include "common.h"
+#include "hull.h"
+#include "ship.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Opaque ice field: a level ice sheet, the open water broken in it, and its
+/// random generator. Several ships may share one field.
+typedef struct ihi_ice_field ihi_ice_field;
+
+/// Where the intact sheet lies before any ship breaks it.
+enum {
+    IHI_ICE_EVERYWHERE = 0, ///< the whole plane is ice
+    IHI_ICE_HALF_PLANE = 1  ///< ice where (p - edge_point) . edge_normal >= 0, open water elsewhere
+};
+
+/// Empirical constants of the ice model, each with its default and source in
+/// docs/theory.md section 11. ihi_ice_field_def_init() writes the defaults.
+typedef struct ihi_ice_params {
+    double bending_coefficient;   ///< C_f in P_f = C_f (theta/pi)^2 sigma_f h^2; default 3.0 [R]
+    double cusp_length_coefficient; ///< C_l in R = C_l l_c (1 + C_v v_n); default 1/6 [R]
+    double cusp_speed_coefficient;  ///< C_v, s/m; default -0.1 [R]
+    double cusp_min_fraction;     ///< R >= this * l_c; default 0.05 [D]
+    double cusp_max_fraction;     ///< R <= this * l_c; default 0.5 [D]
+    double cusp_scatter;          ///< R *= 1 + scatter * U(-1, 1), seeded; default 0 [D]
+    double pressure_area_exponent; ///< ex in p = sigma_c (A/A_0)^ex; 0 = constant pressure (default)
+    double pressure_area_reference; ///< A_0, m^2; default 0.05^2 [S: one public code]
+    double min_opening_angle;     ///< lower bound of the edge opening angle theta, rad; default pi/6 [D]
+    double friction_speed_floor;  ///< m/s, regularises the friction direction at rest; default 1e-3 [D]
+    double crush_clearance;       ///< crushed ice is cleared this far beyond the hull surface, m; 0 = half a cell [D]
+    int32_t buoyancy;             ///< 1 = include the buoyancy term (default)
+    double coverage_distance;     ///< ice within this distance outward of a panel counts as around the hull, m; 0 = 0.25 B of the hull
+    int32_t clearing;             ///< 1 = include the clearing term (default)
+    double clearing_added_mass;   ///< C_a of a floe accelerated to V/cos(phi); default 1.0 [R]
+    double clearing_drag;         ///< C_d of floes sliding along the hull; default 1.0 [R]
+    double clearing_wave;         ///< added-water-mass coefficient of bow-wave pressure; default 0 [R]
+    double clearing_ventilation;  ///< added-water-mass coefficient of ventilation; default 0 [R]
+    double clearing_max_stem_angle; ///< stem angle used in V / cos(phi) is at most this, rad; default 70 deg [D]
+} ihi_ice_params;
+
+/// Optional spatial variation of thickness and strength.
+typedef double (*ihi_ice_variation_fn)(double x0, double y0, void *user_data);
+
+typedef struct ihi_ice_field_def {
+    uint32_t struct_size;        ///< set by ihi_ice_field_def_init()
+    ihi_allocator allocator;
+    double thickness;            ///< h, m, > 0 (nominal; see thickness_fn / grid)
+    double flexural_strength;    ///< sigma_f, Pa, > 0
+    double crushing_strength;    ///< sigma_c, Pa, > 0
+    double youngs_modulus;       ///< E, Pa, > 0; default 5e9
+    double poisson_ratio;        ///< nu, [0, 0.5); default 0.3
+    double ice_density;          ///< rho_i, kg/m^3; default 900
+    double water_density;        ///< rho_w, kg/m^3; default 1025 (must exceed rho_i)
+    double friction;             ///< ice-hull friction mu, [0, 1); default 0.1
+    int32_t extent;              ///< IHI_ICE_EVERYWHERE or IHI_ICE_HALF_PLANE
+    double edge_x, edge_y;       ///< a point on the initial ice edge, m (half plane)
+    double edge_nx, edge_ny;     ///< normal pointing into the ice (normalised at create)
+    const double *channel_x, *channel_y; ///< optional pre-broken channel centreline, m (copied)
+    int32_t channel_points;      ///< 0, or >= 2
+    double channel_width;        ///< m, > 0 when a channel is given
+    ihi_ice_variation_fn thickness_fn; ///< optional h(x0, y0), m, > 0; overrides thickness
+    ihi_ice_variation_fn strength_fn;  ///< optional factor on sigma_f and sigma_c, > 0
+    void *variation_user_data;
+    const double *thickness_grid; ///< optional row-major ny x nx grid of h, m (copied), bilinear
+    int32_t grid_nx, grid_ny;     ///< >= 2 each when a grid is given
+    double grid_x0, grid_y0;      ///< position of grid[0], m
+    double grid_dx, grid_dy;      ///< spacing, m, > 0
+    uint64_t seed;                ///< random generator seed (cusp scatter)
+    double cell_size;             ///< channel-geometry grid cell, m; 0 = l_c / 40
+    ihi_ice_params params;
+} ihi_ice_field_def;
+
+/// Per-waterline-panel detail of a query.
+typedef struct ihi_ice_node {
+    double x0, y0;        ///< panel centre, earth frame, m
+    int32_t contact;      ///< 1 if the panel is in intact ice
+    int32_t zone;         ///< contact zone index, -1 if none
+    int32_t broken;       ///< 1 if its zone fails in bending at this state
+    int32_t reserved;
+    double penetration;   ///< horizontal penetration d of the ice edge, m
+    double area;          ///< crushed contact area, m^2
+    double crushing;      ///< F_cr, N
+    double vertical;      ///< F_V, N (upward on the hull)
+    double capacity;      ///< P_f of its zone, N
+    double thickness;     ///< local h, m
+} ihi_ice_node;
+
+/// Ice forces at one state, body axes at midship (X N, Y N, N N m).
+typedef struct ihi_ice_forces {
+    uint32_t struct_size; ///< caller sets sizeof(ihi_ice_forces)
+    double breaking[3];   ///< crushing and friction at the ice edge
+    double buoyancy[3];
+    double clearing[3];
+    double total[3];
+    int32_t contact_nodes;
+    int32_t zones;
+    int32_t failing_zones; ///< zones whose F_V reaches P_f (they break at commit)
+    int32_t node_count;    ///< waterline panels
+    double contact_area;   ///< m^2
+    double max_penetration; ///< m
+    double vertical_force; ///< sum of F_V, N
+    double coverage;       ///< fraction of panels with ice around (buoyancy, clearing)
+    int64_t cells_visited; ///< work counter of the geometry lookups (cost measure)
+} ihi_ice_forces;
+
+/// What a commit did.
+typedef struct ihi_ice_commit_result {
+    uint32_t struct_size;
+    int32_t breaks;          ///< cusps removed
+    int32_t crush_clears;    ///< panels whose fully crushed ice was cleared
+    double broken_area;      ///< area of the removed cusps (upper bound: overlaps counted), m^2
+} ihi_ice_commit_result;
+
+/// Memory and size of the channel geometry.
+typedef struct ihi_ice_field_stats {
+    uint32_t struct_size;
+    int64_t bytes;           ///< heap bytes owned by the field
+    int32_t tiles;           ///< tiles with stored distances
+    int32_t broken_tiles;    ///< tiles collapsed to "all open water"
+    int32_t breaks;          ///< cusps removed since create
+    int32_t commits;
+    double cell_size;        ///< m
+    double characteristic_length; ///< l_c at the nominal thickness, m
+} ihi_ice_field_stats;
+
+IHI_API void ihi_ice_field_def_init(ihi_ice_field_def *def);
+IHI_API int32_t ihi_ice_field_def_check(const ihi_ice_field_def *def, char *msg, size_t capacity);
+IHI_API int32_t ihi_ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out);
+/// NULL is a no-op. Ships that use the field only borrow it per call.
+IHI_API void ihi_ice_field_destroy(ihi_ice_field *field);
+IHI_API const char *ihi_ice_field_last_error(const ihi_ice_field *field);
+IHI_API int32_t ihi_ice_field_get_stats(const ihi_ice_field *field, ihi_ice_field_stats *out);
+
+/// l_c = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4), m.
+IHI_API int32_t ihi_ice_characteristic_length(double youngs_modulus, double thickness,
+                                              double poisson_ratio, double water_density,
+                                              double *out);
+
+/// Ice forces on `hull` at `state` (pose and u, v, r; other fields ignored),
+/// without changing the field. nodes (optional) receives per-panel detail:
+/// capacity must be at least ihi_hull_waterline_count(hull).
+IHI_API int32_t ihi_ice_field_query(const ihi_ice_field *field, const ihi_hull *hull,
+                                    const ihi_state *state, ihi_ice_forces *out,
+                                    ihi_ice_node *nodes, int32_t capacity);
+
+/// Apply the breaks found at `state`: remove the cusps of the failing zones
+/// and clear ice crushed through its full thickness. out may be NULL.
+IHI_API int32_t ihi_ice_field_commit(ihi_ice_field *field, const ihi_hull *hull,
+                                     const ihi_state *state, ihi_ice_commit_result *out);
+
+/// Signed distance from (x0, y0) to open water: > 0 in intact ice, < 0 in
+/// broken water, clamped to the geometry's band (m).
+IHI_API int32_t ihi_ice_field_distance(const ihi_ice_field *field, double x0, double y0,
+                                       double *out);
+
+/// The intact-ice boundary inside the box [x_min, x_max] x [y_min, y_max] as
+/// line segments (x1, y1, x2, y2 in xy[4 k..4 k+3]), from the channel grid.
+/// *count receives the number of segments; IHI_ERR_BUFFER_TOO_SMALL if more
+/// than `capacity` (the first `capacity` are written).
+IHI_API int32_t ihi_ice_field_get_edges(const ihi_ice_field *field, double x_min, double y_min,
+                                        double x_max, double y_max, double *xy, int32_t capacity,
+                                        int32_t *count);
+
+/// Closed-form ice resistance (THEORY 9).
+typedef struct ihi_ice_resistance {
+    uint32_t struct_size;
+    double crushing;   ///< Lindqvist R_c (static), N
+    double bending;    ///< Lindqvist R_b (static), N
+    double submersion; ///< Lindqvist R_s (static), N
+    double total;      ///< N (Lindqvist with its speed factors; Riska C1 + C2 V)
+    double c1, c2;     ///< Riska C1 (N), C2 (N s/m)
+} ihi_ice_resistance;
+
+/// Lindqvist (1989). stem_angle phi and entrance_angle alpha in rad, lengths in m, V m/s.
+IHI_API int32_t ihi_lindqvist_resistance(double length, double beam, double draft,
+                                         double stem_angle, double entrance_angle,
+                                         double thickness, double flexural_strength,
+                                         double youngs_modulus, double poisson_ratio,
+                                         double friction, double ice_density,
+                                         double water_density, double speed,
+                                         ihi_ice_resistance *out);
+
+/// Riska (1997). stem_angle in rad (the formula uses degrees internally).
+IHI_API int32_t ihi_riska_resistance(double length, double beam, double draft,
+                                     double parallel_midbody_length, double bow_length,
+                                     double stem_angle, double thickness, double speed,
+                                     ihi_ice_resistance *out);
+
+/// Captive (imposed) motions (seed: "captive run conditions").
+enum {
+    IHI_CAPTIVE_STRAIGHT = 0,   ///< u = speed, straight along psi0
+    IHI_CAPTIVE_PURE_SWAY = 1,  ///< v = a omega cos(omega t) (sway amplitude a, m)
+    IHI_CAPTIVE_PURE_YAW = 2,   ///< psi = a sin(omega t) with the drift kept 0 (a rad)
+    IHI_CAPTIVE_PMM = 3,        ///< combined sway (amplitude) and yaw (yaw_amplitude)
+    IHI_CAPTIVE_ROTATING_ARM = 4, ///< circle of radius `radius` at speed, + to starboard
+    IHI_CAPTIVE_VELOCITIES = 5, ///< imposed (u, v, r) time series, linear
+    IHI_CAPTIVE_POSES = 6       ///< imposed (x0, y0, psi) time series, linear
+};
+
+typedef struct ihi_captive_def {
+    uint32_t struct_size;     ///< set by ihi_captive_def_init()
+    int32_t kind;             ///< IHI_CAPTIVE_*
+    double speed;             ///< m/s (straight, PMM, rotating arm)
+    double amplitude;         ///< sway amplitude m, or yaw amplitude rad (pure yaw)
+    double yaw_amplitude;     ///< rad (PMM)
+    double period;            ///< s (sway, yaw, PMM)
+    double radius;            ///< m (rotating arm); sign = side
+    double x0, y0, psi0;      ///< start pose
+    double dt;                ///< s, > 0
+    double duration;          ///< s, > 0
+    double window_start;      ///< mean and peak are taken over [window_start, duration], s
+    const double *series_t;   ///< time series (VELOCITIES, POSES), strictly increasing
+    const double *series_a, *series_b, *series_c; ///< (u, v, r) or (x0, y0, psi)
+    int32_t series_count;
+    ihi_ice_forces *record;   ///< optional per-step forces
+    int32_t record_capacity;
+} ihi_captive_def;
+
+typedef struct ihi_captive_result {
+    uint32_t struct_size;
+    int32_t steps, recorded, breaks;
+    double mean[3];        ///< mean total ice X, Y, N over the window
+    double peak[3];        ///< largest |X|, |Y|, |N| over the window (signed value)
+    double mean_breaking[3], mean_buoyancy[3], mean_clearing[3];
+    double std[3];         ///< standard deviation over the window
+} ihi_captive_result;
+
+IHI_API void ihi_captive_def_init(ihi_captive_def *def, int32_t kind);
+/// Impose the motion on `hull` in `field`, stepping the channel geometry
+/// (one commit per step), and summarise the ice forces.
+IHI_API int32_t ihi_captive_run(const ihi_hull *hull, ihi_ice_field *field,
+                                const ihi_captive_def *def, ihi_captive_result *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

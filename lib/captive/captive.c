@@ -1,0 +1,200 @@
+/* Captive runs (seed: "captive run conditions"): the ship's motion is
+ * imposed, as on a planar motion mechanism; the ice forces are recorded and
+ * the channel grows (one commit per step), with no force feedback. */
+#include <math.h>
+#include <string.h>
+
+#include "ice_forces/ice_internal.h"
+
+void ihi_captive_def_init(ihi_captive_def *d, int32_t kind)
+{
+    if (!d)
+        return;
+    memset(d, 0, sizeof *d);
+    d->struct_size = (uint32_t)sizeof *d;
+    d->kind = kind;
+    d->speed = 1.0;
+    d->period = 60.0;
+    d->dt = 0.02;
+    d->duration = 60.0;
+}
+
+static int32_t check(const ihi_captive_def *d, char *m, size_t c)
+{
+    if (d->struct_size != sizeof *d)
+        return ihi__fail(m, c, IHI_ERR_STRUCT_SIZE, "captive def struct_size: call ihi_captive_def_init()");
+    if (d->kind < IHI_CAPTIVE_STRAIGHT || d->kind > IHI_CAPTIVE_POSES)
+        return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "captive kind %d is not known", (int)d->kind);
+    int32_t st;
+    if ((st = ihi__check_positive(m, c, "dt", d->dt)) || (st = ihi__check_positive(m, c, "duration", d->duration)) ||
+        (st = ihi__check_range(m, c, "window_start", d->window_start, 0.0, d->duration, 0, 1)) ||
+        (st = ihi__check_finite(m, c, "x0", d->x0)) || (st = ihi__check_finite(m, c, "y0", d->y0)) ||
+        (st = ihi__check_finite(m, c, "psi0", d->psi0)) ||
+        (st = ihi__check_range(m, c, "speed", d->speed, -50.0, 50.0, 0, 0)) ||
+        (st = ihi__check_finite(m, c, "amplitude", d->amplitude)) ||
+        (st = ihi__check_finite(m, c, "yaw_amplitude", d->yaw_amplitude)))
+        return st;
+    if (d->duration / d->dt > 1e9)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "duration / dt exceeds 1e9 steps");
+    if (d->kind >= IHI_CAPTIVE_PURE_SWAY && d->kind <= IHI_CAPTIVE_PMM)
+        if ((st = ihi__check_positive(m, c, "period", d->period)))
+            return st;
+    if (d->kind == IHI_CAPTIVE_ROTATING_ARM) {
+        if ((st = ihi__check_finite(m, c, "radius", d->radius)))
+            return st;
+        if (!(fabs(d->radius) > 0.0))
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "radius must not be 0");
+    }
+    if (d->kind >= IHI_CAPTIVE_VELOCITIES) {
+        if (!d->series_t || !d->series_a || !d->series_b || !d->series_c)
+            return ihi__fail(m, c, IHI_ERR_NULL, "the time series arrays are required");
+        if (d->series_count < 2)
+            return ihi__fail(m, c, IHI_ERR_TOO_FEW, "series_count must be >= 2");
+        for (int32_t i = 0; i < d->series_count; i++) {
+            if (!isfinite(d->series_t[i]) || !isfinite(d->series_a[i]) ||
+                !isfinite(d->series_b[i]) || !isfinite(d->series_c[i]))
+                return ihi__fail(m, c, IHI_ERR_NOT_FINITE, "series row %d is not finite", (int)i);
+            if (i > 0 && !(d->series_t[i] > d->series_t[i - 1]))
+                return ihi__fail(m, c, IHI_ERR_NOT_MONOTONIC, "series_t must increase (row %d)", (int)i);
+        }
+    }
+    if (d->record && d->record_capacity < 0)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "record_capacity must be >= 0");
+    return IHI_OK;
+}
+
+static void interp(const ihi_captive_def *d, double t, double out[3])
+{
+    const double *T = d->series_t;
+    int32_t n = d->series_count, k = 0;
+    if (t <= T[0]) {
+        out[0] = d->series_a[0], out[1] = d->series_b[0], out[2] = d->series_c[0];
+        return;
+    }
+    if (t >= T[n - 1]) {
+        out[0] = d->series_a[n - 1], out[1] = d->series_b[n - 1], out[2] = d->series_c[n - 1];
+        return;
+    }
+    while (k + 1 < n && T[k + 1] < t)
+        k++;
+    double f = (t - T[k]) / (T[k + 1] - T[k]);
+    out[0] = d->series_a[k] + f * (d->series_a[k + 1] - d->series_a[k]);
+    out[1] = d->series_b[k] + f * (d->series_b[k + 1] - d->series_b[k]);
+    out[2] = d->series_c[k] + f * (d->series_c[k + 1] - d->series_c[k]);
+}
+
+/* Imposed body velocities and heading at time t (all kinds but POSES). */
+static void motion(const ihi_captive_def *d, double t, double *u, double *v, double *r, double *psi)
+{
+    double w = 2.0 * IHI__PI / (d->period > 0.0 ? d->period : 1.0);
+    *u = d->speed, *v = 0.0, *r = 0.0, *psi = d->psi0;
+    switch (d->kind) {
+    case IHI_CAPTIVE_PURE_SWAY:
+        *v = d->amplitude * w * cos(w * t);
+        break;
+    case IHI_CAPTIVE_PURE_YAW:
+        *psi = d->psi0 + d->amplitude * sin(w * t);
+        *r = d->amplitude * w * cos(w * t);
+        break;
+    case IHI_CAPTIVE_PMM:
+        *v = d->amplitude * w * cos(w * t);
+        *psi = d->psi0 + d->yaw_amplitude * sin(w * t);
+        *r = d->yaw_amplitude * w * cos(w * t);
+        break;
+    case IHI_CAPTIVE_ROTATING_ARM:
+        *r = d->speed / d->radius;
+        *psi = d->psi0 + *r * t;
+        break;
+    case IHI_CAPTIVE_VELOCITIES: {
+        double q[3];
+        interp(d, t, q);
+        *u = q[0], *v = q[1], *r = q[2];
+        *psi = NAN; /* integrated by the caller */
+        break;
+    }
+    default:
+        break;
+    }
+}
+
+int32_t ihi_captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_captive_def *d,
+                        ihi_captive_result *out)
+{
+    if (!hull || !f || !d || !out)
+        return IHI_ERR_NULL;
+    if (out->struct_size != sizeof *out)
+        return IHI_ERR_STRUCT_SIZE;
+    int32_t st = check(d, f->err, sizeof f->err);
+    if (st)
+        return st;
+    memset(out, 0, sizeof *out);
+    out->struct_size = (uint32_t)sizeof *out;
+    ihi_state s = {0};
+    s.x0 = d->x0, s.y0 = d->y0, s.psi = d->psi0;
+    double sum[3] = {0}, sum2[3] = {0}, sb[3] = {0}, sy[3] = {0}, sc[3] = {0};
+    long nwin = 0;
+    int64_t nsteps = (int64_t)llround(d->duration / d->dt);
+    for (int64_t k = 0; k <= nsteps; k++) {
+        double t = k * d->dt;
+        if (d->kind == IHI_CAPTIVE_POSES) {
+            double q[3], q2[3], e = 1e-3 * d->dt;
+            interp(d, t, q);
+            interp(d, t + e, q2);
+            double dx = (q2[0] - q[0]) / e, dy = (q2[1] - q[1]) / e;
+            s.x0 = q[0], s.y0 = q[1], s.psi = q[2];
+            s.u = dx * cos(q[2]) + dy * sin(q[2]);
+            s.v = -dx * sin(q[2]) + dy * cos(q[2]);
+            s.r = (q2[2] - q[2]) / e;
+        } else {
+            double u, v, r, psi;
+            motion(d, t, &u, &v, &r, &psi);
+            s.u = u, s.v = v, s.r = r;
+            if (!isnan(psi))
+                s.psi = psi;
+        }
+        s.t = t;
+        ihi_ice_forces fr = {.struct_size = sizeof fr};
+        st = ihi_ice_field_query(f, hull, &s, &fr, NULL, 0);
+        if (st)
+            return st;
+        if (d->record && out->recorded < d->record_capacity)
+            d->record[out->recorded++] = fr;
+        if (t >= d->window_start - 1e-9) {
+            for (int i = 0; i < 3; i++) {
+                sum[i] += fr.total[i];
+                sum2[i] += fr.total[i] * fr.total[i];
+                sb[i] += fr.breaking[i], sy[i] += fr.buoyancy[i], sc[i] += fr.clearing[i];
+                if (fabs(fr.total[i]) > fabs(out->peak[i]))
+                    out->peak[i] = fr.total[i];
+            }
+            nwin++;
+        }
+        ihi_ice_commit_result cr = {.struct_size = sizeof cr};
+        st = ihi_ice_field_commit(f, hull, &s, &cr);
+        if (st)
+            return st;
+        out->breaks += cr.breaks;
+        out->steps = (int32_t)k;
+        if (k == nsteps)
+            break;
+        /* advance the pose: midpoint rule on the imposed velocities */
+        if (d->kind != IHI_CAPTIVE_POSES) {
+            double u, v, r, psi;
+            motion(d, t + 0.5 * d->dt, &u, &v, &r, &psi);
+            double pm = isnan(psi) ? s.psi + 0.5 * d->dt * r : psi;
+            s.x0 += d->dt * (u * cos(pm) - v * sin(pm));
+            s.y0 += d->dt * (u * sin(pm) + v * cos(pm));
+            if (isnan(psi))
+                s.psi += d->dt * r;
+        }
+    }
+    for (int i = 0; i < 3; i++) {
+        double m = nwin ? sum[i] / nwin : 0.0;
+        out->mean[i] = m;
+        out->std[i] = nwin ? sqrt(fmax(sum2[i] / nwin - m * m, 0.0)) : 0.0;
+        out->mean_breaking[i] = nwin ? sb[i] / nwin : 0.0;
+        out->mean_buoyancy[i] = nwin ? sy[i] / nwin : 0.0;
+        out->mean_clearing[i] = nwin ? sc[i] / nwin : 0.0;
+    }
+    return IHI_OK;
+}

@@ -1,0 +1,415 @@
+/* The sparse narrow-band signed-distance field of the channel geometry. */
+#include <math.h>
+#include <string.h>
+
+#include "channel.h"
+
+#define TN (IHI__TILE * IHI__TILE)
+#define QMAX 32767
+
+static int32_t floor_div(int64_t a, int32_t b)
+{
+    int64_t q = a / b;
+    if ((a % b != 0) && ((a < 0) != (b < 0)))
+        q--;
+    return (int32_t)q;
+}
+
+static uint32_t hash2(int32_t i, int32_t j)
+{
+    uint64_t k = ((uint64_t)(uint32_t)i << 32) | (uint32_t)j;
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdULL;
+    k ^= k >> 33;
+    k *= 0xc4ceb9fe1a85ec53ULL;
+    k ^= k >> 33;
+    return (uint32_t)k;
+}
+
+int32_t ihi__channel_init(ihi__channel *ch, const ihi_allocator *a, double cell, double band)
+{
+    memset(ch, 0, sizeof *ch);
+    if (a)
+        ch->alloc = *a;
+    ch->c = cell;
+    ch->inv_c = 1.0 / cell;
+    ch->W = band;
+    ch->q = band / QMAX;
+    ch->cap = 256;
+    ch->slots = ihi__alloc(&ch->alloc, ch->cap * sizeof *ch->slots);
+    if (!ch->slots)
+        return IHI_ERR_NOMEM;
+    for (uint32_t s = 0; s < ch->cap; s++)
+        ch->slots[s].state = -1;
+    ch->bytes = (int64_t)(ch->cap * sizeof *ch->slots);
+    return IHI_OK;
+}
+
+void ihi__channel_free(ihi__channel *ch)
+{
+    if (!ch->slots)
+        return;
+    for (uint32_t s = 0; s < ch->cap; s++)
+        if (ch->slots[s].state == 0)
+            ihi__free(&ch->alloc, ch->slots[s].v, TN * sizeof(int16_t));
+    ihi__free(&ch->alloc, ch->slots, ch->cap * sizeof *ch->slots);
+    ch->slots = NULL;
+    for (int32_t k = 0; k < ch->pool_n; k++)
+        ihi__free(&ch->alloc, ch->pool[k], TN * sizeof(int16_t));
+    ihi__free(&ch->alloc, ch->pool, (size_t)ch->pool_cap * sizeof *ch->pool);
+    ch->pool = NULL;
+}
+
+static const ihi__tile *find(const ihi__channel *ch, int32_t ti, int32_t tj)
+{
+    uint32_t m = ch->cap - 1, s = hash2(ti, tj) & m;
+    for (;;) {
+        const ihi__tile *t = &ch->slots[s];
+        if (t->state < 0)
+            return NULL;
+        if (t->ti == ti && t->tj == tj)
+            return t;
+        s = (s + 1) & m;
+    }
+}
+
+static double base(const ihi__channel *ch, double x, double y)
+{
+    if (!ch->halfplane)
+        return ch->W;
+    return ihi__clampd((x - ch->ex) * ch->enx + (y - ch->ey) * ch->eny, -ch->W, ch->W);
+}
+
+/* Value at grid point (i, j). */
+static double grid_value(const ihi__channel *ch, int64_t i, int64_t j, const ihi__tile **cache)
+{
+    int32_t ti = floor_div(i, IHI__TILE), tj = floor_div(j, IHI__TILE);
+    const ihi__tile *t = *cache;
+    if (!t || t->ti != ti || t->tj != tj) {
+        t = find(ch, ti, tj);
+        *cache = t;
+    }
+    if (!t)
+        return base(ch, (double)i * ch->c, (double)j * ch->c);
+    if (t->state == 1)
+        return -ch->W;
+    int32_t a = (int32_t)(i - (int64_t)ti * IHI__TILE), b = (int32_t)(j - (int64_t)tj * IHI__TILE);
+    return t->v[b * IHI__TILE + a] * ch->q;
+}
+
+/* Positions beyond this many cells from the origin lie outside the grid and
+ * take the base value (about 1e9 cells: 10^5 km at 0.1 m). */
+#define FAR 1.0e9
+
+double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double *gx, double *gy,
+                             int64_t *work)
+{
+    double fx = x * ch->inv_c, fy = y * ch->inv_c;
+    if (!(fabs(fx) < FAR && fabs(fy) < FAR)) {
+        if (gx)
+            *gx = ch->halfplane ? ch->enx : 0.0, *gy = ch->halfplane ? ch->eny : 0.0;
+        return base(ch, x, y);
+    }
+    double ffx = floor(fx), ffy = floor(fy);
+    int64_t i = (int64_t)ffx, j = (int64_t)ffy;
+    double ax = fx - ffx, ay = fy - ffy;
+    const ihi__tile *cache = NULL;
+    double v00 = grid_value(ch, i, j, &cache), v10 = grid_value(ch, i + 1, j, &cache);
+    double v01 = grid_value(ch, i, j + 1, &cache), v11 = grid_value(ch, i + 1, j + 1, &cache);
+    if (work)
+        *work += 4;
+    if (gx) {
+        *gx = ((v10 - v00) * (1.0 - ay) + (v11 - v01) * ay) * ch->inv_c;
+        *gy = ((v01 - v00) * (1.0 - ax) + (v11 - v10) * ax) * ch->inv_c;
+    }
+    return (v00 * (1.0 - ax) + v10 * ax) * (1.0 - ay) + (v01 * (1.0 - ax) + v11 * ax) * ay;
+}
+
+double ihi__channel_psi(const ihi__channel *ch, double x, double y, int64_t *work)
+{
+    return ihi__channel_psi_grad(ch, x, y, NULL, NULL, work);
+}
+
+static int32_t grow(ihi__channel *ch)
+{
+    uint32_t ncap = ch->cap * 2;
+    ihi__tile *ns = ihi__alloc(&ch->alloc, ncap * sizeof *ns);
+    if (!ns)
+        return IHI_ERR_NOMEM;
+    for (uint32_t s = 0; s < ncap; s++)
+        ns[s].state = -1;
+    for (uint32_t s = 0; s < ch->cap; s++) {
+        ihi__tile *t = &ch->slots[s];
+        if (t->state < 0)
+            continue;
+        uint32_t k = hash2(t->ti, t->tj) & (ncap - 1);
+        while (ns[k].state >= 0)
+            k = (k + 1) & (ncap - 1);
+        ns[k] = *t;
+    }
+    ihi__free(&ch->alloc, ch->slots, ch->cap * sizeof *ch->slots);
+    ch->bytes += (int64_t)((ncap - ch->cap) * sizeof *ns);
+    ch->slots = ns;
+    ch->cap = ncap;
+    return IHI_OK;
+}
+
+/* Find or create the tile with stored values (a collapsed tile stays
+ * collapsed: *out = NULL with IHI_OK). */
+static int32_t tile_for_write(ihi__channel *ch, int32_t ti, int32_t tj, ihi__tile **out)
+{
+    *out = NULL;
+    if (2 * (ch->used + 1) > ch->cap) {
+        int32_t st = grow(ch);
+        if (st)
+            return st;
+    }
+    uint32_t m = ch->cap - 1, s = hash2(ti, tj) & m;
+    for (;;) {
+        ihi__tile *t = &ch->slots[s];
+        if (t->state < 0)
+            break;
+        if (t->ti == ti && t->tj == tj) {
+            *out = t->state == 0 ? t : NULL;
+            return IHI_OK;
+        }
+        s = (s + 1) & m;
+    }
+    int16_t *v;
+    if (ch->pool_n > 0) {
+        v = ch->pool[--ch->pool_n];
+        ch->bytes -= TN * (int64_t)sizeof(int16_t); /* counted again below */
+    } else {
+        v = ihi__alloc(&ch->alloc, TN * sizeof(int16_t));
+        if (!v)
+            return IHI_ERR_NOMEM;
+    }
+    for (int b = 0; b < IHI__TILE; b++)
+        for (int a = 0; a < IHI__TILE; a++) {
+            double x = ((double)ti * IHI__TILE + a) * ch->c, y = ((double)tj * IHI__TILE + b) * ch->c;
+            v[b * IHI__TILE + a] = (int16_t)lround(base(ch, x, y) / ch->q);
+        }
+    ihi__tile *t = &ch->slots[s];
+    t->ti = ti, t->tj = tj, t->state = 0, t->v = v;
+    ch->used++;
+    ch->stored++;
+    ch->bytes += TN * (int64_t)sizeof(int16_t);
+    *out = t;
+    return IHI_OK;
+}
+
+
+/* The tile range of a union box, and whether a tile can be lowered by it. */
+typedef struct trange {
+    int64_t i0, i1, j0, j1;
+    int32_t ti0, ti1, tj0, tj1;
+} trange;
+
+static int32_t union_range(const ihi__channel *ch, double x0, double y0, double x1, double y1,
+                           trange *r)
+{
+    double W = ch->W;
+    x0 -= W, y0 -= W, x1 += W, y1 += W;
+    if (!(fabs(x0 * ch->inv_c) < FAR && fabs(x1 * ch->inv_c) < FAR &&
+          fabs(y0 * ch->inv_c) < FAR && fabs(y1 * ch->inv_c) < FAR))
+        return IHI_ERR_OUT_OF_RANGE;
+    r->i0 = (int64_t)ceil(x0 * ch->inv_c), r->i1 = (int64_t)floor(x1 * ch->inv_c);
+    r->j0 = (int64_t)ceil(y0 * ch->inv_c), r->j1 = (int64_t)floor(y1 * ch->inv_c);
+    r->ti0 = floor_div(r->i0, IHI__TILE), r->ti1 = floor_div(r->i1, IHI__TILE);
+    r->tj0 = floor_div(r->j0, IHI__TILE), r->tj1 = floor_div(r->j1, IHI__TILE);
+    return IHI_OK;
+}
+
+static int tile_reachable(const ihi__channel *ch, int32_t ti, int32_t tj, ihi__sd_fn sd,
+                          const void *shape)
+{
+    double cx = ((double)ti * IHI__TILE + 0.5 * (IHI__TILE - 1)) * ch->c;
+    double cy = ((double)tj * IHI__TILE + 0.5 * (IHI__TILE - 1)) * ch->c;
+    double half_diag = 0.7072 * IHI__TILE * ch->c;
+    return sd(cx, cy, shape) - half_diag < ch->W;
+}
+
+int32_t ihi__channel_new_tiles(const ihi__channel *ch, double x0, double y0, double x1, double y1,
+                               ihi__sd_fn sd, const void *shape)
+{
+    trange r;
+    if (union_range(ch, x0, y0, x1, y1, &r))
+        return 0;
+    int32_t n = 0;
+    for (int32_t tj = r.tj0; tj <= r.tj1; tj++)
+        for (int32_t ti = r.ti0; ti <= r.ti1; ti++)
+            if (tile_reachable(ch, ti, tj, sd, shape) && !find(ch, ti, tj))
+                n++;
+    return n;
+}
+
+int32_t ihi__channel_reserve(ihi__channel *ch, int32_t n)
+{
+    /* hash capacity first: grow() builds the new table before freeing the old */
+    while (2 * (ch->used + (uint32_t)n) > ch->cap)
+        if (grow(ch))
+            return IHI_ERR_NOMEM;
+    if (n > ch->pool_cap) {
+        int16_t **np = ihi__realloc(&ch->alloc, ch->pool, (size_t)ch->pool_cap * sizeof *np,
+                                    (size_t)n * sizeof *np);
+        if (!np)
+            return IHI_ERR_NOMEM;
+        ch->bytes += (int64_t)((size_t)(n - ch->pool_cap) * sizeof *np);
+        ch->pool = np;
+        ch->pool_cap = n;
+    }
+    while (ch->pool_n < n) {
+        int16_t *v = ihi__alloc(&ch->alloc, TN * sizeof(int16_t));
+        if (!v)
+            return IHI_ERR_NOMEM; /* the arrays reserved so far stay in the pool */
+        ch->pool[ch->pool_n++] = v;
+        ch->bytes += TN * (int64_t)sizeof(int16_t);
+    }
+    return IHI_OK;
+}
+
+int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, double y1,
+                           ihi__sd_fn sd, const void *shape)
+{
+    double W = ch->W;
+    trange rg;
+    int32_t rs = union_range(ch, x0, y0, x1, y1, &rg);
+    if (rs)
+        return rs;
+    int64_t i0 = rg.i0, i1 = rg.i1, j0 = rg.j0, j1 = rg.j1;
+    for (int32_t tj = rg.tj0; tj <= rg.tj1; tj++)
+        for (int32_t ti = rg.ti0; ti <= rg.ti1; ti++) {
+            if (!tile_reachable(ch, ti, tj, sd, shape))
+                continue;
+            ihi__tile *t;
+            int32_t st = tile_for_write(ch, ti, tj, &t);
+            if (st)
+                return st;
+            if (!t)
+                continue; /* already all open water */
+            int all_open = 1;
+            for (int b = 0; b < IHI__TILE; b++) {
+                int64_t j = (int64_t)tj * IHI__TILE + b;
+                for (int a = 0; a < IHI__TILE; a++) {
+                    int64_t i = (int64_t)ti * IHI__TILE + a;
+                    int16_t *v = &t->v[b * IHI__TILE + a];
+                    if (i >= i0 && i <= i1 && j >= j0 && j <= j1) {
+                        double s = sd((double)i * ch->c, (double)j * ch->c, shape);
+                        if (s < W) {
+                            long qv = lround(ihi__clampd(s, -W, W) / ch->q);
+                            if (qv < *v)
+                                *v = (int16_t)qv;
+                        }
+                    }
+                    if (*v > -QMAX)
+                        all_open = 0;
+                }
+            }
+            if (all_open) { /* collapse: memory follows the edge, not the open water */
+                ihi__free(&ch->alloc, t->v, TN * sizeof(int16_t));
+                t->v = NULL;
+                t->state = 1;
+                ch->stored--;
+                ch->collapsed++;
+                ch->bytes -= TN * (int64_t)sizeof(int16_t);
+            }
+        }
+    return IHI_OK;
+}
+
+double ihi__sd_disc(double x, double y, const void *s)
+{
+    const ihi__disc *d = s;
+    return hypot(x - d->cx, y - d->cy) - d->r;
+}
+
+double ihi__sd_box(double x, double y, const void *s)
+{
+    const ihi__box *b = s;
+    double dx = x - b->cx, dy = y - b->cy;
+    double pu = fabs(dx * b->ux + dy * b->uy) - b->hl;
+    double pv = fabs(-dx * b->uy + dy * b->ux) - b->hw;
+    double ox = pu > 0.0 ? pu : 0.0, oy = pv > 0.0 ? pv : 0.0;
+    double inside = pu > pv ? pu : pv;
+    return hypot(ox, oy) + (inside < 0.0 ? inside : 0.0);
+}
+
+double ihi__sd_capsule(double x, double y, const void *s)
+{
+    const ihi__capsule *c = s;
+    double vx = c->bx - c->ax, vy = c->by - c->ay, wx = x - c->ax, wy = y - c->ay;
+    double ll = vx * vx + vy * vy;
+    double t = ll > 0.0 ? ihi__clampd((wx * vx + wy * vy) / ll, 0.0, 1.0) : 0.0;
+    return hypot(wx - t * vx, wy - t * vy) - c->r;
+}
+
+/* -1 all open water, +1 all ice (beyond the band), 0 mixed */
+static int tile_sign(const ihi__channel *ch, int32_t ti, int32_t tj)
+{
+    const ihi__tile *t = find(ch, ti, tj);
+    if (t)
+        return t->state == 1 ? -1 : 0;
+    double x0 = (double)ti * IHI__TILE * ch->c, y0 = (double)tj * IHI__TILE * ch->c;
+    double e = IHI__TILE * ch->c;
+    double b[4] = {base(ch, x0, y0), base(ch, x0 + e, y0), base(ch, x0, y0 + e),
+                   base(ch, x0 + e, y0 + e)};
+    int pos = 1, neg = 1;
+    for (int k = 0; k < 4; k++) {
+        if (b[k] <= 0.0)
+            pos = 0;
+        if (b[k] >= 0.0)
+            neg = 0;
+    }
+    return pos ? 1 : (neg ? -1 : 0);
+}
+
+void ihi__channel_edges(const ihi__channel *ch, double x0, double y0, double x1, double y1,
+                        double *xy, int32_t cap, int32_t *count)
+{
+    int64_t i0 = (int64_t)floor(x0 * ch->inv_c), i1 = (int64_t)ceil(x1 * ch->inv_c);
+    int64_t j0 = (int64_t)floor(y0 * ch->inv_c), j1 = (int64_t)ceil(y1 * ch->inv_c);
+    int32_t n = 0;
+    int32_t ti0 = floor_div(i0, IHI__TILE), ti1 = floor_div(i1, IHI__TILE);
+    int32_t tj0 = floor_div(j0, IHI__TILE), tj1 = floor_div(j1, IHI__TILE);
+    for (int32_t tj = tj0; tj <= tj1; tj++)
+        for (int32_t ti = ti0; ti <= ti1; ti++) {
+            int s = tile_sign(ch, ti, tj);
+            if (s != 0 && tile_sign(ch, ti + 1, tj) == s && tile_sign(ch, ti, tj + 1) == s &&
+                tile_sign(ch, ti + 1, tj + 1) == s)
+                continue;
+            for (int b = 0; b < IHI__TILE; b++) {
+                int64_t j = (int64_t)tj * IHI__TILE + b;
+                if (j < j0 || j >= j1)
+                    continue;
+                for (int a = 0; a < IHI__TILE; a++) {
+                    int64_t i = (int64_t)ti * IHI__TILE + a;
+                    if (i < i0 || i >= i1)
+                        continue;
+                    const ihi__tile *cache = NULL;
+                    double v[4] = {grid_value(ch, i, j, &cache), grid_value(ch, i + 1, j, &cache),
+                                   grid_value(ch, i + 1, j + 1, &cache),
+                                   grid_value(ch, i, j + 1, &cache)};
+                    double px[4] = {0, 1, 1, 0}, py[4] = {0, 0, 1, 1};
+                    double ex[4], ey[4];
+                    int ne = 0;
+                    for (int k = 0; k < 4; k++) {
+                        int k2 = (k + 1) & 3;
+                        if ((v[k] > 0.0) != (v[k2] > 0.0)) {
+                            double f = v[k] / (v[k] - v[k2]);
+                            ex[ne] = ((double)i + px[k] + f * (px[k2] - px[k])) * ch->c;
+                            ey[ne] = ((double)j + py[k] + f * (py[k2] - py[k])) * ch->c;
+                            ne++;
+                        }
+                    }
+                    for (int k = 0; k + 1 < ne; k += 2) {
+                        if (n < cap && xy) {
+                            xy[4 * n] = ex[k], xy[4 * n + 1] = ey[k];
+                            xy[4 * n + 2] = ex[k + 1], xy[4 * n + 3] = ey[k + 1];
+                        }
+                        n++;
+                    }
+                }
+            }
+        }
+    *count = n;
+}

@@ -1,0 +1,83 @@
+/* Channel-growth geometry (THEORY 8.3, seed Fig. 5): the boundary between
+ * intact ice and broken water as a sparse narrow-band signed-distance field.
+ *
+ * psi(p) = distance from p to the nearest open water, > 0 in intact ice and
+ * < 0 in broken water, clamped to [-W, W]. Values live on a grid of cell c,
+ * stored as int16 in 16 x 16 tiles found through a hash of tile indices, so a
+ * lookup costs O(1) whatever the channel's length. Tiles that are not stored
+ * take the analytic base (all ice, or a half plane); tiles that become all
+ * open water collapse to a flag, so memory follows the length of the edge,
+ * not the broken area. Breaking is a CSG union with a shape S:
+ * psi <- min(psi, sd_S), which is exact outside both and needs no polygon
+ * clipping: a ship may cross its own channel, several ships may share it. */
+#ifndef IHI_CHANNEL_H
+#define IHI_CHANNEL_H
+
+#include "core/core.h"
+
+#define IHI__TILE 16
+
+typedef struct ihi__tile {
+    int32_t ti, tj;
+    int32_t state; /* -1 empty slot, 0 stored values, 1 all open water */
+    int16_t *v;    /* IHI__TILE^2 values when state == 0 */
+} ihi__tile;
+
+typedef struct ihi__channel {
+    ihi_allocator alloc;
+    double c, inv_c, W, q; /* cell, 1/cell, band, quantum (W / 32767) */
+    int32_t halfplane;
+    double ex, ey, enx, eny;
+    ihi__tile *slots;
+    uint32_t cap, used;
+    int32_t stored, collapsed;
+    int64_t bytes;
+    int16_t **pool;        /* reserved tile arrays, so that a union cannot fail */
+    int32_t pool_n, pool_cap;
+} ihi__channel;
+
+/* A shape for a union: signed distance (< 0 inside) and bounding box. */
+typedef double (*ihi__sd_fn)(double x, double y, const void *shape);
+
+IHI__HIDDEN int32_t ihi__channel_init(ihi__channel *ch, const ihi_allocator *a, double cell,
+                                      double band);
+IHI__HIDDEN void ihi__channel_free(ihi__channel *ch);
+
+/* Count the tiles a union over the box would create (an upper bound). */
+IHI__HIDDEN int32_t ihi__channel_new_tiles(const ihi__channel *ch, double x0, double y0, double x1,
+                                           double y1, ihi__sd_fn sd, const void *shape);
+/* Reserve hash slots and tile arrays for n new tiles: afterwards unions that
+ * create at most n tiles cannot fail. On failure nothing changes. */
+IHI__HIDDEN int32_t ihi__channel_reserve(ihi__channel *ch, int32_t n);
+
+/* psi at a point, bilinear; *work counts grid values read. */
+IHI__HIDDEN double ihi__channel_psi(const ihi__channel *ch, double x, double y, int64_t *work);
+/* psi and its gradient at a point. */
+IHI__HIDDEN double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double *gx,
+                                         double *gy, int64_t *work);
+
+/* psi <- min(psi, sd(p)) over the box [x0, x1] x [y0, y1] (expanded by W).
+ * Allocates only when the reservation does not cover it. */
+IHI__HIDDEN int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1,
+                                       double y1, ihi__sd_fn sd, const void *shape);
+
+/* Shapes. */
+typedef struct ihi__disc {
+    double cx, cy, r;
+} ihi__disc;
+typedef struct ihi__box {
+    double cx, cy, ux, uy, hl, hw; /* centre, unit axis, half length along u, half width */
+} ihi__box;
+typedef struct ihi__capsule {
+    double ax, ay, bx, by, r;
+} ihi__capsule;
+IHI__HIDDEN double ihi__sd_disc(double x, double y, const void *s);
+IHI__HIDDEN double ihi__sd_box(double x, double y, const void *s);
+IHI__HIDDEN double ihi__sd_capsule(double x, double y, const void *s);
+
+/* Zero contour inside a box as segments (marching squares). Writes at most
+ * cap segments into xy; returns the total number found in *count. */
+IHI__HIDDEN void ihi__channel_edges(const ihi__channel *ch, double x0, double y0, double x1,
+                                    double y1, double *xy, int32_t cap, int32_t *count);
+
+#endif

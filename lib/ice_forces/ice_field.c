@@ -1,0 +1,454 @@
+/* The ice field handle: the IHI module's entry points (query, commit) and
+ * the channel geometry they use. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ice_internal.h"
+
+#define TRY(expr)            \
+    do {                     \
+        int32_t s_ = (expr); \
+        if (s_ != IHI_OK)    \
+            return s_;       \
+    } while (0)
+
+void ihi_ice_field_def_init(ihi_ice_field_def *d)
+{
+    if (!d)
+        return;
+    memset(d, 0, sizeof *d);
+    d->struct_size = (uint32_t)sizeof *d;
+    d->youngs_modulus = 5e9;
+    d->poisson_ratio = 0.3;
+    d->ice_density = 900.0;
+    d->water_density = 1025.0;
+    d->friction = 0.1;
+    d->extent = IHI_ICE_EVERYWHERE;
+    d->edge_nx = 1.0;
+    ihi_ice_params *p = &d->params;
+    p->bending_coefficient = 3.0;
+    p->cusp_length_coefficient = 1.0 / 6.0;
+    p->cusp_speed_coefficient = -0.1;
+    p->cusp_min_fraction = 0.05;
+    p->cusp_max_fraction = 0.5;
+    p->pressure_area_reference = 0.05 * 0.05;
+    p->min_opening_angle = IHI__PI / 6.0;
+    p->friction_speed_floor = 1e-3;
+    p->buoyancy = 1;
+    p->clearing = 1;
+    p->clearing_added_mass = 1.0;
+    p->clearing_drag = 1.0;
+    p->clearing_max_stem_angle = ihi__deg(70.0);
+}
+
+static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
+{
+    if (!d)
+        return ihi__fail(m, c, IHI_ERR_NULL, "def is NULL");
+    if (d->struct_size != sizeof *d)
+        return ihi__fail(m, c, IHI_ERR_STRUCT_SIZE,
+                         "def.struct_size is %u, expected %u: call ihi_ice_field_def_init()",
+                         (unsigned)d->struct_size, (unsigned)sizeof *d);
+    TRY(ihi__check_positive(m, c, "thickness", d->thickness));
+    if (d->thickness > 20.0)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "thickness %g m is beyond level ice",
+                         d->thickness);
+    TRY(ihi__check_positive(m, c, "flexural_strength", d->flexural_strength));
+    TRY(ihi__check_positive(m, c, "crushing_strength", d->crushing_strength));
+    TRY(ihi__check_positive(m, c, "youngs_modulus", d->youngs_modulus));
+    TRY(ihi__check_range(m, c, "poisson_ratio", d->poisson_ratio, 0.0, 0.5, 0, 1));
+    TRY(ihi__check_positive(m, c, "ice_density", d->ice_density));
+    TRY(ihi__check_positive(m, c, "water_density", d->water_density));
+    if (!(d->water_density > d->ice_density))
+        return ihi__fail(m, c, IHI_ERR_INCONSISTENT,
+                         "water_density %g must exceed ice_density %g (ice floats)",
+                         d->water_density, d->ice_density);
+    TRY(ihi__check_range(m, c, "friction", d->friction, 0.0, 1.0, 0, 1));
+    if (d->extent != IHI_ICE_EVERYWHERE && d->extent != IHI_ICE_HALF_PLANE)
+        return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "extent %d is not known", (int)d->extent);
+    if (d->extent == IHI_ICE_HALF_PLANE) {
+        TRY(ihi__check_finite(m, c, "edge_x", d->edge_x));
+        TRY(ihi__check_finite(m, c, "edge_y", d->edge_y));
+        TRY(ihi__check_finite(m, c, "edge_nx", d->edge_nx));
+        TRY(ihi__check_finite(m, c, "edge_ny", d->edge_ny));
+        if (!(hypot(d->edge_nx, d->edge_ny) > 0.0))
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "edge normal must not be zero");
+    }
+    if (d->channel_points != 0) {
+        if (d->channel_points < 2)
+            return ihi__fail(m, c, IHI_ERR_TOO_FEW, "channel_points must be 0 or >= 2");
+        if (!d->channel_x || !d->channel_y)
+            return ihi__fail(m, c, IHI_ERR_NULL, "channel_x and channel_y are required");
+        TRY(ihi__check_positive(m, c, "channel_width", d->channel_width));
+        for (int32_t i = 0; i < d->channel_points; i++) {
+            TRY(ihi__check_finite(m, c, "channel_x[i]", d->channel_x[i]));
+            TRY(ihi__check_finite(m, c, "channel_y[i]", d->channel_y[i]));
+        }
+    }
+    if (d->thickness_grid) {
+        if (d->grid_nx < 2 || d->grid_ny < 2)
+            return ihi__fail(m, c, IHI_ERR_TOO_FEW, "grid_nx and grid_ny must be >= 2");
+        if ((int64_t)d->grid_nx * d->grid_ny > 100000000)
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "thickness grid larger than 1e8 points");
+        TRY(ihi__check_finite(m, c, "grid_x0", d->grid_x0));
+        TRY(ihi__check_finite(m, c, "grid_y0", d->grid_y0));
+        TRY(ihi__check_positive(m, c, "grid_dx", d->grid_dx));
+        TRY(ihi__check_positive(m, c, "grid_dy", d->grid_dy));
+        for (int64_t k = 0; k < (int64_t)d->grid_nx * d->grid_ny; k++)
+            if (!(isfinite(d->thickness_grid[k]) && d->thickness_grid[k] > 0.0))
+                return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                                 "thickness_grid[%lld] must be > 0 and finite, got %g",
+                                 (long long)k, d->thickness_grid[k]);
+    }
+    if (d->thickness_grid && d->thickness_fn)
+        return ihi__fail(m, c, IHI_ERR_INCONSISTENT, "give thickness_fn or thickness_grid, not both");
+    TRY(ihi__check_nonneg(m, c, "cell_size", d->cell_size));
+    const ihi_ice_params *p = &d->params;
+    TRY(ihi__check_positive(m, c, "params.bending_coefficient", p->bending_coefficient));
+    TRY(ihi__check_positive(m, c, "params.cusp_length_coefficient", p->cusp_length_coefficient));
+    TRY(ihi__check_range(m, c, "params.cusp_speed_coefficient", p->cusp_speed_coefficient, -10.0,
+                         10.0, 0, 0));
+    TRY(ihi__check_positive(m, c, "params.cusp_min_fraction", p->cusp_min_fraction));
+    TRY(ihi__check_positive(m, c, "params.cusp_max_fraction", p->cusp_max_fraction));
+    if (p->cusp_max_fraction < p->cusp_min_fraction)
+        return ihi__fail(m, c, IHI_ERR_INCONSISTENT,
+                         "params.cusp_max_fraction %g is below cusp_min_fraction %g",
+                         p->cusp_max_fraction, p->cusp_min_fraction);
+    TRY(ihi__check_range(m, c, "params.cusp_scatter", p->cusp_scatter, 0.0, 1.0, 0, 1));
+    TRY(ihi__check_range(m, c, "params.pressure_area_exponent", p->pressure_area_exponent, -1.0,
+                         0.0, 0, 0));
+    TRY(ihi__check_positive(m, c, "params.pressure_area_reference", p->pressure_area_reference));
+    TRY(ihi__check_range(m, c, "params.min_opening_angle", p->min_opening_angle, 0.0, IHI__PI, 1,
+                         0));
+    TRY(ihi__check_positive(m, c, "params.friction_speed_floor", p->friction_speed_floor));
+    TRY(ihi__check_nonneg(m, c, "params.coverage_distance", p->coverage_distance));
+    TRY(ihi__check_nonneg(m, c, "params.crush_clearance", p->crush_clearance));
+    TRY(ihi__check_nonneg(m, c, "params.clearing_added_mass", p->clearing_added_mass));
+    TRY(ihi__check_nonneg(m, c, "params.clearing_drag", p->clearing_drag));
+    TRY(ihi__check_nonneg(m, c, "params.clearing_wave", p->clearing_wave));
+    TRY(ihi__check_nonneg(m, c, "params.clearing_ventilation", p->clearing_ventilation));
+    TRY(ihi__check_range(m, c, "params.clearing_max_stem_angle", p->clearing_max_stem_angle, 0.0,
+                         ihi__deg(85.0), 1, 0));
+    return IHI_OK;
+}
+
+int32_t ihi_ice_field_def_check(const ihi_ice_field_def *def, char *msg, size_t capacity)
+{
+    if (msg && capacity)
+        msg[0] = '\0';
+    return validate(def, msg, capacity);
+}
+
+int32_t ihi_ice_characteristic_length(double E, double h, double nu, double rho_w, double *out)
+{
+    if (!out)
+        return IHI_ERR_NULL;
+    if (!isfinite(E) || !isfinite(h) || !isfinite(nu) || !isfinite(rho_w))
+        return IHI_ERR_NOT_FINITE;
+    if (!(E > 0.0) || !(h > 0.0) || !(nu >= 0.0 && nu < 0.5) || !(rho_w > 0.0))
+        return IHI_ERR_OUT_OF_RANGE;
+    *out = ihi__char_length(E, h, nu, rho_w);
+    return IHI_OK;
+}
+
+void ihi_ice_field_destroy(ihi_ice_field *f)
+{
+    if (!f)
+        return;
+    ihi_allocator a = f->alloc;
+    ihi__channel_free(&f->ch);
+    ihi__free(&a, f->channel_copy, f->channel_bytes);
+    ihi__free(&a, f->grid_copy, f->grid_bytes);
+    ihi__free(&a, f->tmp, (size_t)f->scratch_cap * sizeof *f->tmp);
+    ihi__free(&a, f->zones, (size_t)f->scratch_cap * sizeof *f->zones);
+    ihi__free(&a, f->shapes, (size_t)f->scratch_cap * sizeof *f->shapes);
+    ihi__free(&a, f, sizeof *f);
+}
+
+int32_t ihi_ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out)
+{
+    if (!out)
+        return IHI_ERR_NULL;
+    *out = NULL;
+    TRY(validate(def, NULL, 0));
+    const ihi_allocator *a = &def->allocator;
+    ihi_ice_field *f = ihi__alloc(a, sizeof *f);
+    if (!f)
+        return IHI_ERR_NOMEM;
+    f->alloc = def->allocator;
+    f->def = *def;
+    f->def.channel_x = f->def.channel_y = NULL;
+    f->def.thickness_grid = NULL;
+    double n = hypot(def->edge_nx, def->edge_ny);
+    if (n > 0.0)
+        f->def.edge_nx /= n, f->def.edge_ny /= n;
+    f->lc = ihi__char_length(def->youngs_modulus, def->thickness, def->poisson_ratio,
+                             def->water_density);
+    double cell = def->cell_size > 0.0 ? def->cell_size : f->lc / 40.0;
+    f->def.cell_size = cell;
+    f->rng = def->seed ? def->seed : 0x9E3779B97F4A7C15ULL;
+    int32_t st = ihi__channel_init(&f->ch, a, cell, 8.0 * cell);
+    if (st)
+        goto fail;
+    f->ch.halfplane = def->extent == IHI_ICE_HALF_PLANE;
+    f->ch.ex = def->edge_x, f->ch.ey = def->edge_y;
+    f->ch.enx = f->def.edge_nx, f->ch.eny = f->def.edge_ny;
+    if (def->channel_points) {
+        f->channel_bytes = 2 * (size_t)def->channel_points * sizeof(double);
+        f->channel_copy = ihi__alloc(a, f->channel_bytes);
+        st = IHI_ERR_NOMEM;
+        if (!f->channel_copy)
+            goto fail;
+        memcpy(f->channel_copy, def->channel_x, f->channel_bytes / 2);
+        memcpy(f->channel_copy + def->channel_points, def->channel_y, f->channel_bytes / 2);
+        f->def.channel_x = f->channel_copy;
+        f->def.channel_y = f->channel_copy + def->channel_points;
+        for (int32_t i = 0; i + 1 < def->channel_points; i++) {
+            ihi__capsule cap = {f->def.channel_x[i], f->def.channel_y[i], f->def.channel_x[i + 1],
+                                f->def.channel_y[i + 1], 0.5 * def->channel_width};
+            st = ihi__channel_union(&f->ch, fmin(cap.ax, cap.bx) - cap.r,
+                                    fmin(cap.ay, cap.by) - cap.r, fmax(cap.ax, cap.bx) + cap.r,
+                                    fmax(cap.ay, cap.by) + cap.r, ihi__sd_capsule, &cap);
+            if (st)
+                goto fail;
+        }
+    }
+    if (def->thickness_grid) {
+        f->grid_bytes = (size_t)def->grid_nx * def->grid_ny * sizeof(double);
+        f->grid_copy = ihi__alloc(a, f->grid_bytes);
+        st = IHI_ERR_NOMEM;
+        if (!f->grid_copy)
+            goto fail;
+        memcpy(f->grid_copy, def->thickness_grid, f->grid_bytes);
+    }
+    *out = f;
+    return IHI_OK;
+fail:
+    ihi_ice_field_destroy(f);
+    return st;
+}
+
+const char *ihi_ice_field_last_error(const ihi_ice_field *f)
+{
+    return f ? f->err : "field is NULL";
+}
+
+int32_t ihi_ice_field_get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out)
+{
+    if (!f || !out)
+        return IHI_ERR_NULL;
+    if (out->struct_size != sizeof *out)
+        return IHI_ERR_STRUCT_SIZE;
+    out->bytes = (int64_t)sizeof *f + f->ch.bytes + (int64_t)f->channel_bytes +
+                 (int64_t)f->grid_bytes +
+                 (int64_t)f->scratch_cap *
+                     (int64_t)(sizeof *f->tmp + sizeof *f->zones + sizeof *f->shapes);
+    out->tiles = f->ch.stored;
+    out->broken_tiles = f->ch.collapsed;
+    out->breaks = f->breaks;
+    out->commits = f->commits;
+    out->cell_size = f->ch.c;
+    out->characteristic_length = f->lc;
+    return IHI_OK;
+}
+
+/* Scratch for one evaluation: grown once to the largest hull seen. */
+static int32_t scratch(ihi_ice_field *f, int32_t n)
+{
+    if (n <= f->scratch_cap)
+        return IHI_OK;
+    ihi__node_tmp *t = ihi__alloc(&f->alloc, (size_t)n * sizeof *t);
+    ihi__zone *z = ihi__alloc(&f->alloc, (size_t)n * sizeof *z);
+    ihi__shape *sh = ihi__alloc(&f->alloc, (size_t)n * sizeof *sh);
+    if (!t || !z || !sh) {
+        ihi__free(&f->alloc, t, (size_t)n * sizeof *t);
+        ihi__free(&f->alloc, z, (size_t)n * sizeof *z);
+        ihi__free(&f->alloc, sh, (size_t)n * sizeof *sh);
+        return IHI_ERR_NOMEM;
+    }
+    size_t oc = (size_t)f->scratch_cap;
+    ihi__free(&f->alloc, f->tmp, oc * sizeof *f->tmp);
+    ihi__free(&f->alloc, f->zones, oc * sizeof *f->zones);
+    ihi__free(&f->alloc, f->shapes, oc * sizeof *f->shapes);
+    f->tmp = t, f->zones = z, f->shapes = sh, f->scratch_cap = n;
+    return IHI_OK;
+}
+
+static int32_t check_pose(char *m, size_t c, const ihi_state *s)
+{
+    const double v[6] = {s->x0, s->y0, s->psi, s->u, s->v, s->r};
+    static const char *names[6] = {"x0", "y0", "psi", "u", "v", "r"};
+    for (int i = 0; i < 6; i++)
+        if (!isfinite(v[i]))
+            return ihi__fail(m, c, IHI_ERR_NOT_FINITE, "state.%s must be finite, got %g",
+                             names[i], v[i]);
+    return IHI_OK;
+}
+
+int32_t ihi_ice_field_query(const ihi_ice_field *cf, const ihi_hull *hull, const ihi_state *s,
+                            ihi_ice_forces *out, ihi_ice_node *nodes, int32_t capacity)
+{
+    if (!cf || !hull || !s || !out)
+        return IHI_ERR_NULL;
+    ihi_ice_field *f = (ihi_ice_field *)cf; /* scratch only: the geometry is not changed */
+    if (out->struct_size != sizeof *out)
+        return ihi__fail(f->err, sizeof f->err, IHI_ERR_STRUCT_SIZE,
+                         "ihi_ice_forces.struct_size must be set");
+    TRY(check_pose(f->err, sizeof f->err, s));
+    if (nodes && capacity < hull->n_nodes)
+        return ihi__fail(f->err, sizeof f->err, IHI_ERR_BUFFER_TOO_SMALL,
+                         "nodes capacity %d is below the hull's %d panels", (int)capacity,
+                         (int)hull->n_nodes);
+    TRY(scratch(f, hull->n_nodes));
+    int32_t nz;
+    int32_t st = ihi__ice_evaluate(f, hull, s, out, &nz);
+    if (st)
+        return ihi__fail(f->err, sizeof f->err, st,
+                         st == IHI_ERR_CALLBACK ? "a thickness or strength function returned a "
+                                                  "value that is not finite and > 0"
+                                                : "the ice forces are not finite");
+    if (nodes) {
+        for (int32_t i = 0; i < hull->n_nodes; i++) {
+            const ihi__node_tmp *t = &f->tmp[i];
+            ihi_ice_node *o = &nodes[i];
+            memset(o, 0, sizeof *o);
+            o->x0 = t->px, o->y0 = t->py;
+            o->contact = t->contact;
+            o->zone = t->zone;
+            o->penetration = t->d;
+            o->area = t->area;
+            o->crushing = t->fcr;
+            o->vertical = t->fv;
+            o->thickness = t->h;
+            if (t->zone >= 0) {
+                o->capacity = f->zones[t->zone].pf;
+                o->broken = f->zones[t->zone].failing;
+            }
+        }
+    }
+    return IHI_OK;
+}
+
+static double rng_uniform(uint64_t *s)
+{
+    /* xorshift64*: the field's own reproducible generator */
+    uint64_t x = *s;
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    *s = x;
+    return (double)((x * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+int32_t ihi_ice_field_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
+                             ihi_ice_commit_result *out)
+{
+    if (!f || !hull || !s)
+        return IHI_ERR_NULL;
+    if (out && out->struct_size != sizeof *out)
+        return IHI_ERR_STRUCT_SIZE;
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    TRY(ihi_ice_field_query(f, hull, s, &fr, NULL, 0));
+    const ihi_ice_params *p = &f->def.params;
+    ihi_ice_commit_result res = {.struct_size = sizeof res};
+    int32_t n = hull->n_nodes;
+    const ihi_waterline_node *w = hull->nodes;
+    double c = cos(s->psi), sn = sin(s->psi);
+    /* collect the shapes first, then reserve every tile they may create, so that the
+     * unions cannot fail half way: a commit applies all of its breaks or none */
+    ihi__shape *sh = f->shapes;
+    int32_t nsh = 0;
+    uint64_t rng = f->rng;
+    for (int32_t z = 0; z < fr.zones; z++) {
+        const ihi__zone *zn = &f->zones[z];
+        if (zn->failing) {
+            double lc = ihi__char_length(f->def.youngs_modulus, zn->h, f->def.poisson_ratio,
+                                         f->def.water_density);
+            double R = p->cusp_length_coefficient * lc *
+                       (1.0 + p->cusp_speed_coefficient * fabs(zn->vn));
+            if (p->cusp_scatter > 0.0)
+                R *= 1.0 + p->cusp_scatter * (2.0 * rng_uniform(&rng) - 1.0);
+            R = ihi__clampd(R, p->cusp_min_fraction * lc, p->cusp_max_fraction * lc);
+            sh[nsh].is_box = 0;
+            sh[nsh].disc = (ihi__disc){zn->cx, zn->cy, R};
+            sh[nsh].r = R;
+            nsh++;
+            res.breaks++;
+            res.broken_area += 0.5 * IHI__PI * R * R;
+            continue;
+        }
+        /* no break: clear the ice crushed through its whole thickness beyond d_sat = h/tan(phi) */
+        for (int32_t k = 0; k < zn->count; k++) {
+            int32_t i = (zn->first + k) % n;
+            const ihi__node_tmp *t = &f->tmp[i];
+            double keep = t->h / tan(w[i].slope);
+            if (!(t->d > keep + 0.05 * f->ch.c))
+                continue;
+            double enx = w[i].nx * c - w[i].ny * sn, eny = w[i].nx * sn + w[i].ny * c;
+            /* from d_sat inside (or a clearance outside, for a steep face) to beyond the edge */
+            double clear = p->crush_clearance > 0.0 ? p->crush_clearance : 0.5 * f->ch.c;
+            double depth0 = keep > clear ? keep : -clear, depth1 = t->d + f->ch.c;
+            double mid = 0.5 * (depth0 + depth1);
+            sh[nsh].is_box = 1;
+            sh[nsh].box = (ihi__box){t->px - mid * enx, t->py - mid * eny, enx, eny,
+                                     0.5 * (depth1 - depth0), 0.55 * w[i].length};
+            sh[nsh].r = hypot(sh[nsh].box.hl, sh[nsh].box.hw);
+            nsh++;
+            res.crush_clears++;
+        }
+    }
+    int32_t need = 0;
+    for (int32_t k = 0; k < nsh; k++) {
+        double cx = sh[k].is_box ? sh[k].box.cx : sh[k].disc.cx;
+        double cy = sh[k].is_box ? sh[k].box.cy : sh[k].disc.cy;
+        need += ihi__channel_new_tiles(&f->ch, cx - sh[k].r, cy - sh[k].r, cx + sh[k].r,
+                                       cy + sh[k].r, sh[k].is_box ? ihi__sd_box : ihi__sd_disc,
+                                       sh[k].is_box ? (const void *)&sh[k].box
+                                                    : (const void *)&sh[k].disc);
+    }
+    int32_t st = ihi__channel_reserve(&f->ch, need);
+    if (st)
+        return ihi__fail(f->err, sizeof f->err, st, "commit: out of memory; the field is unchanged");
+    for (int32_t k = 0; k < nsh; k++) {
+        double cx = sh[k].is_box ? sh[k].box.cx : sh[k].disc.cx;
+        double cy = sh[k].is_box ? sh[k].box.cy : sh[k].disc.cy;
+        st = ihi__channel_union(&f->ch, cx - sh[k].r, cy - sh[k].r, cx + sh[k].r, cy + sh[k].r,
+                                sh[k].is_box ? ihi__sd_box : ihi__sd_disc,
+                                sh[k].is_box ? (const void *)&sh[k].box : (const void *)&sh[k].disc);
+        if (st) /* only a position beyond the grid (1e9 cells out) can get here */
+            return ihi__fail(f->err, sizeof f->err, st, "commit: a break lies outside the grid");
+    }
+    f->rng = rng;
+    f->breaks += res.breaks;
+    f->commits++;
+    if (out)
+        *out = res;
+    return IHI_OK;
+}
+
+int32_t ihi_ice_field_distance(const ihi_ice_field *f, double x, double y, double *out)
+{
+    if (!f || !out)
+        return IHI_ERR_NULL;
+    if (!isfinite(x) || !isfinite(y))
+        return IHI_ERR_NOT_FINITE;
+    *out = ihi__channel_psi(&f->ch, x, y, NULL);
+    return IHI_OK;
+}
+
+int32_t ihi_ice_field_get_edges(const ihi_ice_field *f, double x0, double y0, double x1,
+                                double y1, double *xy, int32_t capacity, int32_t *count)
+{
+    if (!f || !count)
+        return IHI_ERR_NULL;
+    if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
+        return IHI_ERR_NOT_FINITE;
+    if (!(x1 > x0) || !(y1 > y0) || capacity < 0)
+        return IHI_ERR_OUT_OF_RANGE;
+    if ((x1 - x0) * (y1 - y0) / (f->ch.c * f->ch.c) > 4e8)
+        return ihi__fail(((ihi_ice_field *)f)->err, sizeof f->err, IHI_ERR_OUT_OF_RANGE,
+                         "the box covers more than 4e8 grid cells");
+    ihi__channel_edges(&f->ch, x0, y0, x1, y1, xy, xy ? capacity : 0, count);
+    return *count > capacity ? IHI_ERR_BUFFER_TOO_SMALL : IHI_OK;
+}
