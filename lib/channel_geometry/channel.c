@@ -229,6 +229,29 @@ static int tile_reachable(const ihi__channel *ch, int32_t ti, int32_t tj, ihi__s
     return sd(cx, cy, shape) - half_diag < ch->W;
 }
 
+
+/* Whether the shape lowers any grid point of a tile that is not stored. */
+static int lowers_absent(const ihi__channel *ch, int32_t ti, int32_t tj, const trange *r,
+                         ihi__sd_fn sd, const void *shape)
+{
+    for (int b = 0; b < IHI__TILE; b++) {
+        int64_t j = (int64_t)tj * IHI__TILE + b;
+        if (j < r->j0 || j > r->j1)
+            continue;
+        for (int a = 0; a < IHI__TILE; a++) {
+            int64_t i = (int64_t)ti * IHI__TILE + a;
+            if (i < r->i0 || i > r->i1)
+                continue;
+            double x = (double)i * ch->c, y = (double)j * ch->c;
+            double s = sd(x, y, shape);
+            if (s < ch->W && lround(ihi__clampd(s, -ch->W, ch->W) / ch->q) <
+                                 lround(base(ch, x, y) / ch->q))
+                return 1;
+        }
+    }
+    return 0;
+}
+
 int32_t ihi__channel_new_tiles(const ihi__channel *ch, double x0, double y0, double x1, double y1,
                                ihi__sd_fn sd, const void *shape)
 {
@@ -238,7 +261,8 @@ int32_t ihi__channel_new_tiles(const ihi__channel *ch, double x0, double y0, dou
     int32_t n = 0;
     for (int32_t tj = r.tj0; tj <= r.tj1; tj++)
         for (int32_t ti = r.ti0; ti <= r.ti1; ti++)
-            if (tile_reachable(ch, ti, tj, sd, shape) && !find(ch, ti, tj))
+            if (tile_reachable(ch, ti, tj, sd, shape) && !find(ch, ti, tj) &&
+                lowers_absent(ch, ti, tj, &r, sd, shape))
                 n++;
     return n;
 }
@@ -277,10 +301,16 @@ int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, do
     if (rs)
         return rs;
     int64_t i0 = rg.i0, i1 = rg.i1, j0 = rg.j0, j1 = rg.j1;
+    /* a tile whose every value lies more than 1.5 cells inside open water collapses: every grid
+     * cell that the edge crosses has a corner within sqrt(2) cells of it, so no such cell can
+     * belong to a collapsed tile and the edge does not move */
+    const long collapse_q = lround(-1.5 * ch->c / ch->q);
     for (int32_t tj = rg.tj0; tj <= rg.tj1; tj++)
         for (int32_t ti = rg.ti0; ti <= rg.ti1; ti++) {
             if (!tile_reachable(ch, ti, tj, sd, shape))
                 continue;
+            if (!find(ch, ti, tj) && !lowers_absent(ch, ti, tj, &rg, sd, shape))
+                continue; /* storing it would change nothing */
             ihi__tile *t;
             int32_t st = tile_for_write(ch, ti, tj, &t);
             if (st)
@@ -301,7 +331,7 @@ int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, do
                                 *v = (int16_t)qv;
                         }
                     }
-                    if (*v > -QMAX)
+                    if (*v > collapse_q)
                         all_open = 0;
                 }
             }

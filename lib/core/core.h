@@ -12,7 +12,8 @@
 
 #define IHI__HIDDEN __attribute__((visibility("hidden")))
 #define IHI__PI 3.14159265358979323846
-#define IHI__G 9.80665
+/* gravity, m/s^2: 9.81, the value of the reference cases (Holtrop's worked example, l_c) */
+#define IHI__G 9.81
 #define IHI__MSG_CAP 256
 
 /* Memory through the def's hook (or the C library). ihi__alloc zeroes. */

@@ -37,7 +37,7 @@ static ihi_state golden_run(void)
     return st;
 }
 
-#define GOLDEN 0x2361616b7f489444ULL
+#define GOLDEN 0xb34770db462356d7ULL
 
 static void golden_trajectory(void **state)
 {

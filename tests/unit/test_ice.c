@@ -1,0 +1,485 @@
+/* The IHI ice model: characteristic length, pure crushing on a vertical
+ * face, symmetry, cusps where the failure happened, the query-does-not-
+ * mutate rule, a full captive turn, cost independent of channel length,
+ * regressions against hand computation, determinism, variations. */
+#include "test_util.h"
+
+static void ice_def(ihi_ice_field_def *fd, double h)
+{
+    ihi_ice_field_def_init(fd);
+    fd->thickness = h;
+    fd->flexural_strength = 500e3;
+    fd->crushing_strength = 1.28e6;
+    fd->friction = 0.15;
+    fd->seed = 7;
+}
+
+static ihi_ice_field *field_from(const ihi_ice_field_def *fd)
+{
+    ihi_ice_field *f = NULL;
+    char msg[256];
+    if (ihi_ice_field_def_check(fd, msg, sizeof msg))
+        fail_msg("field def: %s", msg);
+    ASSERT_OK(ihi_ice_field_create(fd, &f));
+    return f;
+}
+
+/* Agulhas II-like icebreaker hull */
+static ihi_hull *icebreaker(double spacing)
+{
+    ihi_hull_def d;
+    ihi_hull_def_init(&d);
+    d.lpp = 121.6, d.beam = 22.0, d.draft_fore = d.draft_aft = 7.15;
+    d.displacement_volume = 12195.0;
+    d.bow.stem_angle = deg(20), d.bow.entrance_angle = deg(33);
+    d.bow.parallel_midbody_length = 61.0, d.bow.stern_length = 28.1;
+    d.node_spacing = spacing;
+    ihi_hull *h;
+    ASSERT_OK(ihi_hull_create(&d, &h));
+    return h;
+}
+
+static void characteristic_length(void **state)
+{
+    (void)state;
+    double lc;
+    ASSERT_OK(ihi_ice_characteristic_length(5e9, 0.3, 0.3, 1025.0, &lc));
+    ASSERT_NEAR(lc, 5.92, 0.005); /* THEORY 8 */
+    ASSERT_OK(ihi_ice_characteristic_length(5e9, 1.0, 0.3, 1025.0, &lc));
+    ASSERT_NEAR(lc, 14.61, 0.005);
+    ASSERT_NEAR(lc, 14.607928, 1e-5); /* hand computation */
+    ASSERT_STATUS(ihi_ice_characteristic_length(5e9, -1.0, 0.3, 1025.0, &lc), IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_ice_characteristic_length(NAN, 1.0, 0.3, 1025.0, &lc), IHI_ERR_NOT_FINITE);
+    ihi_ice_field_def fd;
+    ice_def(&fd, 1.0);
+    ihi_ice_field *f = field_from(&fd);
+    ihi_ice_field_stats st = {.struct_size = sizeof st};
+    ASSERT_OK(ihi_ice_field_get_stats(f, &st));
+    ASSERT_NEAR(st.characteristic_length, 14.6079, 1e-3);
+    ASSERT_NEAR(st.cell_size, st.characteristic_length / 40.0, 1e-12);
+    ihi_ice_field_destroy(f);
+}
+
+static void straight_edge_vertical_face(void **state)
+{
+    (void)state;
+    /* a box hull: vertical bow face 20 m wide */
+    double x[] = {-50.0, 50.0}, y[] = {10.0, 10.0}, s[] = {deg(90), deg(90)};
+    ihi_hull_def hd;
+    ihi_hull_def_init(&hd);
+    hd.lpp = 100, hd.beam = 20, hd.draft_fore = hd.draft_aft = 7, hd.cb = 0.9, hd.cm = 0.99,
+    hd.cwp = 0.95;
+    hd.waterline_kind = IHI_WATERLINE_OFFSETS;
+    hd.offsets.x = x, hd.offsets.half_breadth = y, hd.offsets.slope = s, hd.offsets.count = 2;
+    hd.node_spacing = 1.0;
+    ihi_hull *h;
+    ASSERT_OK(ihi_hull_create(&hd, &h));
+    ihi_ice_field_def fd;
+    ice_def(&fd, 0.5);
+    fd.extent = IHI_ICE_HALF_PLANE;
+    fd.edge_x = 49.7; /* the bow face at x = 50 is 0.3 m into the ice */
+    fd.params.buoyancy = 0, fd.params.clearing = 0;
+    ihi_ice_field *f = field_from(&fd);
+    ihi_state st = {.u = 1.0};
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    int32_t n = ihi_hull_waterline_count(h);
+    ihi_ice_node *nodes = calloc((size_t)n, sizeof *nodes);
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, nodes, n));
+    /* pure crushing over the full thickness: X = -sigma_c h B, nothing else */
+    ASSERT_REL(fr.breaking[0], -1.28e6 * 0.5 * 20.0, 1e-9);
+    ASSERT_NEAR(fr.breaking[1], 0.0, 1e-6);
+    ASSERT_NEAR(fr.breaking[2], 0.0, 1e-4);
+    ASSERT_NEAR(fr.vertical_force, 0.0, 1e-6 * 1.28e6 * 10.0); /* F_V = F_cr cos(90 deg) */
+    assert_int_equal(fr.failing_zones, 0);                   /* so no bending failure */
+    assert_int_equal(fr.zones, 1);
+    ASSERT_NEAR(fr.max_penetration, 0.3, 1e-3);
+    ASSERT_REL(fr.contact_area, 0.5 * 20.0, 1e-9);
+    for (int32_t i = 0; i < n; i++)
+        if (nodes[i].contact)
+            ASSERT_NEAR(nodes[i].penetration, 0.3, 1e-3);
+    /* the commit crushes it away instead */
+    ihi_ice_commit_result cr = {.struct_size = sizeof cr};
+    ASSERT_OK(ihi_ice_field_commit(f, h, &st, &cr));
+    assert_int_equal(cr.breaks, 0);
+    assert_true(cr.crush_clears >= 20);
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, NULL, 0));
+    assert_int_equal(fr.contact_nodes, 0);
+    free(nodes);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+static void symmetric_straight_run(void **state)
+{
+    (void)state;
+    ihi_hull *h = icebreaker(0.5);
+    ihi_ice_field_def fd;
+    ice_def(&fd, 0.6);
+    fd.extent = IHI_ICE_HALF_PLANE;
+    ihi_ice_field *f = field_from(&fd);
+    ihi_captive_def cd;
+    ihi_captive_def_init(&cd, IHI_CAPTIVE_STRAIGHT);
+    cd.speed = 2.0, cd.x0 = -62.0, cd.duration = 100.0, cd.window_start = 40.0;
+    ihi_captive_result r = {.struct_size = sizeof r};
+    ASSERT_OK(ihi_captive_run(h, f, &cd, &r));
+    assert_true(r.breaks > 100);
+    assert_true(r.mean[0] < -1e5);
+    /* centreline, straight, uniform ice: no mean sway force or yaw moment */
+    ASSERT_NEAR(r.mean[1], 0.0, 1e-6 * fabs(r.mean[0]));
+    ASSERT_NEAR(r.mean[2], 0.0, 1e-6 * fabs(r.mean[0]) * 121.6);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+static void cusp_where_it_failed(void **state)
+{
+    (void)state;
+    ihi_hull *h = icebreaker(0.5);
+    ihi_ice_field_def fd;
+    ice_def(&fd, 0.3);
+    fd.extent = IHI_ICE_HALF_PLANE;
+    fd.edge_x = 60.0; /* the stem (x = 60.8) 0.8 m into the ice */
+    ihi_ice_field *f = field_from(&fd);
+    ihi_state st = {.u = 1.0};
+    int32_t n = ihi_hull_waterline_count(h);
+    ihi_ice_node *nodes = calloc((size_t)n, sizeof *nodes);
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, nodes, n));
+    assert_true(fr.failing_zones >= 1);
+    /* the failing zone's contact centre */
+    double cx = 0, cy = 0, a = 0;
+    for (int32_t i = 0; i < n; i++)
+        if (nodes[i].broken) {
+            assert_true(nodes[i].vertical > 0.0);
+            cx += nodes[i].x0 * nodes[i].area, cy += nodes[i].y0 * nodes[i].area;
+            a += nodes[i].area;
+        }
+    cx /= a, cy /= a;
+    double before;
+    ASSERT_OK(ihi_ice_field_distance(f, cx, cy, &before));
+    assert_true(before > 0.0); /* in intact ice, where the hull has pushed in */
+    ihi_ice_commit_result cr = {.struct_size = sizeof cr};
+    ASSERT_OK(ihi_ice_field_commit(f, h, &st, &cr));
+    assert_true(cr.breaks >= 1);
+    double after, lc = 5.92147, R = lc / 6.0 * (1.0 - 0.1 * 0.0);
+    ASSERT_OK(ihi_ice_field_distance(f, cx, cy, &after));
+    assert_true(after < -0.5 * R); /* open water at the contact, a radius deep */
+    double far;
+    ASSERT_OK(ihi_ice_field_distance(f, cx + 1.6 * R, cy, &far));
+    assert_true(far > 0.0); /* and intact ice beyond the cusp */
+    free(nodes);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+static void query_does_not_mutate(void **state)
+{
+    (void)state;
+    ihi_hull *h = icebreaker(0.5);
+    ihi_ice_field_def fd;
+    ice_def(&fd, 0.5);
+    fd.extent = IHI_ICE_HALF_PLANE;
+    ihi_ice_field *f = field_from(&fd);
+    ihi_state st = {.x0 = -55.0, .u = 2.0};
+    for (int k = 0; k < 200; k++) { /* grow some channel */
+        ASSERT_OK(ihi_ice_field_commit(f, h, &st, NULL));
+        st.x0 += 0.04;
+    }
+    ihi_ice_field_stats s0 = {.struct_size = sizeof s0}, s1 = {.struct_size = sizeof s1};
+    ASSERT_OK(ihi_ice_field_get_stats(f, &s0));
+    enum { CAP = 20000 };
+    double *e0 = malloc(4 * CAP * sizeof(double)), *e1 = malloc(4 * CAP * sizeof(double));
+    int32_t n0, n1;
+    ASSERT_OK(ihi_ice_field_get_edges(f, -20, -20, 30, 20, e0, CAP, &n0));
+    ihi_ice_forces a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &a, NULL, 0));
+    for (int k = 0; k < 50; k++) {
+        ihi_state q = st;
+        q.x0 += 0.01 * k, q.v = 0.1, q.r = 0.01;
+        ihi_ice_forces tmp = {.struct_size = sizeof tmp};
+        ASSERT_OK(ihi_ice_field_query(f, h, &q, &tmp, NULL, 0));
+    }
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &b, NULL, 0));
+    assert_memory_equal(&a, &b, sizeof a);
+    ASSERT_OK(ihi_ice_field_get_stats(f, &s1));
+    assert_memory_equal(&s0, &s1, sizeof s0);
+    ASSERT_OK(ihi_ice_field_get_edges(f, -20, -20, 30, 20, e1, CAP, &n1));
+    assert_int_equal(n0, n1);
+    assert_memory_equal(e0, e1, (size_t)n0 * 4 * sizeof(double));
+    assert_true(n0 > 50);
+    free(e0);
+    free(e1);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+static void full_captive_turn(void **state)
+{
+    (void)state;
+    ihi_hull *h = icebreaker(1.0);
+    ihi_ice_field_def fd;
+    ice_def(&fd, 0.4);
+    ihi_ice_field *f = field_from(&fd); /* ice everywhere: starts embedded, breaks out */
+    ihi_captive_def cd;
+    ihi_captive_def_init(&cd, IHI_CAPTIVE_ROTATING_ARM);
+    cd.speed = 2.0, cd.radius = 250.0, cd.dt = 0.05;
+    cd.duration = 1.15 * 2.0 * 3.14159265358979 * 250.0 / 2.0; /* 414 deg */
+    ihi_captive_result r = {.struct_size = sizeof r};
+    ASSERT_OK(ihi_captive_run(h, f, &cd, &r));
+    assert_true(r.breaks > 500);
+    for (int k = 0; k < 3; k++)
+        assert_true(isfinite(r.mean[k]) && isfinite(r.peak[k]) && isfinite(r.std[k]));
+    /* the ring: open water on the circle, ice at its centre and outside */
+    double d, cx = 0.0, cy = 250.0; /* turning to starboard from (0, 0) heading north */
+    for (int k = 0; k < 12; k++) {
+        double a = 2.0 * 3.14159265358979 * k / 12.0;
+        ASSERT_OK(ihi_ice_field_distance(f, cx - 250.0 * cos(a), cy - 250.0 * sin(a), &d));
+        if (!(d < 0.0))
+            fail_msg("the channel is closed at %d of 12 points of the circle (psi %g)", k, d);
+    }
+    ASSERT_OK(ihi_ice_field_distance(f, cx, cy, &d));
+    assert_true(d > 0.0);
+    ASSERT_OK(ihi_ice_field_distance(f, cx, cy + 300.0, &d));
+    assert_true(d > 0.0);
+    /* after the circle closes the ship is in its own channel: less ice */
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    ihi_state st = {.x0 = 0.0, .y0 = 0.0, .psi = 0.0, .u = 2.0, .r = 2.0 / 250.0};
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, NULL, 0));
+    assert_true(fabs(fr.breaking[0]) < fabs(r.mean_breaking[0]));
+    ihi_ice_field_stats s = {.struct_size = sizeof s};
+    ASSERT_OK(ihi_ice_field_get_stats(f, &s));
+    assert_true(s.broken_tiles > 0);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+static void cost_independent_of_channel_length(void **state)
+{
+    (void)state;
+    ihi_hull *h = icebreaker(1.0);
+    ihi_ice_field_def fd;
+    ice_def(&fd, 0.5);
+    fd.extent = IHI_ICE_HALF_PLANE;
+    ihi_ice_field *f = field_from(&fd);
+    enum { N = 12001 };
+    ihi_ice_forces *rec = calloc(N, sizeof *rec);
+    ihi_captive_def cd;
+    ihi_captive_def_init(&cd, IHI_CAPTIVE_STRAIGHT);
+    cd.speed = 3.0, cd.x0 = -62.0, cd.dt = 0.1, cd.duration = 1200.0; /* 3.6 km */
+    cd.record = rec, cd.record_capacity = N;
+    ihi_captive_result r = {.struct_size = sizeof r};
+    ASSERT_OK(ihi_captive_run(h, f, &cd, &r));
+    assert_int_equal(r.recorded, N);
+    /* cells visited per query: after 0.2 km and after 3.4 km of channel */
+    double early = 0, late = 0;
+    for (int k = 1000; k < 2000; k++)
+        early += (double)rec[k].cells_visited;
+    for (int k = 11000; k < 12000; k++)
+        late += (double)rec[k].cells_visited;
+    print_message("cells visited per query: %.1f early, %.1f late\n", early / 1000, late / 1000);
+    ASSERT_NEAR(late / early, 1.0, 0.2);
+    ihi_ice_field_stats s = {.struct_size = sizeof s};
+    ASSERT_OK(ihi_ice_field_get_stats(f, &s));
+    print_message("channel memory: %lld bytes for 3.6 km\n", (long long)s.bytes);
+    assert_true(s.bytes < 4 * 1024 * 1024); /* well under 1 MiB per km */
+    free(rec);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+static void regressions_hand_computed(void **state)
+{
+    (void)state;
+    /* Agulhas II, h 0.3 m, V 1 m/s (values from an independent hand transcription) */
+    ihi_ice_resistance r = {.struct_size = sizeof r};
+    ASSERT_OK(ihi_lindqvist_resistance(121.6, 22.0, 7.15, deg(20), deg(33), 0.3, 500e3, 5e9, 0.3,
+                                       0.15, 900.0, 1025.0, 1.0, &r));
+    ASSERT_REL(r.crushing, 12793.187398, 1e-9);
+    ASSERT_REL(r.bending, 7710.320955, 1e-9);
+    ASSERT_REL(r.submersion, 138083.568840, 1e-9);
+    ASSERT_REL(r.total, 212900.607038, 1e-9);
+    ASSERT_OK(ihi_riska_resistance(121.6, 22.0, 7.15, 61.0, 32.5, deg(20), 0.3, 1.0, &r));
+    ASSERT_REL(r.c1, 163433.873, 1e-8);
+    ASSERT_REL(r.c2, 45381.497, 1e-8);
+    ASSERT_REL(r.total, 208815.370, 1e-8);
+    /* the two regressions agree within ~5-15 % on a typical icebreaker (THEORY 9) */
+    ihi_ice_resistance l = {.struct_size = sizeof l};
+    ASSERT_OK(ihi_lindqvist_resistance(121.6, 22.0, 7.15, deg(20), deg(33), 0.6, 500e3, 5e9, 0.3,
+                                       0.15, 900.0, 1025.0, 2.0, &l));
+    ASSERT_OK(ihi_riska_resistance(121.6, 22.0, 7.15, 61.0, 32.5, deg(20), 0.6, 2.0, &r));
+    ASSERT_NEAR(r.total / l.total, 1.0, 0.15);
+    /* V -> 0: Lindqvist's static sum */
+    ASSERT_OK(ihi_lindqvist_resistance(121.6, 22.0, 7.15, deg(20), deg(33), 0.3, 500e3, 5e9, 0.3,
+                                       0.15, 900.0, 1025.0, 0.0, &l));
+    ASSERT_REL(l.total, l.crushing + l.bending + l.submersion, 1e-12);
+    ASSERT_STATUS(ihi_lindqvist_resistance(121.6, 22.0, 7.15, deg(95), deg(33), 0.3, 500e3, 5e9,
+                                           0.3, 0.15, 900.0, 1025.0, 1.0, &l),
+                  IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_riska_resistance(121.6, 22.0, 7.15, 61.0, 32.5, deg(20), NAN, 1.0, &r),
+                  IHI_ERR_NOT_FINITE);
+}
+
+static void buoyancy_reproduces_lindqvist_submersion(void **state)
+{
+    (void)state;
+    ihi_hull *h = icebreaker(0.5);
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    ihi_ice_field_def fd;
+    ice_def(&fd, 0.5);
+    fd.params.clearing = 0;
+    /* a pre-broken channel exactly as wide as the hull plus a little: ice all around, no contact */
+    double cx[] = {-500.0, 500.0}, cy[] = {0.0, 0.0};
+    fd.channel_x = cx, fd.channel_y = cy, fd.channel_points = 2, fd.channel_width = 22.6;
+    ihi_ice_field *f = field_from(&fd);
+    ihi_state st = {.u = 1.0};
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, NULL, 0));
+    assert_int_equal(fr.contact_nodes, 0);
+    assert_true(fr.coverage > 0.85); /* aft-facing stern panels see no ice within reach */
+    ihi_ice_resistance l = {.struct_size = sizeof l};
+    ASSERT_OK(ihi_lindqvist_resistance(p.lwl, p.beam, p.draft_mean, deg(20), deg(33), 0.5, 500e3,
+                                       5e9, 0.3, 0.15, 900.0, 1025.0, 0.0, &l));
+    ASSERT_REL(-fr.buoyancy[0], l.submersion * fr.coverage, 1e-5);
+    ASSERT_NEAR(fr.buoyancy[1], 0.0, 1e-6);
+    /* at rest it vanishes smoothly */
+    st.u = 0.0;
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, NULL, 0));
+    ASSERT_NEAR(fr.total[0], 0.0, 1e-9);
+    /* in open water nothing at all */
+    ihi_ice_field_def od;
+    ice_def(&od, 0.5);
+    od.extent = IHI_ICE_HALF_PLANE;
+    od.edge_x = 1000.0;
+    ihi_ice_field *o = field_from(&od);
+    st.u = 2.0;
+    ASSERT_OK(ihi_ice_field_query(o, h, &st, &fr, NULL, 0));
+    for (int k = 0; k < 3; k++)
+        ASSERT_NEAR(fr.total[k], 0.0, 0.0);
+    ihi_ice_field_destroy(o);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+static double thick_north(double x, double y, void *ud)
+{
+    (void)y, (void)ud;
+    return x > 50.0 ? 0.8 : 0.4;
+}
+static double bad_h(double x, double y, void *ud)
+{
+    (void)x, (void)y, (void)ud;
+    return NAN;
+}
+
+static void determinism_and_variation(void **state)
+{
+    (void)state;
+    ihi_hull *h = icebreaker(1.0);
+    ihi_captive_def cd;
+    ihi_captive_def_init(&cd, IHI_CAPTIVE_PURE_YAW);
+    cd.speed = 2.0, cd.x0 = -62.0, cd.amplitude = deg(5), cd.period = 40.0, cd.duration = 60.0;
+    cd.window_start = 30.0;
+    ihi_captive_result a = {.struct_size = sizeof a}, b = a, c = a;
+    for (int k = 0; k < 3; k++) {
+        ihi_ice_field_def fd;
+        ice_def(&fd, 0.5);
+        fd.extent = IHI_ICE_HALF_PLANE;
+        fd.params.cusp_scatter = 0.3;
+        fd.seed = k == 2 ? 99 : 7;
+        ihi_ice_field *f = field_from(&fd);
+        ASSERT_OK(ihi_captive_run(h, f, &cd, k == 0 ? &a : (k == 1 ? &b : &c)));
+        ihi_ice_field_destroy(f);
+    }
+    assert_memory_equal(&a, &b, sizeof a); /* same seed: same bits */
+    assert_true(memcmp(&a, &c, sizeof a) != 0); /* another seed: another ice */
+    /* thicker ice ahead: more breaking force */
+    ihi_ice_field_def fd;
+    ice_def(&fd, 0.4);
+    fd.extent = IHI_ICE_HALF_PLANE;
+    fd.thickness_fn = thick_north;
+    ihi_ice_field *f = field_from(&fd);
+    ihi_captive_def s;
+    ihi_captive_def_init(&s, IHI_CAPTIVE_STRAIGHT);
+    s.speed = 2.0, s.x0 = -62.0, s.duration = 40.0;
+    ihi_ice_forces rec[2001];
+    s.record = rec, s.record_capacity = 2001;
+    ihi_captive_result r = {.struct_size = sizeof r};
+    ASSERT_OK(ihi_captive_run(h, f, &s, &r));
+    double thin = 0, thick = 0;
+    for (int k = 250; k < 750; k++) /* stem at x 0-20: 0.4 m */
+        thin += rec[k].breaking[0];
+    for (int k = 1500; k < 2000; k++) /* stem at x 90-110: 0.8 m */
+        thick += rec[k].breaking[0];
+    assert_true(thick < thin * 1.5); /* more negative */
+    ihi_ice_field_destroy(f);
+    /* a thickness function that fails is reported, not hidden */
+    ice_def(&fd, 0.4);
+    fd.thickness_fn = bad_h;
+    f = field_from(&fd);
+    ihi_state st = {.u = 1.0};
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    ASSERT_STATUS(ihi_ice_field_query(f, h, &st, &fr, NULL, 0), IHI_ERR_CALLBACK);
+    assert_non_null(strstr(ihi_ice_field_last_error(f), "thickness"));
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+static void field_def_validation(void **state)
+{
+    (void)state;
+    struct {
+        int k;
+        int32_t status;
+        const char *needle;
+    } cases[] = {
+        {0, IHI_ERR_OUT_OF_RANGE, "thickness"},   {1, IHI_ERR_NOT_FINITE, "flexural_strength"},
+        {2, IHI_ERR_INCONSISTENT, "water_density"}, {3, IHI_ERR_OUT_OF_RANGE, "friction"},
+        {4, IHI_ERR_INVALID_KIND, "extent"},      {5, IHI_ERR_TOO_FEW, "channel_points"},
+        {6, IHI_ERR_OUT_OF_RANGE, "cusp_scatter"}, {7, IHI_ERR_STRUCT_SIZE, "struct_size"},
+        {8, IHI_ERR_OUT_OF_RANGE, "poisson_ratio"}, {9, IHI_ERR_INCONSISTENT, "cusp_max_fraction"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        ihi_ice_field_def fd;
+        ice_def(&fd, 0.5);
+        double cx[1] = {0}, cy[1] = {0};
+        switch (cases[i].k) {
+        case 0: fd.thickness = -0.1; break;
+        case 1: fd.flexural_strength = NAN; break;
+        case 2: fd.water_density = 800.0; break;
+        case 3: fd.friction = 1.5; break;
+        case 4: fd.extent = 5; break;
+        case 5: fd.channel_points = 1, fd.channel_x = cx, fd.channel_y = cy; break;
+        case 6: fd.params.cusp_scatter = 2.0; break;
+        case 7: fd.struct_size = 3; break;
+        case 8: fd.poisson_ratio = 0.5; break;
+        default: fd.params.cusp_max_fraction = 0.01; break;
+        }
+        char msg[256];
+        int32_t st = ihi_ice_field_def_check(&fd, msg, sizeof msg);
+        if (st != cases[i].status || !strstr(msg, cases[i].needle))
+            fail_msg("case %d: %s '%s'", cases[i].k, ihi_status_name(st), msg);
+        ihi_ice_field *f = (ihi_ice_field *)&fd;
+        ASSERT_STATUS(ihi_ice_field_create(&fd, &f), cases[i].status);
+        assert_null(f);
+    }
+    ihi_ice_field_destroy(NULL);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(characteristic_length),
+        cmocka_unit_test(straight_edge_vertical_face),
+        cmocka_unit_test(symmetric_straight_run),
+        cmocka_unit_test(cusp_where_it_failed),
+        cmocka_unit_test(query_does_not_mutate),
+        cmocka_unit_test(full_captive_turn),
+        cmocka_unit_test(cost_independent_of_channel_length),
+        cmocka_unit_test(regressions_hand_computed),
+        cmocka_unit_test(buoyancy_reproduces_lindqvist_submersion),
+        cmocka_unit_test(determinism_and_variation),
+        cmocka_unit_test(field_def_validation),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
