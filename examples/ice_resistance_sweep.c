@@ -3,7 +3,7 @@
  * level ice (sigma_f 500 kPa, sigma_c 1.28 MPa, E 5 GPa, nu 0.3, mu 0.15,
  * rho_i 900, rho_w 1025), the mean ice resistance of the geometric model
  * next to Lindqvist (1989) and Riska (1997). Last stdout line: JSON.
- *   usage: ice_resistance_sweep [cusp_length_coefficient]   (default 1/6) */
+ *   usage: ice_resistance_sweep [cusp_length_coefficient]   (default: the library's, 0.3) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,7 +40,7 @@ int main(int argc, char **argv)
     const double hs[3] = {0.3, 0.6, 1.0}, vs[3] = {1.0, 2.0, 3.0};
     double res[9][5];
     printf("S.A. Agulhas II, straight captive runs in level ice (mean over the steady window), "
-           "C_l = %.3f\n", cl > 0.0 ? cl : 1.0 / 6.0);
+           "C_l = %.3f\n", cl > 0.0 ? cl : 0.3);
     printf("| h m | V m/s | IHI kN (breaking / buoyancy / clearing) | Lindqvist kN | Riska kN |\n");
     printf("|---|---|---|---|---|\n");
     int k = 0;

@@ -18,9 +18,9 @@
 extern "C" {
 #endif
 
-/// Opaque ice field: a level ice sheet, the open water broken in it, and its
-/// random generator. Several ships may share one field.
-typedef struct ihi_ice_field ihi_ice_field;
+/* The opaque ihi_ice_field (a level ice sheet, the open water broken in it,
+ * and its random generator; several ships may share one) is declared in
+ * ship.h, which ships step in. */
 
 /// Where the intact sheet lies before any ship breaks it.
 enum {
@@ -32,7 +32,7 @@ enum {
 /// docs/theory.md section 11. ihi_ice_field_def_init() writes the defaults.
 typedef struct ihi_ice_params {
     double bending_coefficient;   ///< C_f in P_f = C_f (theta/pi)^2 sigma_f h^2; default 3.0 [R]
-    double cusp_length_coefficient; ///< C_l in R = C_l l_c (1 + C_v v_n); default 1/6 [R]
+    double cusp_length_coefficient; ///< C_l in R = C_l l_c (1 + C_v v_n); default 0.3 [D: calibrated, recalled 1/6]
     double cusp_speed_coefficient;  ///< C_v, s/m; default -0.1 [R]
     double cusp_min_fraction;     ///< R >= this * l_c; default 0.05 [D]
     double cusp_max_fraction;     ///< R <= this * l_c; default 0.5 [D]

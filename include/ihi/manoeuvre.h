@@ -71,6 +71,7 @@ typedef struct ihi_run_def {
     int32_t stride;           ///< record every stride-th step (>= 1)
     ihi_observer_fn observer; ///< optional
     void *user_data;
+    ihi_ice_field *ice;       ///< optional ice field (borrowed for the run); NULL = open water
 } ihi_run_def;
 
 typedef struct ihi_run_result {

@@ -26,6 +26,11 @@ IHI_API int32_t ihi_preset_hull_def(const char *name, ihi_hull_def *out);
 /// rest with the rudder amidships.
 IHI_API int32_t ihi_preset_ship_def(const char *name, const ihi_hull *hull, ihi_ship_def *out);
 
+/// Rated delivered power per propeller of a preset, W. IHI_ERR_UNSUPPORTED
+/// for a preset without a torque model (the KVLCC2), IHI_ERR_NOT_FOUND for an
+/// unknown name.
+IHI_API int32_t ihi_preset_power(const char *name, double *power_per_propeller);
+
 #ifdef __cplusplus
 }
 #endif

@@ -190,6 +190,11 @@ typedef struct ihi_forces {
     double rudder_inflow_u, rudder_inflow_v; ///< u_R, v_R, m/s
     double rudder_attack_angle;  ///< alpha_R, rad
     double rudder_normal_force;  ///< F_N per rudder, N
+    double ice_breaking[3];      ///< the three ice terms (their sum is `ice`)
+    double ice_buoyancy[3];
+    double ice_clearing[3];
+    int32_t ice_contact_nodes;   ///< waterline panels in intact ice
+    int32_t ice_failing_zones;   ///< contact zones that break at this state
 } ihi_forces;
 
 /// Fill *def with defaults: RK4, Holtrop 1984, one propeller and rudder
@@ -226,8 +231,32 @@ IHI_API int32_t ihi_ship_set_external_force(ihi_ship *ship, double x, double y, 
 IHI_API int32_t ihi_ship_step(ihi_ship *ship, double dt);
 
 /// Forces at `state` (NULL: the ship's own state) with the ship's controls,
-/// without stepping. out->struct_size must be set.
+/// without stepping, in open water. out->struct_size must be set.
 IHI_API int32_t ihi_ship_query_forces(const ihi_ship *ship, const ihi_state *state, ihi_forces *out);
+
+/// Opaque ice field (ice.h).
+typedef struct ihi_ice_field ihi_ice_field;
+
+/// The same in an ice field (NULL: open water); the field is not changed.
+IHI_API int32_t ihi_ship_query_forces_in_ice(const ihi_ship *ship, const ihi_ice_field *field,
+                                             const ihi_state *state, ihi_forces *out);
+
+/// Advance the ship by dt in an ice field (NULL: open water). Every RK stage
+/// evaluates the ice force at that stage's state without changing the field;
+/// after the step is accepted, the breaks found at the accepted state are
+/// committed to the field once. On failure neither the ship nor the field
+/// changes. The field is locked during the step: a callback that tries to
+/// commit to it gets IHI_ERR_BUSY.
+IHI_API int32_t ihi_ship_step_in_ice(ihi_ship *ship, ihi_ice_field *field, double dt);
+
+/// Advance several ships by dt in one field. Every ship's stages see the field
+/// as it was at the start of the step; the breaks of all ships are collected
+/// against that same field and then applied together, so the result does not
+/// depend on the order of the ships (with cusp scatter on, the random draws
+/// follow that order). All ships step, or none (the first failure is returned
+/// and nothing changes).
+IHI_API int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *field,
+                               double dt);
 
 /// Propeller revolutions for a straight-ahead surge balance (self-propulsion)
 /// at speed u > 0 in open water, with rudder amidships. IHI_ERR_NO_CONVERGENCE

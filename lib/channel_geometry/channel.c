@@ -113,9 +113,20 @@ double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double 
     double ffx = floor(fx), ffy = floor(fy);
     int64_t i = (int64_t)ffx, j = (int64_t)ffy;
     double ax = fx - ffx, ay = fy - ffy;
-    const ihi__tile *cache = NULL;
-    double v00 = grid_value(ch, i, j, &cache), v10 = grid_value(ch, i + 1, j, &cache);
-    double v01 = grid_value(ch, i, j + 1, &cache), v11 = grid_value(ch, i + 1, j + 1, &cache);
+    double v00, v10, v01, v11;
+    int32_t ti = floor_div(i, IHI__TILE), tj = floor_div(j, IHI__TILE);
+    int32_t a = (int32_t)(i - (int64_t)ti * IHI__TILE), b = (int32_t)(j - (int64_t)tj * IHI__TILE);
+    const ihi__tile *t = NULL;
+    if (a < IHI__TILE - 1 && b < IHI__TILE - 1 && (t = find(ch, ti, tj)) != NULL && t->state == 0) {
+        /* all four corners in one stored tile: the common case, one hash probe */
+        const int16_t *v = &t->v[b * IHI__TILE + a];
+        v00 = v[0] * ch->q, v10 = v[1] * ch->q;
+        v01 = v[IHI__TILE] * ch->q, v11 = v[IHI__TILE + 1] * ch->q;
+    } else {
+        const ihi__tile *cache = t;
+        v00 = grid_value(ch, i, j, &cache), v10 = grid_value(ch, i + 1, j, &cache);
+        v01 = grid_value(ch, i, j + 1, &cache), v11 = grid_value(ch, i + 1, j + 1, &cache);
+    }
     if (work)
         *work += 4;
     if (gx) {

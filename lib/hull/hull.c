@@ -298,10 +298,19 @@ int32_t ihi_hull_create(const ihi_hull_def *def, ihi_hull **out)
     if (st)
         return st;
     ihi_hull *h = ihi__alloc(a, sizeof *h);
-    if (!h) {
+    double *trig = ihi__alloc(a, 3 * (size_t)n * sizeof(double));
+    if (!h || !trig) {
+        ihi__free(a, h, sizeof *h);
+        ihi__free(a, trig, 3 * (size_t)n * sizeof(double));
         ihi__free(a, nodes, (size_t)n * sizeof *nodes);
         return IHI_ERR_NOMEM;
     }
+    for (int32_t i = 0; i < n; i++) {
+        trig[3 * i] = cos(nodes[i].slope);
+        trig[3 * i + 1] = sin(nodes[i].slope);
+        trig[3 * i + 2] = tan(nodes[i].slope);
+    }
+    h->trig = trig;
     atomic_init(&h->refs, 1);
     h->alloc = def->allocator;
     h->def = *def;
@@ -328,6 +337,7 @@ void ihi__hull_release(ihi_hull *h)
         return;
     ihi_allocator a = h->alloc;
     ihi__free(&a, h->nodes, (size_t)h->n_nodes * sizeof *h->nodes);
+    ihi__free(&a, h->trig, 3 * (size_t)h->n_nodes * sizeof(double));
     ihi__free(&a, h, sizeof *h);
 }
 

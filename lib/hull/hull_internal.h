@@ -21,6 +21,7 @@ struct ihi_hull {
     ihi_hull_particulars part;
     ihi_waterline_node *nodes;
     int32_t n_nodes;
+    double *trig; /* per panel: cos, sin, tan of the slope (3 n), for the ice model */
     /* Extension point: later modules append their data here. */
 };
 

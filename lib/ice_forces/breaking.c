@@ -10,6 +10,21 @@
 
 /* samples of the circle that measures the edge opening angle */
 #define IHI__THETA_SAMPLES 24
+/* their directions, cos and sin of 2 pi (k + 0.5) / 24 */
+static const double theta_dir[IHI__THETA_SAMPLES][2] = {
+    {0.99144486137381, 0.13052619222005},   {0.92387953251129, 0.38268343236509},
+    {0.79335334029124, 0.60876142900872},   {0.60876142900872, 0.79335334029124},
+    {0.38268343236509, 0.92387953251129},   {0.13052619222005, 0.99144486137381},
+    {-0.13052619222005, 0.99144486137381},  {-0.38268343236509, 0.92387953251129},
+    {-0.60876142900872, 0.79335334029124},  {-0.79335334029124, 0.60876142900872},
+    {-0.92387953251129, 0.38268343236509},  {-0.99144486137381, 0.13052619222005},
+    {-0.99144486137381, -0.13052619222005}, {-0.92387953251129, -0.38268343236509},
+    {-0.79335334029124, -0.60876142900872}, {-0.60876142900872, -0.79335334029124},
+    {-0.38268343236509, -0.92387953251129}, {-0.13052619222005, -0.99144486137381},
+    {0.13052619222005, -0.99144486137381},  {0.38268343236509, -0.92387953251129},
+    {0.60876142900872, -0.79335334029124},  {0.79335334029124, -0.60876142900872},
+    {0.92387953251129, -0.38268343236509},  {0.99144486137381, -0.13052619222005},
+};
 
 double ihi__char_length(double E, double h, double nu, double rho_w)
 {
@@ -53,9 +68,68 @@ double ihi__ice_strength_factor(const ihi_ice_field *f, double x, double y)
     return isfinite(k) && k > 0.0 ? k : -1.0;
 }
 
-int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
-                          ihi_ice_forces *out, int32_t *nzones)
+int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const ihi_hull *h)
 {
+    memset(c, 0, sizeof *c);
+    int32_t n = h->n_nodes;
+    size_t b = (size_t)n * sizeof(double);
+    double **arr[10] = {&c->m, &c->mc, &c->r, &c->rc, &c->px, &c->py, &c->pm, &c->qx, &c->qy, &c->qm};
+    c->n = n;
+    for (int k = 0; k < 10; k++) {
+        *arr[k] = ihi__alloc(a, b);
+        if (!*arr[k]) {
+            ihi__panel_cache_free(c, a);
+            return IHI_ERR_NOMEM;
+        }
+    }
+    for (int32_t i = 0; i < n; i++)
+        c->r[i] = sqrt(h->nodes[i].x * h->nodes[i].x + h->nodes[i].y * h->nodes[i].y);
+    c->dc = -1.0;
+    return IHI_OK;
+}
+
+void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
+{
+    size_t b = (size_t)c->n * sizeof(double);
+    double **arr[10] = {&c->m, &c->mc, &c->r, &c->rc, &c->px, &c->py, &c->pm, &c->qx, &c->qy, &c->qm};
+    for (int k = 0; k < 10; k++) {
+        ihi__free(a, *arr[k], b ? b : sizeof(double));
+        *arr[k] = NULL;
+    }
+    c->n = 0;
+}
+
+/* Lipschitz factor of the bilinear interpolant of a 1-Lipschitz grid function
+ * (its gradient is below sqrt(2)); 2 quanta cover the rounding of the values. */
+#define LIP 1.5
+
+/* psi at a point unless the cache proves open water: first against the panel's
+ * own last lookup (position *lx, *ly, margin *lm), then looked up. Updates both
+ * margins. Returns 1 with *psi set when looked up, 0 when skipped. */
+static int panel_psi(const ihi__channel *ch, double x, double y, double bound_ref, double *mref,
+                     double *lx, double *ly, double *lm, int use, double *psi, int64_t *work)
+{
+    if (use && *lm > 0.0) {
+        double dx = x - *lx, dy = y - *ly;
+        double own = LIP * sqrt(dx * dx + dy * dy) + 2.0 * ch->q;
+        if (own < *lm) {
+            *mref = *lm - own - bound_ref; /* may be <= 0: then this test runs again */
+            return 0;
+        }
+    }
+    *psi = ihi__channel_psi(ch, x, y, work);
+    *lx = x, *ly = y;
+    *lm = *psi < 0.0 ? -*psi : 0.0;
+    *mref = *lm - bound_ref;
+    return 1;
+}
+
+int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
+                          ihi__panel_cache *cache, int failure, ihi_ice_forces *out,
+                          int32_t *nzones)
+{
+    if (cache && cache->n != hull->n_nodes)
+        cache = NULL;
     const ihi_ice_field_def *d = &f->def;
     const ihi_ice_params *pr = &d->params;
     int32_t n = hull->n_nodes;
@@ -68,19 +142,59 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     memset(out, 0, sizeof *out);
     out->struct_size = size;
     out->node_count = n;
+    double Dc = pr->coverage_distance > 0.0 ? pr->coverage_distance : 0.25 * hull->part.beam;
+
+    /* the bound on how far any panel has moved since the reference pose */
+    double A = 0.0, B = 0.0;
+    int use = 0;
+    if (cache) {
+        double dx = s->x0 - cache->rx, dy = s->y0 - cache->ry;
+        double dt = sqrt(dx * dx + dy * dy), dpsi = fabs(s->psi - cache->rpsi);
+        double reach = 0.5 * hull->part.lwl + Dc;
+        if (cache->valid && cache->dc == Dc && dt + dpsi * reach < 0.5 * f->ch.W) {
+            A = LIP * dt + 2.0 * f->ch.q;
+            B = LIP * dpsi;
+            use = 1;
+        } else { /* a fresh reference pose: every panel is looked up */
+            cache->rx = s->x0, cache->ry = s->y0, cache->rpsi = s->psi;
+            if (cache->dc != Dc) {
+                for (int32_t i = 0; i < n; i++) {
+                    double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
+                    cache->rc[i] = sqrt(qx * qx + qy * qy);
+                }
+                cache->dc = Dc;
+            }
+            A = 2.0 * f->ch.q, B = 0.0; /* the panels sit at the reference pose */
+        }
+    }
 
     /* 1. panels in intact ice and their penetration */
     int32_t ncontact = 0, first_free = -1;
     for (int32_t i = 0; i < n; i++) {
         ihi__node_tmp *t = &T[i];
+        t->zone = -1;
+        t->area = t->fcr = t->fv = t->vn = t->h = 0.0;
+        if (use && A + B * cache->r[i] < cache->m[i]) {
+            /* provably still in open water: the position is computed only for reporting */
+            t->px = s->x0 + w[i].x * c - w[i].y * sn;
+            t->py = s->y0 + w[i].x * sn + w[i].y * c;
+            t->d = 0.0, t->contact = 0;
+            if (first_free < 0)
+                first_free = i;
+            continue;
+        }
         t->px = s->x0 + w[i].x * c - w[i].y * sn;
         t->py = s->y0 + w[i].x * sn + w[i].y * c;
-        double psi = ihi__channel_psi(&f->ch, t->px, t->py, &work);
+        double psi;
+        if (cache) {
+            if (!panel_psi(&f->ch, t->px, t->py, A + B * cache->r[i], &cache->m[i],
+                           &cache->px[i], &cache->py[i], &cache->pm[i], use, &psi, &work))
+                psi = -1.0; /* still in open water */
+        } else {
+            psi = ihi__channel_psi(&f->ch, t->px, t->py, &work);
+        }
         t->d = psi > 0.0 ? psi : 0.0;
         t->contact = psi > 0.0;
-        t->zone = -1;
-        t->area = t->fcr = t->fv = t->vn = 0.0;
-        t->h = 0.0;
         if (t->contact)
             ncontact++;
         else if (first_free < 0)
@@ -92,11 +206,12 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         Z[0] = (ihi__zone){.first = 0, .count = n};
         nz = 1;
     } else if (ncontact > 0) {
+        int32_t i = first_free;
         for (int32_t k = 1; k <= n; k++) {
-            int32_t i = (first_free + k) % n;
+            int32_t prev = i;
+            i = i + 1 == n ? 0 : i + 1;
             if (!T[i].contact)
                 continue;
-            int32_t prev = (i + n - 1) % n;
             if (!T[prev].contact)
                 Z[nz++] = (ihi__zone){.first = i, .count = 0};
             Z[nz - 1].count++;
@@ -117,10 +232,10 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 return IHI_ERR_CALLBACK;
             t->h = h;
             t->zone = z;
-            double phi = w[i].slope, tp = tan(phi);
+            const double *tr = &hull->trig[3 * i]; /* cos, sin, tan of the slope */
             /* crushed length on the sloped face: d / cos(phi) until the full thickness is in
              * contact (d tan(phi) >= h), then h / sin(phi) */
-            double lc = t->d * tp < h ? t->d / cos(phi) : h / sin(phi);
+            double lc = t->d * tr[2] < h ? t->d / tr[0] : h / tr[1];
             t->area = lc * w[i].length;
             area += t->area;
             hsum += h * w[i].length;
@@ -145,12 +260,13 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             /* relative velocity of the hull point against the (still) ice */
             double vx = s->u - s->r * w[i].y, vy = s->v + s->r * w[i].x;
             double vnorm = vx * w[i].nx + vy * w[i].ny, vt = vx * w[i].tx + vy * w[i].ty;
-            double phi = w[i].slope, vn1 = vnorm * cos(phi);
+            const double *tr = &hull->trig[3 * i];
+            double cphi = tr[0], sphi = tr[1], vn1 = vnorm * cphi;
             double den = sqrt(vt * vt + vn1 * vn1 + vfloor2);
             double fh = mu * fcr * vt / den;          /* signed: opposes v_t */
             double fvf = mu * fcr * fabs(vn1) / den;
-            double FH = fcr * sin(phi) + fvf * cos(phi); /* horizontal, normal to the waterline */
-            double FV = fcr * cos(phi) - fvf * sin(phi); /* vertical */
+            double FH = fcr * sphi + fvf * cphi; /* horizontal, normal to the waterline */
+            double FV = fcr * cphi - fvf * sphi; /* vertical */
             double fx = -FH * w[i].nx - fh * w[i].tx, fy = -FH * w[i].ny - fh * w[i].ty;
             F[0] += fx;
             F[1] += fy;
@@ -177,7 +293,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
          * nearest edge point, then theta = 2 pi x the fraction of a small circle around it that
          * lies in ice (pi for a straight edge, the wedge angle at a horn between two cusps) */
         double theta = IHI__PI;
-        {
+        if (failure) {
             double gx, gy;
             double pc = ihi__channel_psi_grad(&f->ch, zn->cx, zn->cy, &gx, &gy, &work);
             double gl = hypot(gx, gy);
@@ -186,13 +302,13 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 ex -= pc * gx / gl, ey -= pc * gy / gl;
             /* at the scale of the zone itself: half its chord, and at least 3 cells */
             int32_t ia = zn->first, ib = (zn->first + zn->count - 1) % n;
-            double rho = fmax(3.0 * f->ch.c, 0.5 * hypot(T[ib].px - T[ia].px, T[ib].py - T[ia].py));
+            double chx = T[ib].px - T[ia].px, chy = T[ib].py - T[ia].py;
+            double rho = fmax(3.0 * f->ch.c, 0.5 * sqrt(chx * chx + chy * chy));
             int in = 0;
-            for (int k = 0; k < IHI__THETA_SAMPLES; k++) {
-                double a = 2.0 * IHI__PI * (k + 0.5) / IHI__THETA_SAMPLES;
-                if (ihi__channel_psi(&f->ch, ex + rho * cos(a), ey + rho * sin(a), &work) > 0.0)
+            for (int k = 0; k < IHI__THETA_SAMPLES; k++)
+                if (ihi__channel_psi(&f->ch, ex + rho * theta_dir[k][0], ey + rho * theta_dir[k][1],
+                                     &work) > 0.0)
                     in++;
-            }
             theta = 2.0 * IHI__PI * in / IHI__THETA_SAMPLES;
             if (theta > IHI__PI)
                 theta = IHI__PI; /* a concave (re-entrant) edge fails like a straight one */
@@ -203,7 +319,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         double sfz = area > 0.0 ? sf_sum / area : 1.0;
         zn->pf = pr->bending_coefficient * ihi__sq(theta / IHI__PI) * d->flexural_strength * sfz *
                  zn->h * zn->h;
-        zn->failing = zn->fv >= zn->pf && zn->fv > 0.0;
+        zn->failing = failure && zn->fv >= zn->pf && zn->fv > 0.0;
         out->vertical_force += fv;
         if (zn->failing)
             out->failing_zones++;
@@ -213,16 +329,28 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     out->zones = nz;
 
     /* 4. ice around the hull: coverage of the forward- and side-facing panels */
-    double Dc = pr->coverage_distance > 0.0 ? pr->coverage_distance : 0.25 * hull->part.beam;
     int32_t looked = 0, covered = 0;
     if (pr->buoyancy || pr->clearing) {
         for (int32_t i = 0; i < n; i += 2) {
             if (w[i].nx < -0.5)
                 continue; /* aft-facing: behind the ship is its own open channel */
-            double enx = w[i].nx * c - w[i].ny * sn, eny = w[i].nx * sn + w[i].ny * c;
             looked++;
-            if (ihi__channel_psi(&f->ch, T[i].px + Dc * enx, T[i].py + Dc * eny, &work) > 0.0 ||
-                T[i].contact)
+            if (T[i].contact) {
+                covered++;
+                continue;
+            }
+            if (use && A + B * cache->rc[i] < cache->mc[i])
+                continue; /* the sample is still in open water */
+            double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
+            double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c, psi;
+            if (cache) {
+                if (!panel_psi(&f->ch, ex, ey, A + B * cache->rc[i], &cache->mc[i], &cache->qx[i],
+                               &cache->qy[i], &cache->qm[i], use, &psi, &work))
+                    psi = -1.0;
+            } else {
+                psi = ihi__channel_psi(&f->ch, ex, ey, &work);
+            }
+            if (psi > 0.0)
                 covered++;
         }
     }
@@ -242,6 +370,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         out->total[k] = out->breaking[k] + out->buoyancy[k] + out->clearing[k];
     out->cells_visited = work;
     *nzones = nz;
+    if (cache)
+        cache->valid = 1;
     for (int k = 0; k < 3; k++)
         if (!isfinite(out->total[k]) || !isfinite(out->breaking[k]))
             return IHI_ERR_STEP_FAILED;

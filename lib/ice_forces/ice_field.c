@@ -28,7 +28,10 @@ void ihi_ice_field_def_init(ihi_ice_field_def *d)
     d->edge_nx = 1.0;
     ihi_ice_params *p = &d->params;
     p->bending_coefficient = 3.0;
-    p->cusp_length_coefficient = 1.0 / 6.0;
+    /* 0.3: the top of the published cusp sizes (0.1-0.3 l_c). The dossier recalls 1/6, which
+     * over-predicts straight-run resistance 1.1-2.5 times against Lindqvist and Riska
+     * (docs/validation.md section 5); 0.3 lands within 20 % of them in 8 of 9 cases [D] */
+    p->cusp_length_coefficient = 0.3;
     p->cusp_speed_coefficient = -0.1;
     p->cusp_min_fraction = 0.05;
     p->cusp_max_fraction = 0.5;
@@ -162,7 +165,7 @@ void ihi_ice_field_destroy(ihi_ice_field *f)
     ihi__free(&a, f->grid_copy, f->grid_bytes);
     ihi__free(&a, f->tmp, (size_t)f->scratch_cap * sizeof *f->tmp);
     ihi__free(&a, f->zones, (size_t)f->scratch_cap * sizeof *f->zones);
-    ihi__free(&a, f->shapes, (size_t)f->scratch_cap * sizeof *f->shapes);
+    ihi__free(&a, f->shapes, (size_t)f->shapes_cap * sizeof *f->shapes);
     ihi__free(&a, f, sizeof *f);
 }
 
@@ -242,8 +245,8 @@ int32_t ihi_ice_field_get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out
         return IHI_ERR_STRUCT_SIZE;
     out->bytes = (int64_t)sizeof *f + f->ch.bytes + (int64_t)f->channel_bytes +
                  (int64_t)f->grid_bytes +
-                 (int64_t)f->scratch_cap *
-                     (int64_t)(sizeof *f->tmp + sizeof *f->zones + sizeof *f->shapes);
+                 (int64_t)f->scratch_cap * (int64_t)(sizeof *f->tmp + sizeof *f->zones) +
+                 (int64_t)f->shapes_cap * (int64_t)sizeof *f->shapes;
     out->tiles = f->ch.stored;
     out->broken_tiles = f->ch.collapsed;
     out->breaks = f->breaks;
@@ -254,24 +257,38 @@ int32_t ihi_ice_field_get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out
 }
 
 /* Scratch for one evaluation: grown once to the largest hull seen. */
-static int32_t scratch(ihi_ice_field *f, int32_t n)
+int32_t ihi__ice_scratch(ihi_ice_field *f, int32_t n)
 {
     if (n <= f->scratch_cap)
         return IHI_OK;
     ihi__node_tmp *t = ihi__alloc(&f->alloc, (size_t)n * sizeof *t);
     ihi__zone *z = ihi__alloc(&f->alloc, (size_t)n * sizeof *z);
-    ihi__shape *sh = ihi__alloc(&f->alloc, (size_t)n * sizeof *sh);
-    if (!t || !z || !sh) {
+    if (!t || !z) {
         ihi__free(&f->alloc, t, (size_t)n * sizeof *t);
         ihi__free(&f->alloc, z, (size_t)n * sizeof *z);
-        ihi__free(&f->alloc, sh, (size_t)n * sizeof *sh);
         return IHI_ERR_NOMEM;
     }
     size_t oc = (size_t)f->scratch_cap;
     ihi__free(&f->alloc, f->tmp, oc * sizeof *f->tmp);
     ihi__free(&f->alloc, f->zones, oc * sizeof *f->zones);
-    ihi__free(&f->alloc, f->shapes, oc * sizeof *f->shapes);
-    f->tmp = t, f->zones = z, f->shapes = sh, f->scratch_cap = n;
+    f->tmp = t, f->zones = z, f->scratch_cap = n;
+    return IHI_OK;
+}
+
+/* Room for n more pending shapes. */
+static int32_t shapes_room(ihi_ice_field *f, int32_t n)
+{
+    if (f->nshapes + n <= f->shapes_cap)
+        return IHI_OK;
+    int32_t nc = f->shapes_cap ? f->shapes_cap : 64;
+    while (nc < f->nshapes + n)
+        nc *= 2;
+    ihi__shape *ns = ihi__realloc(&f->alloc, f->shapes, (size_t)f->shapes_cap * sizeof *ns,
+                                  (size_t)nc * sizeof *ns);
+    if (!ns)
+        return IHI_ERR_NOMEM;
+    f->shapes = ns;
+    f->shapes_cap = nc;
     return IHI_OK;
 }
 
@@ -286,28 +303,36 @@ static int32_t check_pose(char *m, size_t c, const ihi_state *s)
     return IHI_OK;
 }
 
-int32_t ihi_ice_field_query(const ihi_ice_field *cf, const ihi_hull *hull, const ihi_state *s,
-                            ihi_ice_forces *out, ihi_ice_node *nodes, int32_t capacity)
+int32_t ihi__ice_query(const ihi_ice_field *cf, const ihi_hull *hull, const ihi_state *s,
+                       ihi__panel_cache *cache, int failure, ihi_ice_forces *out)
 {
-    if (!cf || !hull || !s || !out)
-        return IHI_ERR_NULL;
     ihi_ice_field *f = (ihi_ice_field *)cf; /* scratch only: the geometry is not changed */
-    if (out->struct_size != sizeof *out)
-        return ihi__fail(f->err, sizeof f->err, IHI_ERR_STRUCT_SIZE,
-                         "ihi_ice_forces.struct_size must be set");
     TRY(check_pose(f->err, sizeof f->err, s));
-    if (nodes && capacity < hull->n_nodes)
-        return ihi__fail(f->err, sizeof f->err, IHI_ERR_BUFFER_TOO_SMALL,
-                         "nodes capacity %d is below the hull's %d panels", (int)capacity,
-                         (int)hull->n_nodes);
-    TRY(scratch(f, hull->n_nodes));
+    TRY(ihi__ice_scratch(f, hull->n_nodes));
     int32_t nz;
-    int32_t st = ihi__ice_evaluate(f, hull, s, out, &nz);
+    int32_t st = ihi__ice_evaluate(f, hull, s, cache, failure, out, &nz);
     if (st)
         return ihi__fail(f->err, sizeof f->err, st,
                          st == IHI_ERR_CALLBACK ? "a thickness or strength function returned a "
                                                   "value that is not finite and > 0"
                                                 : "the ice forces are not finite");
+    return IHI_OK;
+}
+
+int32_t ihi_ice_field_query(const ihi_ice_field *cf, const ihi_hull *hull, const ihi_state *s,
+                            ihi_ice_forces *out, ihi_ice_node *nodes, int32_t capacity)
+{
+    if (!cf || !hull || !s || !out)
+        return IHI_ERR_NULL;
+    ihi_ice_field *f = (ihi_ice_field *)cf;
+    if (out->struct_size != sizeof *out)
+        return ihi__fail(f->err, sizeof f->err, IHI_ERR_STRUCT_SIZE,
+                         "ihi_ice_forces.struct_size must be set");
+    if (nodes && capacity < hull->n_nodes)
+        return ihi__fail(f->err, sizeof f->err, IHI_ERR_BUFFER_TOO_SMALL,
+                         "nodes capacity %d is below the hull's %d panels", (int)capacity,
+                         (int)hull->n_nodes);
+    TRY(ihi__ice_query(f, hull, s, NULL, 1, out));
     if (nodes) {
         for (int32_t i = 0; i < hull->n_nodes; i++) {
             const ihi__node_tmp *t = &f->tmp[i];
@@ -341,25 +366,20 @@ static double rng_uniform(uint64_t *s)
     return (double)((x * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
 }
 
-int32_t ihi_ice_field_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
-                             ihi_ice_commit_result *out)
+int32_t ihi__ice_collect(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
+                         ihi__panel_cache *cache, ihi_ice_commit_result *res)
 {
-    if (!f || !hull || !s)
-        return IHI_ERR_NULL;
-    if (out && out->struct_size != sizeof *out)
-        return IHI_ERR_STRUCT_SIZE;
     ihi_ice_forces fr = {.struct_size = sizeof fr};
-    TRY(ihi_ice_field_query(f, hull, s, &fr, NULL, 0));
+    TRY(ihi__ice_query(f, hull, s, cache, 1, &fr));
     const ihi_ice_params *p = &f->def.params;
-    ihi_ice_commit_result res = {.struct_size = sizeof res};
     int32_t n = hull->n_nodes;
     const ihi_waterline_node *w = hull->nodes;
     double c = cos(s->psi), sn = sin(s->psi);
-    /* collect the shapes first, then reserve every tile they may create, so that the
-     * unions cannot fail half way: a commit applies all of its breaks or none */
+    if (shapes_room(f, n + fr.zones))
+        return ihi__fail(f->err, sizeof f->err, IHI_ERR_NOMEM,
+                         "commit: out of memory; the field is unchanged");
     ihi__shape *sh = f->shapes;
-    int32_t nsh = 0;
-    uint64_t rng = f->rng;
+    int32_t nsh = f->nshapes;
     for (int32_t z = 0; z < fr.zones; z++) {
         const ihi__zone *zn = &f->zones[z];
         if (zn->failing) {
@@ -368,14 +388,14 @@ int32_t ihi_ice_field_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_s
             double R = p->cusp_length_coefficient * lc *
                        (1.0 + p->cusp_speed_coefficient * fabs(zn->vn));
             if (p->cusp_scatter > 0.0)
-                R *= 1.0 + p->cusp_scatter * (2.0 * rng_uniform(&rng) - 1.0);
+                R *= 1.0 + p->cusp_scatter * (2.0 * rng_uniform(&f->rng) - 1.0);
             R = ihi__clampd(R, p->cusp_min_fraction * lc, p->cusp_max_fraction * lc);
             sh[nsh].is_box = 0;
             sh[nsh].disc = (ihi__disc){zn->cx, zn->cy, R};
             sh[nsh].r = R;
             nsh++;
-            res.breaks++;
-            res.broken_area += 0.5 * IHI__PI * R * R;
+            res->breaks++;
+            res->broken_area += 0.5 * IHI__PI * R * R;
             continue;
         }
         /* no break: clear the ice crushed through its whole thickness beyond d_sat = h/tan(phi) */
@@ -395,33 +415,77 @@ int32_t ihi_ice_field_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_s
                                      0.5 * (depth1 - depth0), 0.55 * w[i].length};
             sh[nsh].r = hypot(sh[nsh].box.hl, sh[nsh].box.hw);
             nsh++;
-            res.crush_clears++;
+            res->crush_clears++;
         }
     }
+    f->nshapes = nsh;
+    return IHI_OK;
+}
+
+void ihi__ice_discard(ihi_ice_field *f) { f->nshapes = 0; }
+
+static double shape_sd(const ihi__shape *s, ihi__sd_fn *fn, const void **obj, double *cx, double *cy)
+{
+    *fn = s->is_box ? ihi__sd_box : ihi__sd_disc;
+    *obj = s->is_box ? (const void *)&s->box : (const void *)&s->disc;
+    *cx = s->is_box ? s->box.cx : s->disc.cx;
+    *cy = s->is_box ? s->box.cy : s->disc.cy;
+    return s->r;
+}
+
+int32_t ihi__ice_apply(ihi_ice_field *f)
+{
+    /* reserve every tile the unions may create before changing anything, so that a commit
+     * applies all of its breaks or none */
     int32_t need = 0;
-    for (int32_t k = 0; k < nsh; k++) {
-        double cx = sh[k].is_box ? sh[k].box.cx : sh[k].disc.cx;
-        double cy = sh[k].is_box ? sh[k].box.cy : sh[k].disc.cy;
-        need += ihi__channel_new_tiles(&f->ch, cx - sh[k].r, cy - sh[k].r, cx + sh[k].r,
-                                       cy + sh[k].r, sh[k].is_box ? ihi__sd_box : ihi__sd_disc,
-                                       sh[k].is_box ? (const void *)&sh[k].box
-                                                    : (const void *)&sh[k].disc);
+    for (int32_t k = 0; k < f->nshapes; k++) {
+        ihi__sd_fn fn;
+        const void *obj;
+        double cx, cy, r = shape_sd(&f->shapes[k], &fn, &obj, &cx, &cy);
+        need += ihi__channel_new_tiles(&f->ch, cx - r, cy - r, cx + r, cy + r, fn, obj);
     }
     int32_t st = ihi__channel_reserve(&f->ch, need);
-    if (st)
+    if (st) {
+        f->nshapes = 0;
         return ihi__fail(f->err, sizeof f->err, st, "commit: out of memory; the field is unchanged");
-    for (int32_t k = 0; k < nsh; k++) {
-        double cx = sh[k].is_box ? sh[k].box.cx : sh[k].disc.cx;
-        double cy = sh[k].is_box ? sh[k].box.cy : sh[k].disc.cy;
-        st = ihi__channel_union(&f->ch, cx - sh[k].r, cy - sh[k].r, cx + sh[k].r, cy + sh[k].r,
-                                sh[k].is_box ? ihi__sd_box : ihi__sd_disc,
-                                sh[k].is_box ? (const void *)&sh[k].box : (const void *)&sh[k].disc);
-        if (st) /* only a position beyond the grid (1e9 cells out) can get here */
-            return ihi__fail(f->err, sizeof f->err, st, "commit: a break lies outside the grid");
     }
-    f->rng = rng;
-    f->breaks += res.breaks;
+    for (int32_t k = 0; k < f->nshapes; k++) {
+        ihi__sd_fn fn;
+        const void *obj;
+        double cx, cy, r = shape_sd(&f->shapes[k], &fn, &obj, &cx, &cy);
+        st = ihi__channel_union(&f->ch, cx - r, cy - r, cx + r, cy + r, fn, obj);
+        if (st) { /* only a position beyond the grid (1e9 cells out) can get here */
+            f->nshapes = 0;
+            return ihi__fail(f->err, sizeof f->err, st, "commit: a break lies outside the grid");
+        }
+    }
+    f->nshapes = 0;
     f->commits++;
+    return IHI_OK;
+}
+
+int32_t ihi_ice_field_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
+                             ihi_ice_commit_result *out)
+{
+    if (!f || !hull || !s)
+        return IHI_ERR_NULL;
+    if (out && out->struct_size != sizeof *out)
+        return IHI_ERR_STRUCT_SIZE;
+    if (f->locked)
+        return ihi__fail(f->err, sizeof f->err, IHI_ERR_BUSY,
+                         "a ship is stepping in this field: commit after the step");
+    ihi_ice_commit_result res = {.struct_size = sizeof res};
+    uint64_t rng = f->rng;
+    f->nshapes = 0;
+    int32_t st = ihi__ice_collect(f, hull, s, NULL, &res);
+    if (st == IHI_OK)
+        st = ihi__ice_apply(f);
+    if (st) {
+        f->rng = rng;
+        f->nshapes = 0;
+        return st;
+    }
+    f->breaks += res.breaks;
     if (out)
         *out = res;
     return IHI_OK;

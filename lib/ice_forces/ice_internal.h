@@ -36,17 +36,60 @@ struct ihi_ice_field {
     double lc;              /* characteristic length at the nominal thickness */
     uint64_t rng;
     int32_t breaks, commits;
+    int32_t locked;         /* a ship is stepping in the field */
     /* scratch of one evaluation (the field is used by one thread at a time) */
     ihi__node_tmp *tmp;
     ihi__zone *zones;
-    ihi__shape *shapes;
+    ihi__shape *shapes;  /* pending shapes of a commit */
+    int32_t nshapes, shapes_cap;
     int32_t scratch_cap;
     char err[IHI__MSG_CAP];
 };
 
+/* Per-ship cache of open-water margins. The field only ever loses ice (a
+ * union lowers psi), so a panel found m metres inside open water stays in
+ * open water until it has moved about m. Margins are kept relative to a
+ * reference pose: since then any panel has moved at most |d position| +
+ * |d heading| r_i (r_i its distance from midship), so the test that skips its
+ * lookup is one multiply-add. Valid only within one call that holds the
+ * field (the caller sets valid = 0 at the start of each such call). A skip
+ * never changes a result. */
+typedef struct ihi__panel_cache {
+    int32_t n, valid;
+    double rx, ry, rpsi;  /* reference pose */
+    double dc;            /* coverage distance the sample radii were made for */
+    double *m, *mc;       /* margins relative to the reference pose (0: test further) */
+    double *r, *rc;       /* distances from midship */
+    double *px, *py, *pm; /* each panel's own last lookup: position and margin there */
+    double *qx, *qy, *qm; /* the same for the coverage samples */
+} ihi__panel_cache;
+
+IHI__HIDDEN int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a,
+                                          const ihi_hull *h);
+IHI__HIDDEN void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a);
+
 /* Evaluate the ice forces; fills the field's scratch (nodes and zones). */
+/* failure = 1 also decides which zones fail in bending (theta, P_f); the
+ * forces do not depend on it, so the RK stages skip it. */
 IHI__HIDDEN int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *h,
-                                      const ihi_state *s, ihi_ice_forces *out, int32_t *nzones);
+                                      const ihi_state *s, ihi__panel_cache *cache, int failure,
+                                      ihi_ice_forces *out, int32_t *nzones);
+
+/* Scratch of one evaluation, grown to n panels. */
+IHI__HIDDEN int32_t ihi__ice_scratch(ihi_ice_field *f, int32_t n);
+
+/* Query with an optional cache (the public query passes none). */
+IHI__HIDDEN int32_t ihi__ice_query(const ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
+                                   ihi__panel_cache *cache, int failure, ihi_ice_forces *out);
+
+/* Two-phase commit: collect the shapes of the breaks found at a state
+ * (appending to the field's commit list), then apply every collected shape
+ * at once. Ships collected against the same field state give the same field
+ * whatever their order (unions commute). */
+IHI__HIDDEN int32_t ihi__ice_collect(ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
+                                     ihi__panel_cache *cache, ihi_ice_commit_result *res);
+IHI__HIDDEN int32_t ihi__ice_apply(ihi_ice_field *f);
+IHI__HIDDEN void ihi__ice_discard(ihi_ice_field *f);
 IHI__HIDDEN double ihi__ice_thickness(const ihi_ice_field *f, double x, double y);
 IHI__HIDDEN double ihi__ice_strength_factor(const ihi_ice_field *f, double x, double y);
 IHI__HIDDEN double ihi__char_length(double E, double h, double nu, double rho_w);

@@ -306,6 +306,7 @@ static int32_t prepare(ihi_ship *s, const ihi_ship_def *d, char *m, size_t c)
 
 static void prop_bollard(ihi__prop *p)
 {
+    ihi__prop_prepare(p);
     if (p->d.count == 0) {
         p->kt0 = p->kq0 = 0.0;
         return;
@@ -392,6 +393,11 @@ int32_t ihi_ship_create(const ihi_ship_def *def, ihi_ship **out)
     }
     s->prop.d = s->def.propeller;
     prop_bollard(&s->prop);
+    if (ihi__panel_cache_init(&s->cache, a, def->hull)) {
+        ihi__free(a, s->tables, s->tables_bytes);
+        ihi__free(a, s, sizeof *s);
+        return IHI_ERR_NOMEM;
+    }
     s->hull = ihi__hull_retain((ihi_hull *)def->hull);
     s->st = def->initial;
     s->rudder_order = def->initial.rudder;
@@ -407,6 +413,7 @@ void ihi_ship_destroy(ihi_ship *s)
     if (!s)
         return;
     ihi_allocator a = s->alloc;
+    ihi__panel_cache_free(&s->cache, &a);
     ihi__hull_release(s->hull);
     ihi__free(&a, s->tables, s->tables_bytes);
     ihi__free(&a, s, sizeof *s);
@@ -528,7 +535,8 @@ static double resistance(const ihi_ship *s, double U, ihi_holtrop_result *hr)
     }
 }
 
-int32_t ihi__ship_eval(const ihi_ship *s, const ihi_state *st, ihi_forces *f)
+int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_cache *cache,
+                       const ihi_state *st, ihi_forces *f)
 {
     uint32_t size = f->struct_size;
     memset(f, 0, sizeof *f);
@@ -595,6 +603,21 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_state *st, ihi_forces *f)
         f->external[0] += ex, f->external[1] += ey, f->external[2] += en;
     }
 
+    if (ice) {
+        ihi_ice_forces fi = {.struct_size = sizeof fi};
+        /* forces only: which zones would fail matters at the commit, not here */
+        int32_t rc = ihi__ice_query(ice, s->hull, st, cache, 0, &fi);
+        if (rc)
+            return rc;
+        for (int k = 0; k < 3; k++) {
+            f->ice[k] = fi.total[k];
+            f->ice_breaking[k] = fi.breaking[k];
+            f->ice_buoyancy[k] = fi.buoyancy[k];
+            f->ice_clearing[k] = fi.clearing[k];
+        }
+        f->ice_contact_nodes = fi.contact_nodes;
+        f->ice_failing_zones = fi.failing_zones;
+    }
     for (int k = 0; k < 3; k++)
         f->total[k] = f->hull[k] + f->resistance[k] + f->propeller[k] + f->rudder[k] +
                       f->external[k] + f->ice[k];
@@ -627,14 +650,15 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_state *st, ihi_forces *f)
     }
     f->rudder_angle = st->rudder;
     const double *all = f->hull;
-    size_t nvals = (size_t)((&f->rudder_normal_force - all) + 1);
+    size_t nvals = (size_t)((&f->ice_clearing[2] - all) + 1);
     for (size_t i = 0; i < nvals; i++)
         if (!isfinite(all[i]))
             return IHI_ERR_STEP_FAILED;
     return IHI_OK;
 }
 
-int32_t ihi_ship_query_forces(const ihi_ship *s, const ihi_state *state, ihi_forces *out)
+int32_t ihi_ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,
+                                     const ihi_state *state, ihi_forces *out)
 {
     if (!s || !out)
         return IHI_ERR_NULL;
@@ -646,7 +670,12 @@ int32_t ihi_ship_query_forces(const ihi_ship *s, const ihi_state *state, ihi_for
         if (st)
             return st;
     }
-    return ihi__ship_eval(s, state ? state : &s->st, out);
+    return ihi__ship_eval(s, ice, NULL, state ? state : &s->st, out);
+}
+
+int32_t ihi_ship_query_forces(const ihi_ship *s, const ihi_state *state, ihi_forces *out)
+{
+    return ihi_ship_query_forces_in_ice(s, NULL, state, out);
 }
 
 /* Actuator motion toward an order at a limited rate, over time tau. */
@@ -659,7 +688,8 @@ static double move_toward(double x, double target, double rate, double tau)
 }
 
 typedef struct step_ctx {
-    const ihi_ship *s;
+    ihi_ship *s;
+    const ihi_ice_field *ice;
     ihi_state base;
 } step_ctx;
 
@@ -682,7 +712,7 @@ static int32_t deriv(double t, const double *y, double *dy, void *ctx)
     ihi_state st;
     stage_state(c, t, y, &st);
     ihi_forces f = {.struct_size = sizeof f};
-    int32_t rc = ihi__ship_eval(c->s, &st, &f);
+    int32_t rc = ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &st, &f);
     if (rc)
         return rc;
     double cp = cos(st.psi), sp = sin(st.psi);
@@ -695,9 +725,8 @@ static int32_t deriv(double t, const double *y, double *dy, void *ctx)
     return 0;
 }
 
-int32_t ihi_ship_step(ihi_ship *s, double dt)
+static int32_t check_dt(ihi_ship *s, double dt)
 {
-    GUARD(s);
     if (!isfinite(dt) || !(dt > 0.0))
         return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE, "dt must be > 0, got %g",
                          dt);
@@ -706,28 +735,136 @@ int32_t ihi_ship_step(ihi_ship *s, double dt)
                          "dt %g s exceeds max_dt %g s (the integrator's stated stability "
                          "limit for this ship; raise ihi_ship_def.max_dt to override)",
                          dt, s->max_dt);
-    step_ctx c = {s, s->st};
+    return IHI_OK;
+}
+
+/* Integrate one step into *nst without changing the ship or the field. */
+static int32_t advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_state *nst)
+{
+    step_ctx c = {s, ice, s->st};
     double y0[6] = {s->st.x0, s->st.y0, s->st.psi, s->st.u, s->st.v, s->st.r}, y1[6];
     int32_t rc = s->stepper->step(deriv, &c, s->st.t, dt, 6, 3, y0, y1);
     if (rc == IHI_OK)
         for (int i = 0; i < 6; i++)
             if (!isfinite(y1[i]))
                 rc = IHI_ERR_STEP_FAILED;
-    if (rc) {
+    if (rc)
         return ihi__fail(s->err, sizeof s->err, rc,
-                         rc == IHI_ERR_CALLBACK ? "the external force callback failed at t = %g"
-                                                : "the step from t = %g gave a non-finite "
-                                                  "state; the state is unchanged",
+                         rc == IHI_ERR_CALLBACK
+                             ? "a callback (external force, ice thickness or strength) failed "
+                               "at t = %g"
+                             : "the step from t = %g gave a non-finite state; the state is "
+                               "unchanged",
                          s->st.t);
-    }
-    ihi_state nst;
-    stage_state(&c, s->st.t + dt, y1, &nst);
+    stage_state(&c, s->st.t + dt, y1, nst);
     if (s->def.propeller.count > 0 && s->prop_mode != IHI_PROPULSION_RPS) {
         ihi_forces f = {.struct_size = sizeof f};
-        if (ihi__ship_eval(s, &nst, &f) == IHI_OK)
-            nst.rps = f.rps;
+        if (ihi__ship_eval(s, NULL, NULL, nst, &f) == IHI_OK) /* n depends on the inflow only */
+            nst->rps = f.rps;
     }
+    return IHI_OK;
+}
+
+int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt, int keep_cache)
+{
+    TRY(check_dt(s, dt));
+    if (!keep_cache)
+        s->cache.valid = 0;
+    if (ice && ice->locked)
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_BUSY, "the ice field is in use by a step");
+    if (ice)
+        ice->locked = 1;
+    ihi_state nst;
+    int32_t rc = advance(s, ice, dt, &nst);
+    if (rc == IHI_OK && ice) {
+        /* the breaks found at the accepted state, committed once */
+        ihi_ice_commit_result res = {.struct_size = sizeof res};
+        uint64_t rng = ice->rng;
+        ice->nshapes = 0;
+        rc = ihi__ice_collect(ice, s->hull, &nst, &s->cache, &res);
+        if (rc == IHI_OK)
+            rc = ihi__ice_apply(ice);
+        if (rc) {
+            ice->rng = rng;
+            ice->nshapes = 0;
+            (void)ihi__fail(s->err, sizeof s->err, rc, "the ice commit failed: %s",
+                            ice->err);
+        } else {
+            ice->breaks += res.breaks;
+        }
+    }
+    if (ice)
+        ice->locked = 0;
+    if (rc)
+        return rc;
     s->st = nst;
+    return IHI_OK;
+}
+
+int32_t ihi_ship_step_in_ice(ihi_ship *s, ihi_ice_field *ice, double dt)
+{
+    GUARD(s);
+    return ihi__ship_step(s, ice, dt, 0);
+}
+
+int32_t ihi_ship_step(ihi_ship *s, double dt)
+{
+    GUARD(s);
+    return ihi__ship_step(s, NULL, dt, 0);
+}
+
+#define IHI__FLEET_MAX 64
+
+int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice, double dt)
+{
+    if (!ships)
+        return IHI_ERR_NULL;
+    if (count < 1 || count > IHI__FLEET_MAX)
+        return IHI_ERR_OUT_OF_RANGE;
+    for (int32_t i = 0; i < count; i++) {
+        ihi_ship *s = ships[i];
+        GUARD(s);
+        for (int32_t j = 0; j < i; j++)
+            if (ships[j] == s)
+                return ihi__fail(s->err, sizeof s->err, IHI_ERR_INCONSISTENT,
+                                 "the same ship appears twice in the fleet");
+        TRY(check_dt(s, dt));
+    }
+    if (ice && ice->locked)
+        return IHI_ERR_BUSY;
+    ihi_state nst[IHI__FLEET_MAX];
+    int32_t rc = IHI_OK;
+    if (ice)
+        ice->locked = 1;
+    for (int32_t i = 0; i < count && rc == IHI_OK; i++) {
+        ships[i]->cache.valid = 0;
+        rc = advance(ships[i], ice, dt, &nst[i]);
+    }
+    if (rc == IHI_OK && ice) {
+        /* every ship's breaks against the same field, then all applied together */
+        uint64_t rng = ice->rng;
+        int32_t breaks = 0;
+        ice->nshapes = 0;
+        for (int32_t i = 0; i < count && rc == IHI_OK; i++) {
+            ihi_ice_commit_result res = {.struct_size = sizeof res};
+            rc = ihi__ice_collect(ice, ships[i]->hull, &nst[i], &ships[i]->cache, &res);
+            breaks += res.breaks;
+        }
+        if (rc == IHI_OK)
+            rc = ihi__ice_apply(ice);
+        if (rc) {
+            ice->rng = rng;
+            ice->nshapes = 0;
+        } else {
+            ice->breaks += breaks;
+        }
+    }
+    if (ice)
+        ice->locked = 0;
+    if (rc)
+        return rc;
+    for (int32_t i = 0; i < count; i++)
+        ships[i]->st = nst[i];
     return IHI_OK;
 }
 
@@ -748,11 +885,11 @@ int32_t ihi_ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps)
     double lo = 0.0, hi = s->def.propeller.max_rps;
     ihi_forces f = {.struct_size = sizeof f};
     st.rps = hi;
-    if (ihi__ship_eval(&tmp, &st, &f) != IHI_OK || f.total[0] < 0.0)
+    if (ihi__ship_eval(&tmp, NULL, NULL, &st, &f) != IHI_OK || f.total[0] < 0.0)
         return IHI_ERR_NO_CONVERGENCE;
     for (int it = 0; it < 200 && hi - lo > 1e-13 * s->def.propeller.max_rps; it++) {
         st.rps = 0.5 * (lo + hi);
-        if (ihi__ship_eval(&tmp, &st, &f) != IHI_OK)
+        if (ihi__ship_eval(&tmp, NULL, NULL, &st, &f) != IHI_OK)
             return IHI_ERR_NO_CONVERGENCE;
         if (f.total[0] < 0.0)
             lo = st.rps;

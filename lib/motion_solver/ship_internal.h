@@ -6,6 +6,7 @@
 #include "core/core.h"
 #include "hull/hull_internal.h"
 #include "ihi/ship.h"
+#include "ice_forces/ice_internal.h"
 #include "integrators/integrator.h"
 #include "propulsion/propulsion.h"
 #include "resistance/resistance.h"
@@ -28,10 +29,17 @@ struct ihi_ship {
     double prop_value;
     double ext[3];
     int32_t busy;            /* inside a user callback */
+    ihi__panel_cache cache;  /* open-water margins of the panels (ice only) */
     char err[IHI__MSG_CAP];
 };
 
-/* Forces and accelerations at a full state (actuators included). */
-IHI__HIDDEN int32_t ihi__ship_eval(const ihi_ship *s, const ihi_state *st, ihi_forces *f);
+/* Forces and accelerations at a full state (actuators included), in an ice
+ * field or open water (ice NULL). */
+IHI__HIDDEN int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice,
+                                   ihi__panel_cache *cache, const ihi_state *st, ihi_forces *f);
+
+/* One step; keep_cache = 1 keeps the panel cache of the previous step (only
+ * within a call that holds the field throughout, such as a run). */
+IHI__HIDDEN int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt, int keep_cache);
 
 #endif

@@ -2,8 +2,11 @@
  * "est." here and in the notes (docs/presets.md repeats them). */
 #include <string.h>
 
+#include <math.h>
+
 #include "core/core.h"
 #include "ihi/presets.h"
+#include "propulsion/propulsion.h"
 
 typedef struct preset {
     const char *name;
@@ -102,6 +105,92 @@ static void kvlcc2_l7_ship(ihi_ship_def *d)
     d->resistance.kinematic_viscosity = 1.14e-6; /* fresh water, 15 deg C */
 }
 
+
+/* ---- icebreakers: public particulars (ships.md); every other value est. ---- */
+
+typedef struct icebreaker {
+    double loa, lpp, beam, draft, tonnes;      /* lpp 0 = 0.92 LOA (est.) */
+    double stem_deg, entrance_deg;             /* est. unless noted */
+    double midbody, stern;                     /* m; 0 = 0.40 L, 0.22 L (est.) */
+    double diameter, power_each;               /* propeller D (m), delivered power per shaft (W) */
+    double pitch_ratio;
+    double rudder_area_each;                   /* m^2; 0 = 0.0125 L T (est.) */
+} icebreaker;
+
+static const icebreaker HEALY = {128.0, 0.0, 25.0, 8.9, 16000.0, 22.0, 30.0, 0.0, 0.0, 5.18, 11.2e6, 0.9, 0.0};
+static const icebreaker TERRY_FOX = {88.0, 0.0, 17.8, 8.3, 7000.0, 22.0, 30.0, 0.0, 0.0, 4.1, 8.5e6, 0.9, 0.0};
+static const icebreaker RADISSON = {98.3, 0.0, 19.5, 7.2, 8300.0, 22.0, 30.0, 0.0, 0.0, 4.1, 5.05e6, 0.9, 0.0};
+static const icebreaker MACKINAW = {73.0, 0.0, 17.8, 4.9, 3500.0, 25.0, 35.0, 0.0, 0.0, 3.05, 3.4e6, 0.9, 0.0};
+static const icebreaker ARAON = {111.0, 0.0, 19.0, 6.8, 7500.0, 22.0, 30.0, 0.0, 0.0, 3.9, 5.0e6, 0.9, 0.0};
+static const icebreaker AGULHAS = {121.6, 121.6, 22.0, 7.15, 12500.0, 20.0, 33.0, 61.0, 28.1, 4.5, 4.5e6, 1.0, 10.24};
+
+static void ib_hull(const icebreaker *b, ihi_hull_def *d)
+{
+    d->lpp = b->lpp > 0.0 ? b->lpp : 0.92 * b->loa;
+    d->beam = b->beam;
+    d->draft_fore = d->draft_aft = b->draft;
+    d->displacement_volume = b->tonnes * 1000.0 / 1025.0;
+    d->bow.stem_angle = ihi__deg(b->stem_deg);
+    d->bow.entrance_angle = ihi__deg(b->entrance_deg);
+    d->bow.side_slope = ihi__deg(90.0);
+    d->bow.parallel_midbody_length = b->midbody > 0.0 ? b->midbody : 0.40 * d->lpp;
+    d->bow.stern_length = b->stern > 0.0 ? b->stern : 0.22 * d->lpp;
+    d->bow.stern_angle = ihi__deg(20.0);
+    d->bow.transom_breadth_ratio = 0.6;
+    d->stern_coefficient = 0.0;
+}
+
+static void ib_ship(const icebreaker *b, ihi_ship_def *d)
+{
+    double L = b->lpp > 0.0 ? b->lpp : 0.92 * b->loa;
+    d->hydro.estimate = 1; /* Inoue/Kijima linear derivatives, Clarke added masses */
+    d->resistance.model = IHI_RESISTANCE_HOLTROP_1984;
+    ihi_propeller_def *p = &d->propeller;
+    p->count = 2;
+    p->model = IHI_PROPELLER_BSERIES;
+    p->diameter = b->diameter;
+    p->pitch_ratio = b->pitch_ratio;
+    p->area_ratio = 0.6;
+    p->blades = 4;
+    p->y = 0.25 * b->beam;
+    p->x_prime = -0.45;
+    p->wake_model = IHI_WAKE_HOLTROP; /* twin-screw estimates */
+    /* the revolutions limit: 15 % above where the rated power is absorbed at the bollard, so that
+     * the rated power can still be absorbed at speed (diesel-electric drives hold it over a range
+     * of revolutions) */
+    double kt0, kq0;
+    ihi__bseries(0.0, p->pitch_ratio, p->area_ratio, p->blades, 0.0, &kt0, &kq0);
+    double D5 = pow(b->diameter, 5.0);
+    p->max_rps = 1.15 * cbrt(b->power_each / (2.0 * IHI__PI * 1025.0 * D5 * kq0));
+    ihi_rudder_def *r = &d->rudder;
+    r->count = 2;
+    r->y = 0.25 * b->beam;
+    r->area = b->rudder_area_each > 0.0 ? b->rudder_area_each : 0.0125 * L * b->draft;
+    r->span = 0.7 * b->draft;
+    r->max_angle = ihi__deg(35.0);
+    r->rate = ihi__deg(2.32);
+}
+
+#define IB(name, data)                                                   \
+    static void name##_hull(ihi_hull_def *d) { ib_hull(&data, d); }     \
+    static void name##_ship(ihi_ship_def *d) { ib_ship(&data, d); }
+IB(healy, HEALY)
+IB(terry_fox, TERRY_FOX)
+IB(radisson, RADISSON)
+IB(mackinaw, MACKINAW)
+IB(araon, ARAON)
+IB(agulhas, AGULHAS)
+#undef IB
+
+
+#define IB_NOTES                                                                                 \
+    " Estimated (not public): L_pp = 0.92 LOA; stem 22 deg and waterline entrance 30 deg; "    \
+    "parallel midbody 0.40 L and stern 0.22 L; vertical sides; two 4-blade B-series "          \
+    "propellers with P/D 0.9 and A_E/A_0 0.6; max_rps where the rated power is absorbed at "   \
+    "the bollard (+15 %); twin rudders of 0.0125 L T each, span 0.7 T; hull derivatives from "  \
+    "Inoue/Kijima (merchant-ship regression) and Clarke added masses; Holtrop 1984 resistance " \
+    "and twin-screw wake."
+
 static const preset presets[] = {
     {"kvlcc2",
      "KVLCC2 full scale, MMG standard (Yasukawa & Yoshimura 2015, J. Mar. Sci. Technol. 20). "
@@ -113,6 +202,35 @@ static const preset presets[] = {
      "as published; rudder rate 15.8 deg/s (SIMMAN 2020). Estimated: the waterline shape, "
      "max_rps 30. C_b from the volume is 0.800 (the paper rounds to 0.810).",
      kvlcc2_l7_hull, kvlcc2_l7_ship},
+    {"healy",
+     "USCGC Healy (WAGB-20): LOA 128 m, B 25 m, T 8.9 m, ~16,000 t, 2 shafts, 2 x 11.2 MW, twin "
+     "rudders (public). Propeller D 5.18 m is estimated." IB_NOTES,
+     healy_hull, healy_ship},
+    {"terry_fox",
+     "CCGS Terry Fox: LOA 88 m, B 17.8 m, T 8.3 m, ~7,000 t, 2 shafts, ~17 MW (public). The "
+     "controllable-pitch propellers are modelled as fixed pitch; D 4.1 m is estimated." IB_NOTES,
+     terry_fox_hull, terry_fox_ship},
+    {"pierre_radisson",
+     "CCGS Pierre Radisson (R-class): L 98.3 m (taken as LOA), B 19.5 m, T 7.2 m, ~8,300 t, "
+     "diesel-electric, 2 shafts, 2 x 5.05 MW (public). D 4.1 m is estimated." IB_NOTES,
+     radisson_hull, radisson_ship},
+    {"mackinaw",
+     "USCGC Mackinaw (WLBB-30): L 73 m (taken as LOA), B 17.8 m, T 4.9 m, ~3,500 t, two "
+     "Azipods, fixed pitch, D 3.05 m, ~3.4 MW each (public). The pods are modelled as "
+     "propellers with rudders behind them (a steerable pod is not yet a thruster here); stem 25 "
+     "deg and entrance 35 deg are estimated." IB_NOTES,
+     mackinaw_hull, mackinaw_ship},
+    {"araon",
+     "IBRV Araon: LOA 111 m, B 19.0 m, T 6.8 m, ~7,500 t, two Azipods, 10 MW total (public). "
+     "Pods modelled as propellers with rudders; D 3.9 m is estimated." IB_NOTES,
+     araon_hull, araon_ship},
+    {"agulhas_ii",
+     "S.A. Agulhas II: L_wl 121.6 m (used as L_pp), B 22.0 m, T 7.15 m, 12,500 t, stem 20 deg, "
+     "waterline entrance 33 deg, parallel midbody 61 m and bow 32.5 m, propeller D 4.5 m, "
+     "9,000 kW, P/D up to 1.14 (taken 1.0), rudder area 10.24 m^2 (public). Estimated: two "
+     "shafts of 4.5 MW, two rudders of 10.24 m^2, vertical midbody sides with the parametric "
+     "bow's Lindqvist normal angle (published flare: 37 deg at +48 m, 26 deg at +59 m)." IB_NOTES,
+     agulhas_hull, agulhas_ship},
 };
 
 static const preset *find(const char *name)
@@ -163,4 +281,21 @@ int32_t ihi_preset_ship_def(const char *name, const ihi_hull *hull, ihi_ship_def
     p->ship(out);
     out->hull = hull;
     return IHI_OK;
+}
+
+int32_t ihi_preset_power(const char *name, double *out)
+{
+    if (!name || !out)
+        return IHI_ERR_NULL;
+    static const struct {
+        const char *name;
+        const icebreaker *b;
+    } t[] = {{"healy", &HEALY},       {"terry_fox", &TERRY_FOX}, {"pierre_radisson", &RADISSON},
+             {"mackinaw", &MACKINAW}, {"araon", &ARAON},         {"agulhas_ii", &AGULHAS}};
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
+        if (strcmp(t[i].name, name) == 0) {
+            *out = t[i].b->power_each;
+            return IHI_OK;
+        }
+    return find(name) ? IHI_ERR_UNSUPPORTED : IHI_ERR_NOT_FOUND;
 }

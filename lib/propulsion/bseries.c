@@ -119,24 +119,46 @@ static double poly(const term *tm, int n, double j, double pd, double ae, double
     return sum;
 }
 
+void ihi__bseries_cubic(double pd, double ae, int z, double kt[4], double kq[4])
+{
+    double zz = (double)z;
+    for (int k = 0; k < 4; k++)
+        kt[k] = kq[k] = 0.0;
+    for (int i = 0; i < 39; i++)
+        kt[kt_terms[i].s] += kt_terms[i].c * ipow(pd, kt_terms[i].t) * ipow(ae, kt_terms[i].u) *
+                             ipow(zz, kt_terms[i].v);
+    for (int i = 0; i < 47; i++)
+        kq[kq_terms[i].s] += kq_terms[i].c * ipow(pd, kq_terms[i].t) * ipow(ae, kq_terms[i].u) *
+                             ipow(zz, kq_terms[i].v);
+}
+
+void ihi__bseries_reynolds(double j, double pd, double ae, int z, double rn, double *dkt,
+                           double *dkq)
+{
+    double zz = (double)z;
+    double c = log10(rn) - 0.301, c2 = c * c, j2 = j * j, pd2 = pd * pd;
+    double pd3 = pd2 * pd, pd6 = pd3 * pd3, ae2 = ae * ae;
+    *dkt = 0.000353485 - 0.00333758 * ae * j2 - 0.00478125 * ae * pd * j +
+           0.000257792 * c2 * ae * j2 + 0.0000643192 * c * pd6 * j2 -
+           0.0000110636 * c2 * pd6 * j2 - 0.0000276305 * c2 * zz * ae * j2 +
+           0.0000954 * c * zz * ae * pd * j + 0.0000032049 * c * zz * zz * ae * pd3 * j;
+    *dkq = -0.000591412 + 0.00696898 * pd - 0.0000666654 * zz * pd6 + 0.0160818 * ae2 -
+           0.000938091 * c * pd - 0.00059593 * c * pd2 + 0.0000782099 * c2 * pd2 +
+           0.0000052199 * c * zz * ae * j2 - 0.00000088528 * c2 * zz * ae * pd * j +
+           0.0000230171 * c * zz * pd6 - 0.00000184341 * c2 * zz * pd6 -
+           0.00400252 * c * ae2 + 0.000220915 * c2 * ae2;
+}
+
 void ihi__bseries(double j, double pd, double ae, int z, double rn, double *kt, double *kq)
 {
     double zz = (double)z;
     double t = poly(kt_terms, 39, j, pd, ae, zz);
     double q = poly(kq_terms, 47, j, pd, ae, zz);
-    if (rn > 2e6) {
-        /* Oosterveld & van Oossanen (1975) Reynolds correction, c = log10 Rn - 0.301 */
-        double c = log10(rn) - 0.301, c2 = c * c, j2 = j * j, pd2 = pd * pd;
-        double pd3 = pd2 * pd, pd6 = pd3 * pd3, ae2 = ae * ae;
-        t += 0.000353485 - 0.00333758 * ae * j2 - 0.00478125 * ae * pd * j +
-             0.000257792 * c2 * ae * j2 + 0.0000643192 * c * pd6 * j2 -
-             0.0000110636 * c2 * pd6 * j2 - 0.0000276305 * c2 * zz * ae * j2 +
-             0.0000954 * c * zz * ae * pd * j + 0.0000032049 * c * zz * zz * ae * pd3 * j;
-        q += -0.000591412 + 0.00696898 * pd - 0.0000666654 * zz * pd6 + 0.0160818 * ae2 -
-             0.000938091 * c * pd - 0.00059593 * c * pd2 + 0.0000782099 * c2 * pd2 +
-             0.0000052199 * c * zz * ae * j2 - 0.00000088528 * c2 * zz * ae * pd * j +
-             0.0000230171 * c * zz * pd6 - 0.00000184341 * c2 * zz * pd6 -
-             0.00400252 * c * ae2 + 0.000220915 * c2 * ae2;
+    if (rn > 2e6) { /* Oosterveld & van Oossanen (1975) Reynolds correction */
+        double dt, dq;
+        ihi__bseries_reynolds(j, pd, ae, z, rn, &dt, &dq);
+        t += dt;
+        q += dq;
     }
     *kt = t;
     *kq = q;

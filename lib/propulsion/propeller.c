@@ -27,14 +27,19 @@ void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *
         q = interp(d->table_j, d->table_kq, d->table_count, j);
         break;
     default: {
-        double rn = 0.0;
+        t = p->ktc[0] + j * (p->ktc[1] + j * (p->ktc[2] + j * p->ktc[3]));
+        q = p->kqc[0] + j * (p->kqc[1] + j * (p->kqc[2] + j * p->kqc[3]));
         if (d->reynolds_correction) {
             /* Rn at 0.75 R: chord c_0.75 = 2.073 (A_E/A_0) D / Z */
             double c = 2.073 * d->area_ratio * d->diameter / d->blades;
-            double vr = hypot(va, 0.75 * IHI__PI * n * d->diameter);
-            rn = c * vr / p->nu;
+            double vr = sqrt(va * va + ihi__sq(0.75 * IHI__PI * n * d->diameter));
+            double rn = c * vr / p->nu;
+            if (rn > 2e6) {
+                double dt, dq;
+                ihi__bseries_reynolds(j, d->pitch_ratio, d->area_ratio, d->blades, rn, &dt, &dq);
+                t += dt, q += dq;
+            }
         }
-        ihi__bseries(j, d->pitch_ratio, d->area_ratio, d->blades, rn, &t, &q);
         break;
     }
     }
@@ -45,6 +50,12 @@ void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *
     }
     *kt = t;
     *kq = q;
+}
+
+void ihi__prop_prepare(ihi__prop *p)
+{
+    if (p->d.model == IHI_PROPELLER_BSERIES)
+        ihi__bseries_cubic(p->d.pitch_ratio, p->d.area_ratio, p->d.blades, p->ktc, p->kqc);
 }
 
 double ihi__prop_wake(const ihi__prop *p, double beta, double r_prime)
@@ -84,27 +95,46 @@ void ihi__prop_eval(const ihi__prop *p, double n, double va, ihi__prop_out *o)
     }
 }
 
-/* Solve g(n) = target for n in [0, nmax] (g increasing from g(0) = 0) by
- * bisection with a secant step; returns nmax when g(nmax) < target. */
+static double g_of(const ihi__prop *p, double n, double va, int power)
+{
+    ihi__prop_out o;
+    ihi__prop_eval(p, n, va, &o);
+    return power ? 2.0 * IHI__PI * n * o.torque / p->eta_r : o.thrust;
+}
+
+/* Solve g(n) = target for n in [0, nmax] (g increasing from g(0) <= 0): the
+ * secant method kept inside a shrinking bracket (Illinois false position), a
+ * few evaluations instead of a bisection's forty. Returns nmax when
+ * g(nmax) < target (the machine's limit). */
 static double solve_rps(const ihi__prop *p, double va, double target, int power)
 {
-    double nmax = p->d.max_rps, lo = 0.0, hi = nmax;
-    ihi__prop_out o;
-    ihi__prop_eval(p, hi, va, &o);
-    double ghi = power ? 2.0 * IHI__PI * hi * o.torque / p->eta_r : o.thrust;
-    if (ghi <= target)
+    double nmax = p->d.max_rps;
+    double ghi = g_of(p, nmax, va, power) - target;
+    if (ghi <= 0.0)
         return nmax;
-    double n = 0.5 * (lo + hi);
-    for (int it = 0; it < 200 && hi - lo > 1e-12 * nmax; it++) {
-        n = 0.5 * (lo + hi);
-        ihi__prop_eval(p, n, va, &o);
-        double g = power ? 2.0 * IHI__PI * n * o.torque / p->eta_r : o.thrust;
-        if (g < target)
-            lo = n;
-        else
-            hi = n;
+    double lo = 0.0, hi = nmax, glo = -target; /* g(0) = 0 */
+    int side = 0;
+    double n = hi;
+    for (int it = 0; it < 100; it++) {
+        n = (lo * ghi - hi * glo) / (ghi - glo);
+        if (!(n > lo && n < hi))
+            n = 0.5 * (lo + hi);
+        double gn = g_of(p, n, va, power) - target;
+        if (fabs(gn) <= 1e-12 * target || hi - lo <= 1e-13 * nmax)
+            return n;
+        if (gn < 0.0) {
+            lo = n, glo = gn;
+            if (side == -1)
+                ghi *= 0.5;
+            side = -1;
+        } else {
+            hi = n, ghi = gn;
+            if (side == 1)
+                glo *= 0.5;
+            side = 1;
+        }
     }
-    return 0.5 * (lo + hi);
+    return n;
 }
 
 double ihi__prop_rps_for_power(const ihi__prop *p, double va, double power)

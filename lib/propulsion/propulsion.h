@@ -10,6 +10,11 @@
 
 IHI__HIDDEN void ihi__bseries(double j, double pd, double ae, int z, double rn, double *kt,
                               double *kq);
+/* The same polynomials collapsed to cubics in J for fixed P/D, A_E/A_0, Z
+ * (exact: J appears only to powers 0-3), and the Reynolds correction alone. */
+IHI__HIDDEN void ihi__bseries_cubic(double pd, double ae, int z, double kt[4], double kq[4]);
+IHI__HIDDEN void ihi__bseries_reynolds(double j, double pd, double ae, int z, double rn,
+                                       double *dkt, double *dkq);
 
 /* Propeller model ready for evaluation (tables owned by the ship). */
 typedef struct ihi__prop {
@@ -17,7 +22,11 @@ typedef struct ihi__prop {
     double rho, nu, L;
     double w0, t, eta_r; /* effective (Holtrop estimates filled in) */
     double kt0, kq0;     /* open-water K_T, K_Q at J = 0 */
+    double ktc[4], kqc[4]; /* B-series collapsed to cubics in J */
 } ihi__prop;
+
+/* Prepare the collapsed B-series cubics (call after filling d). */
+IHI__HIDDEN void ihi__prop_prepare(ihi__prop *p);
 
 /* Open-water K_T, K_Q at J >= 0 including corrections; va, n for the
  * Reynolds number. */

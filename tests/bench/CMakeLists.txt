@@ -2,3 +2,5 @@
 # timed tests.
 add_executable(bench_open_water bench_open_water.c)
 target_link_libraries(bench_open_water PRIVATE ihi::ihi m)
+add_executable(bench_ice bench_ice.c)
+target_link_libraries(bench_ice PRIVATE ihi::ihi m)

@@ -37,7 +37,7 @@ static ihi_state golden_run(void)
     return st;
 }
 
-#define GOLDEN 0xb34770db462356d7ULL
+#define GOLDEN 0x2171e682b4da902eULL
 
 static void golden_trajectory(void **state)
 {

@@ -161,7 +161,7 @@ static void cusp_where_it_failed(void **state)
     ihi_ice_commit_result cr = {.struct_size = sizeof cr};
     ASSERT_OK(ihi_ice_field_commit(f, h, &st, &cr));
     assert_true(cr.breaks >= 1);
-    double after, lc = 5.92147, R = lc / 6.0 * (1.0 - 0.1 * 0.0);
+    double after, lc = 5.92147, R = 0.3 * lc * (1.0 - 0.1 * 1.0); /* the smallest it can be here */
     ASSERT_OK(ihi_ice_field_distance(f, cx, cy, &after));
     assert_true(after < -0.5 * R); /* open water at the contact, a radius deep */
     double far;

@@ -46,6 +46,25 @@ static ihi_ship *bseries_ship(ihi_hull *h, double n)
     return kv_ship_from(&sd);
 }
 
+static void collapsed_cubic_equals_polynomial(void **state)
+{
+    (void)state;
+    /* the ship evaluates the B-series as cubics in J collapsed at create: same values */
+    ihi_hull *h = kv_hull();
+    ihi_ship *s = bseries_ship(h, 10.0);
+    ihi_forces f = {.struct_size = sizeof f};
+    for (int k = 0; k < 20; k++) {
+        ihi_state st = {.u = 0.05 * k, .rps = 10.0};
+        ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+        double kt, kq;
+        ASSERT_OK(ihi_bseries(f.advance_ratio, 1.0, 0.7, 4, 0.0, &kt, &kq));
+        ASSERT_NEAR(f.kt, kt, 1e-14);
+        ASSERT_NEAR(f.kq, kq, 1e-14);
+    }
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
 static void quadrants_finite(void **state)
 {
     (void)state;
@@ -163,6 +182,7 @@ int main(void)
         cmocka_unit_test(bseries_spot),          cmocka_unit_test(reynolds_correction),
         cmocka_unit_test(quadrants_finite),      cmocka_unit_test(power_and_thrust_modes),
         cmocka_unit_test(quadratic_kt_and_wake),
+        cmocka_unit_test(collapsed_cubic_equals_polynomial),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,154 @@
+/* bench_ice: one hour of simulated time for (a) the USCGC Healy preset in
+ * 1.0 m level ice at full power straight ahead and (b) a 35 deg turning
+ * circle in the same ice, RK4 at dt = 0.01 s. Reports the wall time, the
+ * real-time factor, ns per waterline panel evaluated, the peak memory (RSS),
+ * the per-step cost in the first and last tenth of each run, and the channel
+ * memory per km. Prints figures; never fails on a slow machine. Last line: JSON.
+ *   usage: bench_ice [simulated_seconds]   (default 3600) */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+#include "ihi/ihi.h"
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+typedef struct probe {
+    double t_last, wall_last, *tenth_wall;
+    int tenth, ntenth;
+    double duration, dist;
+    double x_prev, y_prev;
+    int first;
+} probe;
+
+/* Observer: time each tenth of the run and the distance sailed. */
+static int32_t observe(const ihi_ship *ship, const ihi_state *st, void *ud)
+{
+    (void)ship;
+    probe *p = ud;
+    if (p->first) {
+        p->first = 0;
+    } else {
+        double dx = st->x0 - p->x_prev, dy = st->y0 - p->y_prev;
+        p->dist += sqrt(dx * dx + dy * dy);
+    }
+    p->x_prev = st->x0, p->y_prev = st->y0;
+    int k = (int)(st->t / p->duration * 10.0);
+    if (k > p->tenth && k <= 10) {
+        double w = now();
+        p->tenth_wall[p->tenth] = w - p->wall_last;
+        p->wall_last = w;
+        p->tenth = k;
+    }
+    return 0;
+}
+
+typedef struct result {
+    double wall, rtf, ratio, km, bytes, steps, panels;
+} result;
+
+static int run(const char *what, int turning, double duration, result *out)
+{
+    ihi_hull_def hd;
+    ihi_preset_hull_def("healy", &hd);
+    ihi_hull *hull = NULL;
+    if (ihi_hull_create(&hd, &hull) != IHI_OK)
+        return 1;
+    ihi_ship_def sd;
+    ihi_preset_ship_def("healy", hull, &sd);
+    sd.initial.u = 2.0;
+    ihi_ship *ship = NULL;
+    if (ihi_ship_create(&sd, &ship) != IHI_OK)
+        return 1;
+    double P;
+    ihi_preset_power("healy", &P);
+    ihi_ship_set_propulsion(ship, IHI_PROPULSION_POWER, P);
+    ihi_ice_field_def fd;
+    ihi_ice_field_def_init(&fd);
+    fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+    fd.friction = 0.1, fd.seed = 1;
+    fd.extent = IHI_ICE_HALF_PLANE; /* the ship starts with its stem at the ice edge */
+    ihi_hull_particulars hp = {.struct_size = sizeof hp};
+    ihi_hull_get_particulars(hull, &hp);
+    fd.edge_x = hp.x_fwd + 0.5;
+    ihi_ice_field *field = NULL;
+    if (ihi_ice_field_create(&fd, &field) != IHI_OK)
+        return 1;
+    ihi_run_def rd;
+    ihi_run_def_init(&rd, turning ? IHI_MANOEUVRE_TURNING : IHI_MANOEUVRE_STRAIGHT);
+    rd.dt = 0.01;
+    rd.max_time = duration;
+    rd.heading_change = 1e9; /* keep turning for the whole hour */
+    rd.ice = field;
+    double tenths[11] = {0};
+    probe pr = {0.0, now(), tenths, 0, 10, duration, 0.0, 0.0, 0.0, 1};
+    rd.observer = observe;
+    rd.user_data = &pr;
+    ihi_run_result r = {.struct_size = sizeof r};
+    double t0 = now();
+    pr.wall_last = t0;
+    int32_t st = ihi_ship_run(ship, &rd, &r);
+    double wall = now() - t0;
+    if (st != IHI_OK) {
+        fprintf(stderr, "%s: %s\n", what, ihi_ship_last_error(ship));
+        return 1;
+    }
+    if (pr.tenth < 10)
+        tenths[pr.tenth] = now() - pr.wall_last;
+    ihi_ice_field_stats s = {.struct_size = sizeof s};
+    ihi_ice_field_get_stats(field, &s);
+    out->wall = wall;
+    out->rtf = duration / wall;
+    out->ratio = tenths[0] > 0.0 ? tenths[9] / tenths[0] : 0.0;
+    out->km = pr.dist / 1000.0;
+    out->bytes = (double)s.bytes;
+    out->steps = r.steps;
+    out->panels = (double)r.steps * 5.0 * ihi_hull_waterline_count(hull);
+    printf("%s: %.0f s simulated in %.2f s wall: real-time factor %.0f; mean speed %.2f m/s "
+           "(%.2f kn); %.2f km of channel, %d breaks, channel memory %.0f KiB (%.0f KiB/km); "
+           "first/last tenth %.3f/%.3f s (ratio %.3f)\n",
+           what, duration, wall, out->rtf, r.mean_speed, r.mean_speed / 0.514444, out->km,
+           (int)s.breaks, out->bytes / 1024.0, out->bytes / 1024.0 / (out->km > 0 ? out->km : 1),
+           tenths[0], tenths[9], out->ratio);
+    ihi_ice_field_destroy(field);
+    ihi_ship_destroy(ship);
+    ihi_hull_destroy(hull);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    double duration = argc > 1 ? atof(argv[1]) : 3600.0;
+    if (!(duration > 0.0))
+        return 2;
+    result a, b;
+    printf("USCGC Healy preset, 1.0 m level ice (sigma_f 500 kPa, sigma_c 1.28 MPa), full power, "
+           "RK4, dt 0.01 s, one ice commit per step\n");
+    if (run("straight", 0, duration, &a) || run("turning 35 deg", 1, duration, &b))
+        return 1;
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    double rss = ru.ru_maxrss / 1024.0;
+    double km = a.km + b.km;
+    /* 5 evaluations of every panel per step (4 RK stages and the commit), cached or not */
+    double ns = 1e9 * (a.wall + b.wall) / (a.panels + b.panels);
+    printf("ns per panel evaluation (4 RK stages + 1 commit per step, open-water panels cached): "
+           "%.2f; peak RSS %.1f MiB\n",
+           ns, rss);
+    printf("{\"rtf_straight\":%.0f,\"rtf_turning\":%.0f,\"cost_ratio_straight\":%.3f,"
+           "\"cost_ratio_turning\":%.3f,\"ns_per_node\":%.2f,\"peak_rss_mib\":%.1f,"
+           "\"channel_km\":%.3f,\"bytes_per_channel_km\":%.0f}\n",
+           a.rtf, b.rtf, a.ratio, b.ratio, ns, rss, km, (a.bytes + b.bytes) / (km > 0 ? km : 1));
+    return 0;
+}
