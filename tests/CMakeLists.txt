@@ -27,6 +27,7 @@ ihi_api_test(test_propulsion)
 ihi_api_test(test_ship)
 ihi_api_test(test_manoeuvres)
 ihi_api_test(test_ice)
+ihi_api_test(test_free_ice)
 
 if(IHI_BUILD_SHARED)
   add_test(NAME exported_symbols

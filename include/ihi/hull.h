@@ -77,7 +77,7 @@ typedef struct ihi_hull_def {
     int32_t waterline_kind;     ///< IHI_WATERLINE_PARAMETRIC or IHI_WATERLINE_OFFSETS
     ihi_bow_def bow;            ///< used when waterline_kind is PARAMETRIC
     ihi_offsets_table offsets;  ///< used when waterline_kind is OFFSETS
-    double node_spacing;        ///< maximum waterline panel length, m, > 0; 0 = L_wl / 150
+    double node_spacing;        ///< maximum waterline panel length, m, > 0; 0 = min(L_wl / 150, 0.5 m)
 } ihi_hull_def;
 
 /// One waterline panel, in the body frame. The polygon is closed and the

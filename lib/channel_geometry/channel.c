@@ -92,7 +92,7 @@ static double grid_value(const ihi__channel *ch, int64_t i, int64_t j, const ihi
     if (!t)
         return base(ch, (double)i * ch->c, (double)j * ch->c);
     if (t->state == 1)
-        return -ch->W;
+        return -1.5 * ch->c; /* a collapsed tile: every value was at most this */
     int32_t a = (int32_t)(i - (int64_t)ti * IHI__TILE), b = (int32_t)(j - (int64_t)tj * IHI__TILE);
     return t->v[b * IHI__TILE + a] * ch->q;
 }
@@ -312,9 +312,10 @@ int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, do
     if (rs)
         return rs;
     int64_t i0 = rg.i0, i1 = rg.i1, j0 = rg.j0, j1 = rg.j1;
-    /* a tile whose every value lies more than 1.5 cells inside open water collapses: every grid
-     * cell that the edge crosses has a corner within sqrt(2) cells of it, so no such cell can
-     * belong to a collapsed tile and the edge does not move */
+    /* a tile whose every value lies more than 1.5 cells inside open water collapses to a flag.
+     * It then reads as -1.5 cells: an upper bound of what it held, so that a margin measured
+     * there can only be understated (the panel cache relies on margins never being overstated),
+     * and the sign of every value, the edge and the ice are unchanged */
     const long collapse_q = lround(-1.5 * ch->c / ch->q);
     for (int32_t tj = rg.tj0; tj <= rg.tj1; tj++)
         for (int32_t ti = rg.ti0; ti <= rg.ti1; ti++) {
@@ -361,7 +362,8 @@ int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, do
 double ihi__sd_disc(double x, double y, const void *s)
 {
     const ihi__disc *d = s;
-    return hypot(x - d->cx, y - d->cy) - d->r;
+    double dx = x - d->cx, dy = y - d->cy;
+    return sqrt(dx * dx + dy * dy) - d->r;
 }
 
 double ihi__sd_box(double x, double y, const void *s)
@@ -372,7 +374,7 @@ double ihi__sd_box(double x, double y, const void *s)
     double pv = fabs(-dx * b->uy + dy * b->ux) - b->hw;
     double ox = pu > 0.0 ? pu : 0.0, oy = pv > 0.0 ? pv : 0.0;
     double inside = pu > pv ? pu : pv;
-    return hypot(ox, oy) + (inside < 0.0 ? inside : 0.0);
+    return sqrt(ox * ox + oy * oy) + (inside < 0.0 ? inside : 0.0);
 }
 
 double ihi__sd_capsule(double x, double y, const void *s)
@@ -381,7 +383,8 @@ double ihi__sd_capsule(double x, double y, const void *s)
     double vx = c->bx - c->ax, vy = c->by - c->ay, wx = x - c->ax, wy = y - c->ay;
     double ll = vx * vx + vy * vy;
     double t = ll > 0.0 ? ihi__clampd((wx * vx + wy * vy) / ll, 0.0, 1.0) : 0.0;
-    return hypot(wx - t * vx, wy - t * vy) - c->r;
+    double ex = wx - t * vx, ey = wy - t * vy;
+    return sqrt(ex * ex + ey * ey) - c->r;
 }
 
 /* -1 all open water, +1 all ice (beyond the band), 0 mixed */

@@ -6,7 +6,7 @@
  * stored as int16 in 16 x 16 tiles found through a hash of tile indices, so a
  * lookup costs O(1) whatever the channel's length. Tiles that are not stored
  * take the analytic base (all ice, or a half plane); tiles that lie wholly
- * more than 1.5 cells inside open water collapse to a flag, so memory follows the length of the edge,
+ * more than 1.5 cells inside open water collapse to a flag (read as -1.5 cells), so memory follows the length of the edge,
  * not the broken area. Breaking is a CSG union with a shape S:
  * psi <- min(psi, sd_S), which is exact outside both and needs no polygon
  * clipping: a ship may cross its own channel, several ships may share it. */

@@ -233,7 +233,8 @@ static int32_t build(const ihi_hull_def *def, const ihi_allocator *a, ihi_hull_p
         lwl = def->lpp;
     }
     p->lwl = lwl;
-    double ds = def->node_spacing > 0.0 ? def->node_spacing : lwl / 150.0;
+    /* default: L_wl / 150, at most 0.5 m (the ice forces converge at or below 0.5 m panels) */
+    double ds = def->node_spacing > 0.0 ? def->node_spacing : fmin(lwl / 150.0, 0.5);
     p->node_spacing = ds;
     ihi__wl_info info;
     TRY(ihi__waterline_build(def, lwl, ds, a, nodes, n, &info, m, c));

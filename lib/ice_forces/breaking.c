@@ -73,9 +73,17 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
     memset(c, 0, sizeof *c);
     int32_t n = h->n_nodes;
     size_t b = (size_t)n * sizeof(double);
-    double **arr[10] = {&c->m, &c->mc, &c->r, &c->rc, &c->px, &c->py, &c->pm, &c->qx, &c->qy, &c->qm};
+    double **arr[11] = {&c->m,  &c->mc, &c->r,  &c->rc, &c->px, &c->py,
+                        &c->pm, &c->qx, &c->qy, &c->qm, &c->qi};
     c->n = n;
-    for (int k = 0; k < 10; k++) {
+    c->qg = ihi__alloc(a, (size_t)n * sizeof(int32_t));
+    if (!c->qg) {
+        ihi__panel_cache_free(c, a);
+        return IHI_ERR_NOMEM;
+    }
+    for (int32_t i = 0; i < n; i++)
+        c->qg[i] = -1;
+    for (int k = 0; k < 11; k++) {
         *arr[k] = ihi__alloc(a, b);
         if (!*arr[k]) {
             ihi__panel_cache_free(c, a);
@@ -84,15 +92,41 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
     }
     for (int32_t i = 0; i < n; i++)
         c->r[i] = sqrt(h->nodes[i].x * h->nodes[i].x + h->nodes[i].y * h->nodes[i].y);
+    c->nb = (n + IHI__BLOCK - 1) / IHI__BLOCK;
+    size_t bb = (size_t)c->nb * sizeof(double);
+    double **blk[4] = {&c->bm, &c->br, &c->bmc, &c->brc};
+    for (int k = 0; k < 4; k++) {
+        *blk[k] = ihi__alloc(a, bb);
+        if (!*blk[k]) {
+            ihi__panel_cache_free(c, a);
+            return IHI_ERR_NOMEM;
+        }
+    }
+    for (int32_t k = 0; k < c->nb; k++) {
+        double rmax = 0.0;
+        for (int32_t i = k * IHI__BLOCK; i < n && i < (k + 1) * IHI__BLOCK; i++)
+            rmax = fmax(rmax, c->r[i]);
+        c->br[k] = rmax;
+    }
     c->dc = -1.0;
     return IHI_OK;
 }
 
 void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
 {
+    ihi__free(a, c->qg, (size_t)c->n * sizeof(int32_t));
+    c->qg = NULL;
+    size_t bb = (size_t)c->nb * sizeof(double);
+    double **blk[4] = {&c->bm, &c->br, &c->bmc, &c->brc};
+    for (int k = 0; k < 4; k++) {
+        ihi__free(a, *blk[k], bb ? bb : sizeof(double));
+        *blk[k] = NULL;
+    }
+    c->nb = 0;
     size_t b = (size_t)c->n * sizeof(double);
-    double **arr[10] = {&c->m, &c->mc, &c->r, &c->rc, &c->px, &c->py, &c->pm, &c->qx, &c->qy, &c->qm};
-    for (int k = 0; k < 10; k++) {
+    double **arr[11] = {&c->m,  &c->mc, &c->r,  &c->rc, &c->px, &c->py,
+                        &c->pm, &c->qx, &c->qy, &c->qm, &c->qi};
+    for (int k = 0; k < 11; k++) {
         ihi__free(a, *arr[k], b ? b : sizeof(double));
         *arr[k] = NULL;
     }
@@ -162,6 +196,12 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                     double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
                     cache->rc[i] = sqrt(qx * qx + qy * qy);
                 }
+                for (int32_t b = 0; b < cache->nb; b++) {
+                    double rmax = 0.0;
+                    for (int32_t i = b * IHI__BLOCK; i < n && i < (b + 1) * IHI__BLOCK; i++)
+                        rmax = fmax(rmax, cache->rc[i]);
+                    cache->brc[b] = rmax;
+                }
                 cache->dc = Dc;
             }
             A = 2.0 * f->ch.q, B = 0.0; /* the panels sit at the reference pose */
@@ -169,36 +209,51 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     }
 
     /* 1. panels in intact ice and their penetration */
+    uint8_t *FL = f->flag;
     int32_t ncontact = 0, first_free = -1;
-    for (int32_t i = 0; i < n; i++) {
-        ihi__node_tmp *t = &T[i];
-        t->zone = -1;
-        t->area = t->fcr = t->fv = t->vn = t->h = 0.0;
-        if (use && A + B * cache->r[i] < cache->m[i]) {
-            /* provably still in open water: the position is computed only for reporting */
-            t->px = s->x0 + w[i].x * c - w[i].y * sn;
-            t->py = s->y0 + w[i].x * sn + w[i].y * c;
-            t->d = 0.0, t->contact = 0;
+    for (int32_t b0 = 0; b0 < n; b0 += IHI__BLOCK) {
+        int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n, blk = b0 / IHI__BLOCK;
+        if (use && A + B * cache->br[blk] < cache->bm[blk]) {
+            /* the whole block is provably still in open water */
+            memset(FL + b0, 0, (size_t)(b1 - b0));
             if (first_free < 0)
-                first_free = i;
+                first_free = b0;
             continue;
         }
-        t->px = s->x0 + w[i].x * c - w[i].y * sn;
-        t->py = s->y0 + w[i].x * sn + w[i].y * c;
-        double psi;
-        if (cache) {
-            if (!panel_psi(&f->ch, t->px, t->py, A + B * cache->r[i], &cache->m[i],
-                           &cache->px[i], &cache->py[i], &cache->pm[i], use, &psi, &work))
-                psi = -1.0; /* still in open water */
-        } else {
-            psi = ihi__channel_psi(&f->ch, t->px, t->py, &work);
+        double bmin = INFINITY;
+        for (int32_t i = b0; i < b1; i++) {
+            ihi__node_tmp *t = &T[i];
+            t->zone = -1;
+            if (use && A + B * cache->r[i] < cache->m[i]) {
+                /* provably still in open water (only a cached evaluation gets here, and nothing
+                 * reads the other fields of a panel out of contact there) */
+                t->d = 0.0, FL[i] = 0;
+                bmin = cache->m[i] < bmin ? cache->m[i] : bmin;
+                if (first_free < 0)
+                    first_free = i;
+                continue;
+            }
+            t->area = t->fcr = t->fv = t->vn = t->h = 0.0;
+            t->px = s->x0 + w[i].x * c - w[i].y * sn;
+            t->py = s->y0 + w[i].x * sn + w[i].y * c;
+            double psi;
+            if (cache) {
+                if (!panel_psi(&f->ch, t->px, t->py, A + B * cache->r[i], &cache->m[i],
+                               &cache->px[i], &cache->py[i], &cache->pm[i], use, &psi, &work))
+                    psi = -1.0; /* still in open water */
+                bmin = cache->m[i] < bmin ? cache->m[i] : bmin;
+            } else {
+                psi = ihi__channel_psi(&f->ch, t->px, t->py, &work);
+            }
+            t->d = psi > 0.0 ? psi : 0.0;
+            FL[i] = psi > 0.0;
+            if (FL[i])
+                ncontact++;
+            else if (first_free < 0)
+                first_free = i;
         }
-        t->d = psi > 0.0 ? psi : 0.0;
-        t->contact = psi > 0.0;
-        if (t->contact)
-            ncontact++;
-        else if (first_free < 0)
-            first_free = i;
+        if (cache)
+            cache->bm[blk] = bmin;
     }
     /* 2. contact zones: cyclic runs of panels in ice */
     int32_t nz = 0;
@@ -210,9 +265,9 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         for (int32_t k = 1; k <= n; k++) {
             int32_t prev = i;
             i = i + 1 == n ? 0 : i + 1;
-            if (!T[i].contact)
+            if (!FL[i])
                 continue;
-            if (!T[prev].contact)
+            if (!FL[prev])
                 Z[nz++] = (ihi__zone){.first = i, .count = 0};
             Z[nz - 1].count++;
         }
@@ -293,7 +348,12 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
          * nearest edge point, then theta = 2 pi x the fraction of a small circle around it that
          * lies in ice (pi for a straight edge, the wedge angle at a horn between two cusps) */
         double theta = IHI__PI;
-        if (failure) {
+        double sfz = area > 0.0 ? sf_sum / area : 1.0;
+        double pf_pi = pr->bending_coefficient * d->flexural_strength * sfz * zn->h * zn->h;
+        double pf_min = pf_pi * ihi__sq(pr->min_opening_angle / IHI__PI);
+        /* theta decides only between the smallest and the largest capacity: a zone below the
+         * smallest cannot fail, one above the largest fails whatever the angle */
+        if (failure == 2 || (failure && zn->fv >= pf_min && zn->fv < pf_pi)) {
             double gx, gy;
             double pc = ihi__channel_psi_grad(&f->ch, zn->cx, zn->cy, &gx, &gy, &work);
             double gl = hypot(gx, gy);
@@ -316,9 +376,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         if (theta < pr->min_opening_angle)
             theta = pr->min_opening_angle;
         zn->theta = theta;
-        double sfz = area > 0.0 ? sf_sum / area : 1.0;
-        zn->pf = pr->bending_coefficient * ihi__sq(theta / IHI__PI) * d->flexural_strength * sfz *
-                 zn->h * zn->h;
+        zn->pf = pf_pi * ihi__sq(theta / IHI__PI);
         zn->failing = failure && zn->fv >= zn->pf && zn->fv > 0.0;
         out->vertical_force += fv;
         if (zn->failing)
@@ -331,27 +389,52 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     /* 4. ice around the hull: coverage of the forward- and side-facing panels */
     int32_t looked = 0, covered = 0;
     if (pr->buoyancy || pr->clearing) {
-        for (int32_t i = 0; i < n; i += 2) {
-            if (w[i].nx < -0.5)
-                continue; /* aft-facing: behind the ship is its own open channel */
-            looked++;
-            if (T[i].contact) {
-                covered++;
-                continue;
+        for (int32_t b0 = 0; b0 < n; b0 += IHI__BLOCK) {
+            int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n, blk = b0 / IHI__BLOCK;
+            int skip_block = use && A + B * cache->brc[blk] < cache->bmc[blk];
+            double bmin = INFINITY;
+            for (int32_t i = b0; i < b1; i += 2) {
+                if (w[i].nx < -0.5)
+                    continue; /* aft-facing: behind the ship is its own open channel */
+                looked++;
+                if (FL[i]) {
+                    covered++;
+                    if (cache)
+                        bmin = cache->mc[i] < bmin ? cache->mc[i] : bmin;
+                    continue;
+                }
+                if (skip_block || (use && A + B * cache->rc[i] < cache->mc[i])) {
+                    if (cache)
+                        bmin = cache->mc[i] < bmin ? cache->mc[i] : bmin;
+                    continue; /* the sample is still in open water */
+                }
+                double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
+                double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c, psi;
+                if (cache) {
+                    /* inside ice when last looked up, and no commit since: still inside while it
+                     * has moved less than its margin */
+                    if (use && cache->qg[i] == f->commits && cache->qi[i] > 0.0) {
+                        double dx = ex - cache->qx[i], dy = ey - cache->qy[i];
+                        if (LIP * sqrt(dx * dx + dy * dy) + 2.0 * f->ch.q < cache->qi[i]) {
+                            covered++;
+                            bmin = cache->mc[i] < bmin ? cache->mc[i] : bmin;
+                            continue;
+                        }
+                    }
+                    if (!panel_psi(&f->ch, ex, ey, A + B * cache->rc[i], &cache->mc[i],
+                                   &cache->qx[i], &cache->qy[i], &cache->qm[i], use, &psi, &work))
+                        psi = -1.0;
+                    else
+                        cache->qi[i] = psi > 0.0 ? psi : 0.0, cache->qg[i] = f->commits;
+                    bmin = cache->mc[i] < bmin ? cache->mc[i] : bmin;
+                } else {
+                    psi = ihi__channel_psi(&f->ch, ex, ey, &work);
+                }
+                if (psi > 0.0)
+                    covered++;
             }
-            if (use && A + B * cache->rc[i] < cache->mc[i])
-                continue; /* the sample is still in open water */
-            double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
-            double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c, psi;
-            if (cache) {
-                if (!panel_psi(&f->ch, ex, ey, A + B * cache->rc[i], &cache->mc[i], &cache->qx[i],
-                               &cache->qy[i], &cache->qm[i], use, &psi, &work))
-                    psi = -1.0;
-            } else {
-                psi = ihi__channel_psi(&f->ch, ex, ey, &work);
-            }
-            if (psi > 0.0)
-                covered++;
+            if (cache && !skip_block)
+                cache->bmc[blk] = bmin;
         }
     }
     out->coverage = looked ? (double)covered / looked : 0.0;

@@ -165,6 +165,7 @@ void ihi_ice_field_destroy(ihi_ice_field *f)
     ihi__free(&a, f->grid_copy, f->grid_bytes);
     ihi__free(&a, f->tmp, (size_t)f->scratch_cap * sizeof *f->tmp);
     ihi__free(&a, f->zones, (size_t)f->scratch_cap * sizeof *f->zones);
+    ihi__free(&a, f->flag, (size_t)f->scratch_cap);
     ihi__free(&a, f->shapes, (size_t)f->shapes_cap * sizeof *f->shapes);
     ihi__free(&a, f, sizeof *f);
 }
@@ -245,7 +246,7 @@ int32_t ihi_ice_field_get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out
         return IHI_ERR_STRUCT_SIZE;
     out->bytes = (int64_t)sizeof *f + f->ch.bytes + (int64_t)f->channel_bytes +
                  (int64_t)f->grid_bytes +
-                 (int64_t)f->scratch_cap * (int64_t)(sizeof *f->tmp + sizeof *f->zones) +
+                 (int64_t)f->scratch_cap * (int64_t)(sizeof *f->tmp + sizeof *f->zones + 1) +
                  (int64_t)f->shapes_cap * (int64_t)sizeof *f->shapes;
     out->tiles = f->ch.stored;
     out->broken_tiles = f->ch.collapsed;
@@ -263,15 +264,18 @@ int32_t ihi__ice_scratch(ihi_ice_field *f, int32_t n)
         return IHI_OK;
     ihi__node_tmp *t = ihi__alloc(&f->alloc, (size_t)n * sizeof *t);
     ihi__zone *z = ihi__alloc(&f->alloc, (size_t)n * sizeof *z);
-    if (!t || !z) {
+    uint8_t *fl = ihi__alloc(&f->alloc, (size_t)n);
+    if (!t || !z || !fl) {
         ihi__free(&f->alloc, t, (size_t)n * sizeof *t);
         ihi__free(&f->alloc, z, (size_t)n * sizeof *z);
+        ihi__free(&f->alloc, fl, (size_t)n);
         return IHI_ERR_NOMEM;
     }
     size_t oc = (size_t)f->scratch_cap;
     ihi__free(&f->alloc, f->tmp, oc * sizeof *f->tmp);
     ihi__free(&f->alloc, f->zones, oc * sizeof *f->zones);
-    f->tmp = t, f->zones = z, f->scratch_cap = n;
+    ihi__free(&f->alloc, f->flag, oc);
+    f->tmp = t, f->zones = z, f->flag = fl, f->scratch_cap = n;
     return IHI_OK;
 }
 
@@ -332,14 +336,14 @@ int32_t ihi_ice_field_query(const ihi_ice_field *cf, const ihi_hull *hull, const
         return ihi__fail(f->err, sizeof f->err, IHI_ERR_BUFFER_TOO_SMALL,
                          "nodes capacity %d is below the hull's %d panels", (int)capacity,
                          (int)hull->n_nodes);
-    TRY(ihi__ice_query(f, hull, s, NULL, 1, out));
+    TRY(ihi__ice_query(f, hull, s, NULL, 2, out));
     if (nodes) {
         for (int32_t i = 0; i < hull->n_nodes; i++) {
             const ihi__node_tmp *t = &f->tmp[i];
             ihi_ice_node *o = &nodes[i];
             memset(o, 0, sizeof *o);
             o->x0 = t->px, o->y0 = t->py;
-            o->contact = t->contact;
+            o->contact = f->flag[i];
             o->zone = t->zone;
             o->penetration = t->d;
             o->area = t->area;

@@ -39,6 +39,7 @@ struct ihi_ice_field {
     int32_t locked;         /* a ship is stepping in the field */
     /* scratch of one evaluation (the field is used by one thread at a time) */
     ihi__node_tmp *tmp;
+    uint8_t *flag;          /* contact flag per panel (scratch) */
     ihi__zone *zones;
     ihi__shape *shapes;  /* pending shapes of a commit */
     int32_t nshapes, shapes_cap;
@@ -62,15 +63,25 @@ typedef struct ihi__panel_cache {
     double *r, *rc;       /* distances from midship */
     double *px, *py, *pm; /* each panel's own last lookup: position and margin there */
     double *qx, *qy, *qm; /* the same for the coverage samples */
+    double *qi;           /* a coverage sample's margin inside ice, valid while the field's
+                           * commit count equals the sample's qg (ice can vanish at any commit) */
+    int32_t *qg;
+    int32_t nb;           /* blocks of IHI__BLOCK consecutive panels */
+    double *bm, *br;      /* per block: smallest margin m, largest radius r */
+    double *bmc, *brc;    /* the same for the coverage samples */
 } ihi__panel_cache;
+
+#define IHI__BLOCK 8
 
 IHI__HIDDEN int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a,
                                           const ihi_hull *h);
 IHI__HIDDEN void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a);
 
 /* Evaluate the ice forces; fills the field's scratch (nodes and zones). */
-/* failure = 1 also decides which zones fail in bending (theta, P_f); the
- * forces do not depend on it, so the RK stages skip it. */
+/* failure = 1 also decides which zones fail in bending (measuring theta only
+ * where it can change the outcome), 2 also measures theta for every zone (for
+ * the reported capacity); the forces do not depend on it, so the RK stages
+ * pass 0. */
 IHI__HIDDEN int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *h,
                                       const ihi_state *s, ihi__panel_cache *cache, int failure,
                                       ihi_ice_forces *out, int32_t *nzones);

@@ -267,6 +267,7 @@ static int32_t prepare(ihi_ship *s, const ihi_ship_def *d, char *m, size_t c)
     s->stepper = ihi__stepper_by_id(d->integrator);
 
     ihi__holtrop_inputs(hull, &d->resistance, &d->propeller, &s->hin);
+    ihi__holtrop_prepare(&s->hin);
     int holtrop = d->resistance.model == IHI_RESISTANCE_HOLTROP_1982 ||
                   d->resistance.model == IHI_RESISTANCE_HOLTROP_1984;
     if (holtrop || (d->propeller.count > 0 && d->propeller.wake_model == IHI_WAKE_HOLTROP))
@@ -513,7 +514,7 @@ int32_t ihi_ship_set_external_force(ihi_ship *s, double x, double y, double n)
 }
 
 /* Straight-ahead resistance R_0(U) >= 0. */
-static double resistance(const ihi_ship *s, double U, ihi_holtrop_result *hr)
+static double resistance(const ihi_ship *s, double U)
 {
     const ihi_resistance_def *r = &s->def.resistance;
     switch (r->model) {
@@ -530,8 +531,7 @@ static double resistance(const ihi_ship *s, double U, ihi_holtrop_result *hr)
         return y[n - 1] * (U / x[n - 1]) * (U / x[n - 1]); /* R ~ V^2 above the last row */
     }
     default:
-        ihi__holtrop(&s->hin, r->model, U, hr);
-        return hr->total;
+        return ihi__holtrop_total(&s->hin, r->model, U);
     }
 }
 
@@ -549,8 +549,7 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
 
     ihi__hull_forces(&s->hydro, s->rho, L, s->d, s->u_floor, U, v, r, f->hull);
 
-    ihi_holtrop_result hr;
-    double R0 = resistance(s, U, &hr);
+    double R0 = resistance(s, U);
     double sgn = U > 0.0 ? ihi__clampd(u / (0.05 * U), -1.0, 1.0) : 0.0;
     f->resistance[0] = -R0 * sgn;
     f->resistance_total = R0;
@@ -562,7 +561,7 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
         w = ihi__prop_wake(&s->prop, beta_fwd, r_prime);
         va = u * (1.0 - w);
         if (s->prop_mode == IHI_PROPULSION_POWER)
-            n = ihi__prop_rps_for_power(&s->prop, va, s->prop_value / pd->count);
+            n = ihi__prop_rps_for_power(&s->prop, va, s->prop_value); /* per propeller */
         else if (s->prop_mode == IHI_PROPULSION_THRUST)
             n = ihi__prop_rps_for_thrust(&s->prop, va, s->prop_value);
         else

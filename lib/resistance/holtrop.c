@@ -79,16 +79,12 @@ static double wave_core(double c, double m, double d, double m_cos, double lambd
     return c * vrg * exp(m * pow(fn, d) + m_cos * cos(lambda / (fn * fn)));
 }
 
-void ihi__holtrop(const ihi__holtrop_in *in, int32_t model, double V, ihi_holtrop_result *r)
+static void coefficients(const ihi__holtrop_in *in, int32_t model, ihi_holtrop_result *r)
 {
-    const double g = IHI__G;
-    double L = in->L, B = in->B, T = in->T, TF = in->TF, TA = in->TA, vol = in->vol;
-    double cb = in->cb, cm = in->cm, cp = in->cp, cwp = in->cwp, lcb = in->lcb;
+    double L = in->L, B = in->B, T = in->T, TF = in->TF, vol = in->vol;
+    double cb = in->cb, cm = in->cm, cp = in->cp, lcb = in->lcb;
     memset(r, 0, sizeof *r);
     r->struct_size = (uint32_t)sizeof *r;
-    V = fabs(V);
-    r->speed = V;
-    double q = 0.5 * in->rho * V * V;
 
     /* length of run, form factors */
     r->lr = L * (1.0 - cp + 0.06 * cp * lcb / (4.0 * cp - 1.0));
@@ -134,7 +130,16 @@ void ihi__holtrop(const ihi__holtrop_in *in, int32_t model, double V, ihi_holtro
                 ? in->ca_override
                 : 0.006 * pow(L + 100.0, -0.16) - 0.00205 +
                       0.003 * sqrt(L / 7.5) * pow(cb, 4) * r->c2 * (0.04 - r->c4);
+}
 
+/* The speed-dependent components, on top of the coefficients already in *r. */
+static void at_speed(const ihi__holtrop_in *in, int32_t model, double V, ihi_holtrop_result *r)
+{
+    const double g = IHI__G;
+    double L = in->L, B = in->B, TF = in->TF, vol = in->vol, cp = in->cp, cwp = in->cwp;
+    V = fabs(V);
+    r->speed = V;
+    double q = 0.5 * in->rho * V * V;
     if (V > 0.0) {
         double fn = V / sqrt(g * L);
         r->froude = fn;
@@ -186,7 +191,13 @@ void ihi__holtrop(const ihi__holtrop_in *in, int32_t model, double V, ihi_holtro
     }
     r->total = r->rf * r->form_factor + r->rapp + r->rw + r->rb + r->rtr + r->ra;
 
-    /* Holtrop 1984 propulsion estimates [R] */
+}
+
+/* Holtrop 1984 propulsion estimates [R], using r's C_F (or that at Rn_min). */
+static void propulsion(const ihi__holtrop_in *in, ihi_holtrop_result *r)
+{
+    double L = in->L, B = in->B, T = in->T, TA = in->TA;
+    double cb = in->cb, cm = in->cm, cp = in->cp, lcb = in->lcb;
     double cf = r->cf > 0.0 ? r->cf : ihi__ittc57(IHI__RN_MIN);
     double cv = r->form_factor * cf + r->ca, D = in->D;
     if (in->nprop == 2) {
@@ -211,4 +222,24 @@ void ihi__holtrop(const ihi__holtrop_in *in, int32_t model, double V, ihi_holtro
                               0.0015 * in->cstern;
         r->eta_r = 0.9922 - 0.05908 * in->ae + 0.07424 * (cp - 0.0225 * lcb);
     }
+}
+
+void ihi__holtrop(const ihi__holtrop_in *in, int32_t model, double V, ihi_holtrop_result *r)
+{
+    coefficients(in, model, r);
+    at_speed(in, model, V, r);
+    propulsion(in, r);
+}
+
+void ihi__holtrop_prepare(ihi__holtrop_in *in)
+{
+    coefficients(in, IHI_RESISTANCE_HOLTROP_1984, &in->pre[0]);
+    coefficients(in, IHI_RESISTANCE_HOLTROP_1982, &in->pre[1]);
+}
+
+double ihi__holtrop_total(const ihi__holtrop_in *in, int32_t model, double V)
+{
+    ihi_holtrop_result r = in->pre[model == IHI_RESISTANCE_HOLTROP_1982 ? 1 : 0];
+    at_speed(in, model, V, &r);
+    return r.total;
 }

@@ -12,6 +12,7 @@ typedef struct ihi__holtrop_in {
     double nu, rho, ca_override;
     double D, ae, pd; /* propeller, for the wake estimates */
     int32_t nprop;
+    ihi_holtrop_result pre[2]; /* speed-independent coefficients, 1984 and 1982 */
 } ihi__holtrop_in;
 
 IHI__HIDDEN void ihi__holtrop_inputs(const ihi_hull *hull, const ihi_resistance_def *opts,
@@ -24,5 +25,9 @@ IHI__HIDDEN void ihi__holtrop(const ihi__holtrop_in *in, int32_t model, double V
 /* Below this Reynolds number C_F is held at its value there [D]. */
 #define IHI__RN_MIN 1e5
 IHI__HIDDEN double ihi__ittc57(double rn);
+/* Precompute the speed-independent coefficients into in->pre, then evaluate
+ * the total at any speed with the same operations as ihi__holtrop. */
+IHI__HIDDEN void ihi__holtrop_prepare(ihi__holtrop_in *in);
+IHI__HIDDEN double ihi__holtrop_total(const ihi__holtrop_in *in, int32_t model, double V);
 
 #endif
