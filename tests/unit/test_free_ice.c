@@ -78,10 +78,224 @@ static void cache_never_changes_a_result(void **state)
     ihi_hull_destroy(h);
 }
 
+
+static void one_commit_per_step_and_queries_do_not(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("mackinaw");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    ihi_ship *s = preset_ship("mackinaw", h, 1.5, 0.0, 1);
+    ihi_ice_field *f = level_ice(0.5, p.x_fwd - 2.0); /* the bow already in the ice */
+    ihi_ice_field_stats a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
+    ihi_forces fo = {.struct_size = sizeof fo};
+    ASSERT_OK(ihi_ship_query_forces_in_ice(s, f, NULL, &fo)); /* its scratch, once */
+    ASSERT_OK(ihi_ice_field_get_stats(f, &a));
+    for (int k = 0; k < 20; k++) { /* queries, as the RK stages do: no change */
+        ihi_state st;
+        ihi_ship_get_state(s, &st);
+        st.x0 += 0.05 * k, st.v = 0.1;
+        ASSERT_OK(ihi_ship_query_forces_in_ice(s, f, &st, &fo));
+    }
+    ASSERT_OK(ihi_ice_field_get_stats(f, &b));
+    assert_memory_equal(&a, &b, sizeof a);
+    assert_true(fo.ice_contact_nodes > 0 && fo.ice[0] < 0.0);
+    for (int k = 0; k < 150; k++)
+        ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
+    ASSERT_OK(ihi_ice_field_get_stats(f, &b));
+    assert_int_equal(b.commits - a.commits, 150); /* four stages, one commit per step */
+    assert_true(b.breaks > a.breaks);
+    ihi_ice_field_destroy(f);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+static int32_t commit_from_callback(const ihi_state *st, double *x, double *y, double *n, void *ud)
+{
+    ihi_ice_field *f = ((void **)ud)[0];
+    const ihi_hull *h = ((void **)ud)[1];
+    int32_t *status = ((void **)ud)[2];
+    *x = *y = *n = 0.0;
+    *status = ihi_ice_field_commit(f, h, st, NULL);
+    return 0;
+}
+
+static void field_locked_during_a_step(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("mackinaw");
+    ihi_ice_field *f = level_ice(0.5, 30.0);
+    int32_t status = 0;
+    void *ud[3] = {f, h, &status};
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("mackinaw", h, &sd));
+    sd.external_force = commit_from_callback;
+    sd.external_user_data = ud;
+    ihi_ship *s;
+    ASSERT_OK(ihi_ship_create(&sd, &s));
+    ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
+    ASSERT_STATUS(status, IHI_ERR_BUSY);
+    ASSERT_OK(ihi_ice_field_commit(f, h, &sd.initial, NULL)); /* fine outside the step */
+    ihi_ice_field_destroy(f);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+static double coast_speed(double thickness)
+{
+    ihi_hull *h = preset_hull("mackinaw");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    ihi_ship *s = preset_ship("mackinaw", h, 3.0, 0.0, 0); /* propellers stopped */
+    ihi_ice_field *f = level_ice(thickness, p.x_fwd + 0.2);
+    for (int k = 0; k < 1500; k++)
+        ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
+    ihi_state st;
+    ihi_ship_get_state(s, &st);
+    ihi_ice_field_destroy(f);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+    return st.u;
+}
+
+static void thicker_ice_stops_sooner(void **state)
+{
+    (void)state;
+    double u_thin = coast_speed(0.3), u_thick = coast_speed(0.8);
+    print_message("coasting from 3 m/s for 30 s: %.3f m/s in 0.3 m ice, %.3f m/s in 0.8 m ice\n",
+                  u_thin, u_thick);
+    assert_true(u_thin < 3.0);
+    assert_true(u_thick < u_thin);
+    assert_true(u_thick >= 0.0);
+}
+
+static void follower_meets_less_ice(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("mackinaw");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    /* at the same speed (captive): the leader breaks the channel, the follower sails in it */
+    ihi_ice_field *f = level_ice(0.6, p.x_fwd + 0.5);
+    ihi_captive_def cd;
+    ihi_captive_def_init(&cd, IHI_CAPTIVE_STRAIGHT);
+    cd.speed = 2.0, cd.duration = 200.0, cd.window_start = 50.0;
+    ihi_captive_result lead = {.struct_size = sizeof lead}, follow = lead;
+    ASSERT_OK(ihi_captive_run(h, f, &cd, &lead));
+    ASSERT_OK(ihi_captive_run(h, f, &cd, &follow));
+    print_message("captive at 2 m/s: leader %.0f kN (breaking %.0f), follower %.0f kN (breaking %.0f)\n",
+                  lead.mean[0] / 1e3, lead.mean_breaking[0] / 1e3, follow.mean[0] / 1e3,
+                  follow.mean_breaking[0] / 1e3);
+    assert_true(lead.mean[0] < 0.0);
+    assert_true(fabs(follow.mean[0]) < 0.8 * fabs(lead.mean[0]));
+    assert_true(fabs(follow.mean_breaking[0]) < 0.25 * fabs(lead.mean_breaking[0]));
+    ihi_ice_field_destroy(f);
+    /* free running at the same power: the follower is the faster */
+    f = level_ice(0.6, p.x_fwd + 0.5);
+    double speed[2];
+    for (int k = 0; k < 2; k++) {
+        ihi_ship *s = preset_ship("mackinaw", h, 1.5, 0.0, 1);
+        for (int i = 0; i < 6000; i++)
+            ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
+        ihi_state st;
+        ihi_ship_get_state(s, &st);
+        speed[k] = st.x0 / st.t;
+        ihi_ship_destroy(s);
+    }
+    print_message("free running at full power: leader %.2f m/s, follower %.2f m/s\n", speed[0],
+                  speed[1]);
+    assert_true(speed[1] > 1.1 * speed[0]);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+static void fleet_order_does_not_matter(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("mackinaw");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    ihi_state fin[2][2];
+    ihi_ice_field_stats st[2];
+    double edge[2];
+    for (int order = 0; order < 2; order++) {
+        ihi_ice_field *f = level_ice(0.5, p.x_fwd + 0.5);
+        /* two ships 20 m apart, their channels merging */
+        ihi_ship *a = preset_ship("mackinaw", h, 1.5, 0.0, 1);
+        ihi_ship *b = preset_ship("mackinaw", h, 1.5, 20.0, 1);
+        ASSERT_OK(ihi_ship_set_rudder_order(a, deg(5)));
+        ihi_ship *fleet[2] = {order ? b : a, order ? a : b};
+        for (int i = 0; i < 1500; i++)
+            ASSERT_OK(ihi_fleet_step(fleet, 2, f, 0.02));
+        ihi_ship_get_state(a, &fin[order][0]);
+        ihi_ship_get_state(b, &fin[order][1]);
+        st[order].struct_size = sizeof st[order];
+        ASSERT_OK(ihi_ice_field_get_stats(f, &st[order]));
+        ASSERT_OK(ihi_ice_field_distance(f, 20.0, 10.0, &edge[order]));
+        ihi_ice_field_destroy(f);
+        ihi_ship_destroy(a);
+        ihi_ship_destroy(b);
+    }
+    assert_memory_equal(&fin[0], &fin[1], sizeof fin[0]);
+    assert_int_equal(st[0].breaks, st[1].breaks);
+    assert_int_equal(st[0].tiles, st[1].tiles);
+    ASSERT_NEAR(edge[0], edge[1], 0.0);
+    assert_true(st[0].breaks > 50);
+    /* the same ship twice is refused */
+    ihi_ship *a = preset_ship("mackinaw", h, 1.5, 0.0, 1);
+    ihi_ship *twice[2] = {a, a};
+    ASSERT_STATUS(ihi_fleet_step(twice, 2, NULL, 0.02), IHI_ERR_INCONSISTENT);
+    ihi_ship_destroy(a);
+    ihi_hull_destroy(h);
+}
+
+static void seeded_and_finite_over_a_long_run(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("mackinaw");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    ihi_state fin[2];
+    for (int k = 0; k < 2; k++) {
+        ihi_ice_field_def fd;
+        ihi_ice_field_def_init(&fd);
+        fd.thickness = 0.6, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+        fd.params.cusp_scatter = 0.3, fd.seed = 42;
+        fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 0.5;
+        ihi_ice_field *f;
+        ASSERT_OK(ihi_ice_field_create(&fd, &f));
+        ihi_ship *s = preset_ship("mackinaw", h, 2.0, 0.0, 1);
+        ihi_run_def rd;
+        ihi_run_def_init(&rd, IHI_MANOEUVRE_TURNING);
+        rd.dt = 0.05, rd.max_time = 1800.0, rd.heading_change = 1e9, rd.ice = f;
+        ihi_run_result r = {.struct_size = sizeof r};
+        ASSERT_OK(ihi_ship_run(s, &rd, &r));
+        ihi_ship_get_state(s, &fin[k]);
+        const double *v = &fin[k].t;
+        for (int i = 0; i < 9; i++)
+            assert_true(isfinite(v[i]));
+        ihi_forces fo = {.struct_size = sizeof fo};
+        ASSERT_OK(ihi_ship_query_forces_in_ice(s, f, NULL, &fo));
+        for (int i = 0; i < 3; i++)
+            assert_true(isfinite(fo.total[i]) && isfinite(fo.ice[i]));
+        assert_true(fabs(fin[k].psi) > 2.0 * 3.14159); /* it turned, in ice, more than once */
+        ihi_ice_field_destroy(f);
+        ihi_ship_destroy(s);
+    }
+    assert_memory_equal(&fin[0], &fin[1], sizeof fin[0]); /* same seed: same bits */
+    ihi_hull_destroy(h);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(cache_never_changes_a_result),
+        cmocka_unit_test(one_commit_per_step_and_queries_do_not),
+        cmocka_unit_test(field_locked_during_a_step),
+        cmocka_unit_test(thicker_ice_stops_sooner),
+        cmocka_unit_test(follower_meets_less_ice),
+        cmocka_unit_test(fleet_order_does_not_matter),
+        cmocka_unit_test(seeded_and_finite_over_a_long_run),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
