@@ -21,7 +21,8 @@ enum {
     IHI_MANOEUVRE_PULLOUT = 4,   ///< rudder_angle for pullout_hold_time, then 0 for as long
     IHI_MANOEUVRE_SCHEDULE = 5,  ///< piecewise-constant rudder (and rps) orders in time
     IHI_MANOEUVRE_HEADING = 6,   ///< PID heading autopilot to heading_order
-    IHI_MANOEUVRE_TRACK = 7      ///< line-of-sight track following through waypoints
+    IHI_MANOEUVRE_TRACK = 7,     ///< line-of-sight track following through waypoints
+    IHI_MANOEUVRE_STEADY = 8     ///< straight until the speed settles (h-v curves); see steady_window
 };
 
 /// Bits of ihi_run_result.valid: which metrics the run determined.
@@ -33,7 +34,8 @@ enum {
     IHI_METRIC_OVERSHOOT2 = 16,
     IHI_METRIC_SPIRAL_LOOP = 32,
     IHI_METRIC_PULLOUT = 64,
-    IHI_METRIC_TRACK_END = 128 ///< the last waypoint was reached
+    IHI_METRIC_TRACK_END = 128, ///< the last waypoint was reached
+    IHI_METRIC_STEADY_SPEED = 256 ///< steady_speed of a STEADY run (0 if it stalled)
 };
 
 /// Called after the start state and after every accepted step. Return 0 to
@@ -66,6 +68,8 @@ typedef struct ihi_run_def {
     int32_t waypoint_count;   ///< >= 2
     double lookahead;         ///< line-of-sight distance, m (> 0)
     double acceptance_radius; ///< switch to the next leg within this distance, m (> 0)
+    double steady_window;     ///< STEADY: averaging window, s (> 0); the run ends when two windows'
+                              ///< mean speeds differ by less than 1 % (or the ship stalls below 0.05 m/s)
     ihi_state *buffer;        ///< optional trajectory buffer
     int32_t capacity;         ///< its capacity (samples)
     int32_t stride;           ///< record every stride-th step (>= 1)
@@ -86,7 +90,7 @@ typedef struct ihi_run_result {
     double advance, transfer;   ///< at 90 deg heading change, m (transfer > 0 to the turning side)
     double tactical_diameter;   ///< transfer at 180 deg, m
     double steady_diameter;     ///< distance between the positions at 360 and 540 deg, or 2 U / |r| at the end, m
-    double steady_speed;        ///< m/s at the end of the turn
+    double steady_speed;        ///< m/s at the end of the turn, or of a STEADY run
     double steady_yaw_rate;     ///< rad/s at the end of the turn
     double time_to_90, time_to_180; ///< s after the execute
     double overshoot1, overshoot2;  ///< zig-zag overshoot angles, rad

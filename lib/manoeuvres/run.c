@@ -29,6 +29,7 @@ void ihi_run_def_init(ihi_run_def *d, int32_t kind)
     d->stride = 1;
     d->kp = 1.0;
     d->kd = 10.0;
+    d->steady_window = 60.0;
 }
 
 static int32_t check_angle(const ihi_ship *s, char *m, size_t c, const char *what, double a)
@@ -50,7 +51,7 @@ int32_t ihi_run_def_check(const ihi_ship *s, const ihi_run_def *d, char *m, size
         return ihi__fail(m, c, IHI_ERR_STRUCT_SIZE,
                          "run def struct_size is %u, expected %u: call ihi_run_def_init()",
                          (unsigned)d->struct_size, (unsigned)sizeof *d);
-    if (d->kind < IHI_MANOEUVRE_STRAIGHT || d->kind > IHI_MANOEUVRE_TRACK)
+    if (d->kind < IHI_MANOEUVRE_STRAIGHT || d->kind > IHI_MANOEUVRE_STEADY)
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "manoeuvre kind %d is not known",
                          (int)d->kind);
     TRY(ihi__check_positive(m, c, "dt", d->dt));
@@ -66,7 +67,9 @@ int32_t ihi_run_def_check(const ihi_ship *s, const ihi_run_def *d, char *m, size
     if (d->stride < 1)
         return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "stride must be >= 1, got %d",
                          (int)d->stride);
-    int needs_rudder = d->kind != IHI_MANOEUVRE_STRAIGHT;
+    int needs_rudder = d->kind != IHI_MANOEUVRE_STRAIGHT && d->kind != IHI_MANOEUVRE_STEADY;
+    if (d->kind == IHI_MANOEUVRE_STEADY)
+        TRY(ihi__check_positive(m, c, "steady_window", d->steady_window));
     if (needs_rudder && s->def.rudder.count == 0)
         return ihi__fail(m, c, IHI_ERR_UNSUPPORTED, "this manoeuvre needs a rudder");
     switch (d->kind) {
@@ -309,8 +312,10 @@ int32_t ihi_ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
     double phase_t = 0.0, r_acc = 0.0, r_n = 0.0;
     int32_t st = IHI_OK;
 
-    if (d->kind == IHI_MANOEUVRE_STRAIGHT || d->approach_time > 0.0)
+    if (d->kind == IHI_MANOEUVRE_STRAIGHT || d->kind == IHI_MANOEUVRE_STEADY ||
+        d->approach_time > 0.0)
         s->rudder_order = 0.0;
+    double win_sum = 0.0, win_t0 = s->st.t, win_prev = -1.0;
     record(&R, 1);
     if (d->observer) {
         s->busy = 1;
@@ -411,6 +416,23 @@ int32_t ihi_ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
         if (R.executed && d->kind == IHI_MANOEUVRE_PULLOUT &&
             texe - (pull_phase ? phase_t : 0.0) >= 0.8 * d->pullout_hold_time)
             r_acc += s->st.r, r_n += 1.0;
+        if (d->kind == IHI_MANOEUVRE_STEADY) {
+            /* windows of mean speed: settled when two in a row agree within 1 %, stalled below
+             * 0.05 m/s */
+            win_sum += hypot(s->st.u, s->st.v) * d->dt;
+            if (s->st.t - win_t0 >= d->steady_window - 1e-9) {
+                double mean = win_sum / (s->st.t - win_t0);
+                win_sum = 0.0, win_t0 = s->st.t;
+                if (mean < 0.05 || (win_prev >= 0.0 && fabs(mean - win_prev) < 0.01 * mean)) {
+                    res->steady_speed = mean < 0.05 ? 0.0 : mean;
+                    res->valid |= IHI_METRIC_STEADY_SPEED;
+                    res->completed = 1;
+                    record(&R, 0);
+                    goto finish;
+                }
+                win_prev = mean;
+            }
+        }
         if (R.executed) {
             sample cur = {s->st.t, s->st.x0, s->st.y0, R.side * (s->st.psi - R.epsi)};
             if (d->kind == IHI_MANOEUVRE_TURNING) {
