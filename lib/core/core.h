@@ -33,6 +33,14 @@ IHI__HIDDEN int32_t ihi__check_nonneg(char *msg, size_t cap, const char *what, d
 IHI__HIDDEN int32_t ihi__check_range(char *msg, size_t cap, const char *what, double v, double lo,
                                      double hi, int lo_open, int hi_open);
 
+/* Return the status of a fallible call unless it is IHI_OK. */
+#define TRY(expr)            \
+    do {                     \
+        int32_t s_ = (expr); \
+        if (s_ != IHI_OK)    \
+            return s_;       \
+    } while (0)
+
 static inline double ihi__sq(double x) { return x * x; }
 static inline double ihi__clampd(double x, double lo, double hi)
 {

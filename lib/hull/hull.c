@@ -21,13 +21,6 @@ void ihi_hull_def_init(ihi_hull_def *def)
     def->bow.transom_breadth_ratio = 0.6;
 }
 
-#define TRY(expr)                \
-    do {                         \
-        int32_t s_ = (expr);     \
-        if (s_ != IHI_OK)        \
-            return s_;           \
-    } while (0)
-
 /* Validate scalar fields; fills the derived particulars that need no geometry. */
 static int32_t validate(const ihi_hull_def *d, ihi_hull_particulars *p, char *m, size_t c)
 {

@@ -6,13 +6,6 @@
 
 #include "ice_internal.h"
 
-#define TRY(expr)            \
-    do {                     \
-        int32_t s_ = (expr); \
-        if (s_ != IHI_OK)    \
-            return s_;       \
-    } while (0)
-
 void ihi_ice_field_def_init(ihi_ice_field_def *d)
 {
     if (!d)

@@ -5,13 +5,6 @@
 #include "manoeuvres.h"
 #include "motion_solver/ship_internal.h"
 
-#define TRY(expr)            \
-    do {                     \
-        int32_t s_ = (expr); \
-        if (s_ != IHI_OK)    \
-            return s_;       \
-    } while (0)
-
 void ihi_run_def_init(ihi_run_def *d, int32_t kind)
 {
     if (!d)

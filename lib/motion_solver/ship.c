@@ -9,13 +9,6 @@
 #include "rudder/rudder.h"
 #include "ship_internal.h"
 
-#define TRY(expr)            \
-    do {                     \
-        int32_t s_ = (expr); \
-        if (s_ != IHI_OK)    \
-            return s_;       \
-    } while (0)
-
 void ihi_ship_def_init(ihi_ship_def *def)
 {
     if (!def)

@@ -65,6 +65,36 @@ static void collapsed_cubic_equals_polynomial(void **state)
     ihi_hull_destroy(h);
 }
 
+static void ittc78_and_seed_eq6(void **state)
+{
+    (void)state;
+    ihi_hull *h = kv_hull();
+    ihi_ship_def sd;
+    kv_def(h, &sd);
+    sd.propeller.model = IHI_PROPELLER_BSERIES;
+    sd.propeller.pitch_ratio = 1.0, sd.propeller.area_ratio = 0.7, sd.propeller.blades = 4;
+    ihi_ship *a = kv_ship_from(&sd);
+    /* ITTC-1978: K_TS = K_TM + dC_D 0.3 (P/D)(cZ/D), K_QS = K_QM - dC_D 0.25 (cZ/D) */
+    sd.propeller.ittc78_dcd = 0.002, sd.propeller.ittc78_cz_d = 0.9;
+    ihi_ship *b = kv_ship_from(&sd);
+    ihi_forces fa = {.struct_size = sizeof fa}, fb = {.struct_size = sizeof fb};
+    ASSERT_OK(ihi_ship_query_forces(a, NULL, &fa));
+    ASSERT_OK(ihi_ship_query_forces(b, NULL, &fb));
+    ASSERT_NEAR(fb.kt - fa.kt, 0.002 * 0.3 * 1.0 * 0.9, 1e-15);
+    ASSERT_NEAR(fb.kq - fa.kq, -0.002 * 0.25 * 0.9, 1e-15);
+    /* seed eq. 6 at the self-propulsion point: P_E (1-w)/((1-t) eta_0 eta_R eta_S) = P_D / eta_S */
+    double n;
+    ASSERT_OK(ihi_ship_self_propulsion_rps(a, KV_U0, &n));
+    ihi_state st = {.u = KV_U0, .rps = n};
+    ASSERT_OK(ihi_ship_query_forces(a, &st, &fa));
+    ASSERT_NEAR(fa.total[0], 0.0, 1e-8);
+    ASSERT_REL(fa.shaft_power_eq6, fa.shaft_power, 1e-9);
+    ASSERT_REL(fa.delivered_power, 2.0 * 3.14159265358979323846 * n * fa.torque, 1e-12);
+    ihi_ship_destroy(a);
+    ihi_ship_destroy(b);
+    ihi_hull_destroy(h);
+}
+
 static void quadrants_finite(void **state)
 {
     (void)state;
@@ -183,6 +213,7 @@ int main(void)
         cmocka_unit_test(quadrants_finite),      cmocka_unit_test(power_and_thrust_modes),
         cmocka_unit_test(quadratic_kt_and_wake),
         cmocka_unit_test(collapsed_cubic_equals_polynomial),
+        cmocka_unit_test(ittc78_and_seed_eq6),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
