@@ -1,7 +1,7 @@
 /* contact_by_slope: where on the hull the ice is in contact, by hull slope,
  * using the per-panel detail of ihi_ice_field_query (ihi_ice_node). The
  * Agulhas II hull in a straight run; the averages are taken once the whole
- * hull is in the channel.   usage: contact_by_slope [h_m] [V_mps] */
+ * hull is in the channel.   usage: contact_by_slope [h_m] [V_mps] [cusp_length_coefficient] */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +13,7 @@
 int main(int argc, char **argv)
 {
     double h = argc > 1 ? atof(argv[1]) : 0.6, V = argc > 2 ? atof(argv[2]) : 3.0;
+    double cl = argc > 3 ? atof(argv[3]) : 0.0;
     ihi_hull_def d;
     ihi_hull_def_init(&d);
     d.lpp = 121.6, d.beam = 22.0, d.draft_fore = d.draft_aft = 7.15;
@@ -25,6 +26,8 @@ int main(int argc, char **argv)
     ihi_ice_field_def_init(&fd);
     fd.thickness = h, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
     fd.friction = 0.15, fd.extent = IHI_ICE_HALF_PLANE;
+    if (cl > 0.0)
+        fd.params.cusp_length_coefficient = cl;
     ihi_ice_field *f = NULL;
     if (!(h > 0.0 && V > 0.0) || ihi_hull_create(&d, &hull) || ihi_ice_field_create(&fd, &f))
         return 1;
