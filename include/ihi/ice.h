@@ -5,8 +5,10 @@
 /// the breaks found at an accepted state, closed-form ice resistance
 /// regressions, and captive runs. Frames and units as in ship.h.
 ///
-/// A query never changes the field. ihi_ice_field_commit() applies the breaks
-/// found at a state: the free run calls it once per accepted step.
+/// A query never changes the field's geometry. ihi_ice_field_commit() applies
+/// the breaks found at a state: the free run calls it once per accepted step.
+/// Threads: a field is used by one thread at a time, queries included (they
+/// work in scratch memory held by the field); distinct fields are independent.
 #ifndef IHI_ICE_H
 #define IHI_ICE_H
 

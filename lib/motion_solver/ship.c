@@ -2,6 +2,7 @@
  * sum X = X_H + X_R0 + X_P + X_R + X_ice + X_ext, the MMG equations of motion
  * and the time step. */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -92,6 +93,13 @@ static int32_t check_state(char *m, size_t c, const ihi_state *s, const ihi_ship
                          s->v, s->r);
     return IHI_OK;
 }
+
+/* The finiteness checks below walk runs of double fields: prove they are contiguous. */
+_Static_assert(offsetof(ihi_hydro_def, nrar) - offsetof(ihi_hydro_def, u_ref) == 23 * sizeof(double),
+               "ihi_hydro_def: u_ref .. nrar must be 24 contiguous doubles");
+_Static_assert(offsetof(ihi_forces, ice_clearing) + 2 * sizeof(double) - offsetof(ihi_forces, hull) ==
+                   51 * sizeof(double), /* 8 x 3 + 19 + 3 x 3 = 52 doubles */
+               "ihi_forces: hull .. ice_clearing must be contiguous doubles");
 
 static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
 {
