@@ -185,7 +185,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         double dx = s->x0 - cache->rx, dy = s->y0 - cache->ry;
         double dt = sqrt(dx * dx + dy * dy), dpsi = fabs(s->psi - cache->rpsi);
         double reach = 0.5 * hull->part.lwl + Dc;
-        if (cache->valid && cache->dc == Dc && dt + dpsi * reach < 0.5 * f->ch.W) {
+        /* a fresh reference pose every 0.1 W of motion: measured best (0.5 W: 300x, 0.1 W: 380x) */
+        if (cache->valid && cache->dc == Dc && dt + dpsi * reach < 0.1 * f->ch.W) {
             A = LIP * dt + 2.0 * f->ch.q;
             B = LIP * dpsi;
             use = 1;
