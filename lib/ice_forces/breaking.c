@@ -68,45 +68,38 @@ double ihi__ice_strength_factor(const ihi_ice_field *f, double x, double y)
     return isfinite(k) && k > 0.0 ? k : -1.0;
 }
 
+static double *cache_array(const ihi_allocator *a, size_t n, int *fail)
+{
+    double *p = ihi__alloc(a, (n ? n : 1) * sizeof(double));
+    if (!p)
+        *fail = 1;
+    return p;
+}
+
 int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const ihi_hull *h)
 {
     memset(c, 0, sizeof *c);
     int32_t n = h->n_nodes;
-    size_t b = (size_t)n * sizeof(double);
-    double **arr[11] = {&c->m,  &c->mc, &c->r,  &c->rc, &c->px, &c->py,
-                        &c->pm, &c->qx, &c->qy, &c->qm, &c->qi};
+    int fail = 0;
     c->n = n;
-    c->qg = ihi__alloc(a, (size_t)n * sizeof(int32_t));
-    if (!c->qg) {
+    c->nb = (n + IHI__BLOCK - 1) / IHI__BLOCK;
+    c->r = cache_array(a, (size_t)n, &fail), c->rc = cache_array(a, (size_t)n, &fail);
+    c->k = cache_array(a, (size_t)n, &fail), c->kc = cache_array(a, (size_t)n, &fail);
+    c->ki = cache_array(a, (size_t)n, &fail);
+    c->kb = cache_array(a, (size_t)c->nb, &fail), c->br = cache_array(a, (size_t)c->nb, &fail);
+    c->kcb = cache_array(a, (size_t)c->nb, &fail), c->brc = cache_array(a, (size_t)c->nb, &fail);
+    c->qg = ihi__alloc(a, (size_t)(n ? n : 1) * sizeof(int32_t));
+    if (fail || !c->qg) {
         ihi__panel_cache_free(c, a);
         return IHI_ERR_NOMEM;
     }
     for (int32_t i = 0; i < n; i++)
-        c->qg[i] = -1;
-    for (int k = 0; k < 11; k++) {
-        *arr[k] = ihi__alloc(a, b);
-        if (!*arr[k]) {
-            ihi__panel_cache_free(c, a);
-            return IHI_ERR_NOMEM;
-        }
-    }
-    for (int32_t i = 0; i < n; i++)
         c->r[i] = sqrt(h->nodes[i].x * h->nodes[i].x + h->nodes[i].y * h->nodes[i].y);
-    c->nb = (n + IHI__BLOCK - 1) / IHI__BLOCK;
-    size_t bb = (size_t)c->nb * sizeof(double);
-    double **blk[4] = {&c->bm, &c->br, &c->bmc, &c->brc};
-    for (int k = 0; k < 4; k++) {
-        *blk[k] = ihi__alloc(a, bb);
-        if (!*blk[k]) {
-            ihi__panel_cache_free(c, a);
-            return IHI_ERR_NOMEM;
-        }
-    }
-    for (int32_t k = 0; k < c->nb; k++) {
+    for (int32_t b = 0; b < c->nb; b++) {
         double rmax = 0.0;
-        for (int32_t i = k * IHI__BLOCK; i < n && i < (k + 1) * IHI__BLOCK; i++)
-            rmax = fmax(rmax, c->r[i]);
-        c->br[k] = rmax;
+        for (int32_t i = b * IHI__BLOCK; i < n && i < (b + 1) * IHI__BLOCK; i++)
+            rmax = c->r[i] > rmax ? c->r[i] : rmax;
+        c->br[b] = rmax;
     }
     c->dc = -1.0;
     return IHI_OK;
@@ -114,49 +107,19 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
 
 void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
 {
-    ihi__free(a, c->qg, (size_t)c->n * sizeof(int32_t));
-    c->qg = NULL;
-    size_t bb = (size_t)c->nb * sizeof(double);
-    double **blk[4] = {&c->bm, &c->br, &c->bmc, &c->brc};
-    for (int k = 0; k < 4; k++) {
-        ihi__free(a, *blk[k], bb ? bb : sizeof(double));
-        *blk[k] = NULL;
-    }
-    c->nb = 0;
-    size_t b = (size_t)c->n * sizeof(double);
-    double **arr[11] = {&c->m,  &c->mc, &c->r,  &c->rc, &c->px, &c->py,
-                        &c->pm, &c->qx, &c->qy, &c->qm, &c->qi};
-    for (int k = 0; k < 11; k++) {
-        ihi__free(a, *arr[k], b ? b : sizeof(double));
-        *arr[k] = NULL;
-    }
-    c->n = 0;
+    size_t bn = (size_t)(c->n ? c->n : 1) * sizeof(double);
+    size_t bb = (size_t)(c->nb ? c->nb : 1) * sizeof(double);
+    ihi__free(a, c->r, bn), ihi__free(a, c->rc, bn), ihi__free(a, c->k, bn);
+    ihi__free(a, c->kc, bn), ihi__free(a, c->ki, bn);
+    ihi__free(a, c->kb, bb), ihi__free(a, c->br, bb), ihi__free(a, c->kcb, bb);
+    ihi__free(a, c->brc, bb);
+    ihi__free(a, c->qg, (size_t)(c->n ? c->n : 1) * sizeof(int32_t));
+    memset(c, 0, sizeof *c);
 }
 
 /* Lipschitz factor of the bilinear interpolant of a 1-Lipschitz grid function
  * (its gradient is below sqrt(2)); 2 quanta cover the rounding of the values. */
 #define LIP 1.5
-
-/* psi at a point unless the cache proves open water: first against the panel's
- * own last lookup (position *lx, *ly, margin *lm), then looked up. Updates both
- * margins. Returns 1 with *psi set when looked up, 0 when skipped. */
-static int panel_psi(const ihi__channel *ch, double x, double y, double bound_ref, double *mref,
-                     double *lx, double *ly, double *lm, int use, double *psi, int64_t *work)
-{
-    if (use && *lm > 0.0) {
-        double dx = x - *lx, dy = y - *ly;
-        double own = LIP * sqrt(dx * dx + dy * dy) + 2.0 * ch->q;
-        if (own < *lm) {
-            *mref = *lm - own - bound_ref; /* may be <= 0: then this test runs again */
-            return 0;
-        }
-    }
-    *psi = ihi__channel_psi(ch, x, y, work);
-    *lx = x, *ly = y;
-    *lm = *psi < 0.0 ? -*psi : 0.0;
-    *mref = *lm - bound_ref;
-    return 1;
-}
 
 int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
                           ihi__panel_cache *cache, int failure, ihi_ice_forces *out,
@@ -178,20 +141,16 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     out->node_count = n;
     double Dc = pr->coverage_distance > 0.0 ? pr->coverage_distance : 0.25 * hull->part.beam;
 
-    /* the bound on how far any panel has moved since the reference pose */
-    double A = 0.0, B = 0.0;
-    int use = 0;
+    /* odometers: how far the hull can have moved since any earlier evaluation of this call */
+    double St = 0.0, Sr = 0.0, qslack = 2.0 * f->ch.q;
     if (cache) {
-        double dx = s->x0 - cache->rx, dy = s->y0 - cache->ry;
-        double dt = sqrt(dx * dx + dy * dy), dpsi = fabs(s->psi - cache->rpsi);
-        double reach = 0.5 * hull->part.lwl + Dc;
-        /* a fresh reference pose every 0.1 W of motion: measured best (0.5 W: 300x, 0.1 W: 380x) */
-        if (cache->valid && cache->dc == Dc && dt + dpsi * reach < 0.1 * f->ch.W) {
-            A = LIP * dt + 2.0 * f->ch.q;
-            B = LIP * dpsi;
-            use = 1;
-        } else { /* a fresh reference pose: every panel is looked up */
-            cache->rx = s->x0, cache->ry = s->y0, cache->rpsi = s->psi;
+        if (!cache->valid || cache->dc != Dc) { /* a new call: every panel is looked up */
+            cache->st = cache->sr = 0.0;
+            cache->has_last = 0;
+            for (int32_t i = 0; i < n; i++)
+                cache->k[i] = cache->kc[i] = cache->ki[i] = -INFINITY, cache->qg[i] = -1;
+            for (int32_t b = 0; b < cache->nb; b++)
+                cache->kb[b] = cache->kcb[b] = -INFINITY;
             if (cache->dc != Dc) {
                 for (int32_t i = 0; i < n; i++) {
                     double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
@@ -200,13 +159,19 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 for (int32_t b = 0; b < cache->nb; b++) {
                     double rmax = 0.0;
                     for (int32_t i = b * IHI__BLOCK; i < n && i < (b + 1) * IHI__BLOCK; i++)
-                        rmax = fmax(rmax, cache->rc[i]);
+                        rmax = cache->rc[i] > rmax ? cache->rc[i] : rmax;
                     cache->brc[b] = rmax;
                 }
                 cache->dc = Dc;
             }
-            A = 2.0 * f->ch.q, B = 0.0; /* the panels sit at the reference pose */
         }
+        if (cache->has_last) {
+            double dx = s->x0 - cache->lx, dy = s->y0 - cache->ly;
+            cache->st += sqrt(dx * dx + dy * dy);
+            cache->sr += fabs(s->psi - cache->lpsi);
+        }
+        cache->lx = s->x0, cache->ly = s->y0, cache->lpsi = s->psi, cache->has_last = 1;
+        St = cache->st, Sr = cache->sr;
     }
 
     /* 1. panels in intact ice and their penetration */
@@ -214,22 +179,22 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     int32_t ncontact = 0, first_free = -1;
     for (int32_t b0 = 0; b0 < n; b0 += IHI__BLOCK) {
         int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n, blk = b0 / IHI__BLOCK;
-        if (use && A + B * cache->br[blk] < cache->bm[blk]) {
+        if (cache && St + Sr * cache->br[blk] < cache->kb[blk]) {
             /* the whole block is provably still in open water */
             memset(FL + b0, 0, (size_t)(b1 - b0));
             if (first_free < 0)
                 first_free = b0;
             continue;
         }
-        double bmin = INFINITY;
+        double kmin = INFINITY;
         for (int32_t i = b0; i < b1; i++) {
             ihi__node_tmp *t = &T[i];
             t->zone = -1;
-            if (use && A + B * cache->r[i] < cache->m[i]) {
+            if (cache && St + Sr * cache->r[i] < cache->k[i]) {
                 /* provably still in open water (only a cached evaluation gets here, and nothing
                  * reads the other fields of a panel out of contact there) */
                 t->d = 0.0, FL[i] = 0;
-                bmin = cache->m[i] < bmin ? cache->m[i] : bmin;
+                kmin = cache->k[i] < kmin ? cache->k[i] : kmin;
                 if (first_free < 0)
                     first_free = i;
                 continue;
@@ -237,14 +202,10 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             t->area = t->fcr = t->fv = t->vn = t->h = 0.0;
             t->px = s->x0 + w[i].x * c - w[i].y * sn;
             t->py = s->y0 + w[i].x * sn + w[i].y * c;
-            double psi;
+            double psi = ihi__channel_psi(&f->ch, t->px, t->py, &work);
             if (cache) {
-                if (!panel_psi(&f->ch, t->px, t->py, A + B * cache->r[i], &cache->m[i],
-                               &cache->px[i], &cache->py[i], &cache->pm[i], use, &psi, &work))
-                    psi = -1.0; /* still in open water */
-                bmin = cache->m[i] < bmin ? cache->m[i] : bmin;
-            } else {
-                psi = ihi__channel_psi(&f->ch, t->px, t->py, &work);
+                cache->k[i] = psi < -qslack ? St + Sr * cache->r[i] + (-psi - qslack) / LIP : -INFINITY;
+                kmin = cache->k[i] < kmin ? cache->k[i] : kmin;
             }
             t->d = psi > 0.0 ? psi : 0.0;
             FL[i] = psi > 0.0;
@@ -254,7 +215,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 first_free = i;
         }
         if (cache)
-            cache->bm[blk] = bmin;
+            cache->kb[blk] = kmin;
     }
     /* 2. contact zones: cyclic runs of panels in ice */
     int32_t nz = 0;
@@ -392,50 +353,40 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     if (pr->buoyancy || pr->clearing) {
         for (int32_t b0 = 0; b0 < n; b0 += IHI__BLOCK) {
             int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n, blk = b0 / IHI__BLOCK;
-            int skip_block = use && A + B * cache->brc[blk] < cache->bmc[blk];
-            double bmin = INFINITY;
+            int skip_block = cache && St + Sr * cache->brc[blk] < cache->kcb[blk];
+            double kmin = INFINITY;
             for (int32_t i = b0; i < b1; i += 2) {
                 if (w[i].nx < -0.5)
                     continue; /* aft-facing: behind the ship is its own open channel */
                 looked++;
-                if (FL[i]) {
-                    covered++;
+                if (FL[i] || skip_block ||
+                    (cache && St + Sr * cache->rc[i] < cache->kc[i])) {
+                    if (FL[i])
+                        covered++; /* the panel itself is in ice */
                     if (cache)
-                        bmin = cache->mc[i] < bmin ? cache->mc[i] : bmin;
+                        kmin = cache->kc[i] < kmin ? cache->kc[i] : kmin;
+                    continue; /* (else) the sample is still in open water */
+                }
+                if (cache && cache->qg[i] == f->commits && St + Sr * cache->rc[i] < cache->ki[i]) {
+                    covered++; /* still inside ice: no commit since it was measured */
+                    kmin = cache->kc[i] < kmin ? cache->kc[i] : kmin;
                     continue;
                 }
-                if (skip_block || (use && A + B * cache->rc[i] < cache->mc[i])) {
-                    if (cache)
-                        bmin = cache->mc[i] < bmin ? cache->mc[i] : bmin;
-                    continue; /* the sample is still in open water */
-                }
                 double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
-                double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c, psi;
+                double psi = ihi__channel_psi(&f->ch, s->x0 + qx * c - qy * sn,
+                                              s->y0 + qx * sn + qy * c, &work);
                 if (cache) {
-                    /* inside ice when last looked up, and no commit since: still inside while it
-                     * has moved less than its margin */
-                    if (use && cache->qg[i] == f->commits && cache->qi[i] > 0.0) {
-                        double dx = ex - cache->qx[i], dy = ey - cache->qy[i];
-                        if (LIP * sqrt(dx * dx + dy * dy) + 2.0 * f->ch.q < cache->qi[i]) {
-                            covered++;
-                            bmin = cache->mc[i] < bmin ? cache->mc[i] : bmin;
-                            continue;
-                        }
-                    }
-                    if (!panel_psi(&f->ch, ex, ey, A + B * cache->rc[i], &cache->mc[i],
-                                   &cache->qx[i], &cache->qy[i], &cache->qm[i], use, &psi, &work))
-                        psi = -1.0;
-                    else
-                        cache->qi[i] = psi > 0.0 ? psi : 0.0, cache->qg[i] = f->commits;
-                    bmin = cache->mc[i] < bmin ? cache->mc[i] : bmin;
-                } else {
-                    psi = ihi__channel_psi(&f->ch, ex, ey, &work);
+                    double base_k = St + Sr * cache->rc[i];
+                    cache->kc[i] = psi < -qslack ? base_k + (-psi - qslack) / LIP : -INFINITY;
+                    cache->ki[i] = psi > qslack ? base_k + (psi - qslack) / LIP : -INFINITY;
+                    cache->qg[i] = f->commits;
+                    kmin = cache->kc[i] < kmin ? cache->kc[i] : kmin;
                 }
                 if (psi > 0.0)
                     covered++;
             }
             if (cache && !skip_block)
-                cache->bmc[blk] = bmin;
+                cache->kcb[blk] = kmin;
         }
     }
     out->coverage = looked ? (double)covered / looked : 0.0;

@@ -49,26 +49,30 @@ struct ihi_ice_field {
 
 /* Per-ship cache of open-water margins. The field only ever loses ice (a
  * union lowers psi), so a panel found m metres inside open water stays in
- * open water until it has moved about m. Margins are kept relative to a
- * reference pose: since then any panel has moved at most |d position| +
- * |d heading| r_i (r_i its distance from midship), so the test that skips its
- * lookup is one multiply-add. Valid only within one call that holds the
+ * open water until it has moved about m / 1.5 (1.5 bounds the Lipschitz
+ * constant of the bilinear distance). Odometers add up, from one evaluated
+ * state to the next (RK stages included), the midship's path length St and
+ * the heading's total change Sr; a panel at distance r from midship has moved
+ * at most dSt + r dSr between two evaluations. At a lookup a panel gets the
+ * deadline K = St + r Sr + m / 1.5 and is skipped while St + r Sr < K: one
+ * multiply-add, no reference pose to refresh. Blocks of panels keep the
+ * smallest deadline and largest r. Valid only within one call that holds the
  * field (the caller sets valid = 0 at the start of each such call). A skip
  * never changes a result. */
 typedef struct ihi__panel_cache {
     int32_t n, valid;
-    double rx, ry, rpsi;  /* reference pose */
+    int32_t has_last;
+    double lx, ly, lpsi;  /* the last evaluated pose */
+    double st, sr;        /* odometers: path length of midship, total heading change */
     double dc;            /* coverage distance the sample radii were made for */
-    double *m, *mc;       /* margins relative to the reference pose (0: test further) */
-    double *r, *rc;       /* distances from midship */
-    double *px, *py, *pm; /* each panel's own last lookup: position and margin there */
-    double *qx, *qy, *qm; /* the same for the coverage samples */
-    double *qi;           /* a coverage sample's margin inside ice, valid while the field's
-                           * commit count equals the sample's qg (ice can vanish at any commit) */
+    double *r, *rc;       /* distances from midship: panel centres, coverage samples */
+    double *k, *kc;       /* open-water deadlines: panels, coverage samples */
+    double *ki;           /* in-ice deadline of a coverage sample, valid while the field's
+                           * commit count equals its qg (ice can vanish at any commit) */
     int32_t *qg;
     int32_t nb;           /* blocks of IHI__BLOCK consecutive panels */
-    double *bm, *br;      /* per block: smallest margin m, largest radius r */
-    double *bmc, *brc;    /* the same for the coverage samples */
+    double *kb, *br;      /* per block: smallest deadline, largest r */
+    double *kcb, *brc;    /* the same for the coverage samples */
 } ihi__panel_cache;
 
 #define IHI__BLOCK 8
