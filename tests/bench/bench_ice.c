@@ -1,7 +1,7 @@
 /* bench_ice: one hour of simulated time for (a) the USCGC Healy preset in
  * 1.0 m level ice at full power straight ahead and (b) a 35 deg turning
  * circle in the same ice, RK4 at dt = 0.01 s. Reports the wall time, the
- * real-time factor, ns per waterline panel evaluated, the peak memory (RSS),
+ * real-time factor (on process CPU time), ns per waterline panel evaluated, the peak memory (RSS),
  * the per-step cost in the first and last tenth of each run, and the channel
  * memory per km. Prints figures; never fails on a slow machine. Last line: JSON.
  *   usage: bench_ice [simulated_seconds]   (default 3600) */
@@ -17,10 +17,11 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
+/* process CPU time: less disturbed than wall time by the other guests of a virtual machine */
 static double now(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
@@ -115,7 +116,7 @@ static int run(const char *what, int turning, double duration, result *out)
     out->bytes = (double)s.bytes;
     out->steps = r.steps;
     out->panels = (double)r.steps * 5.0 * ihi_hull_waterline_count(hull);
-    printf("%s: %.0f s simulated in %.2f s wall: real-time factor %.0f; mean speed %.2f m/s "
+    printf("%s: %.0f s simulated in %.2f s of CPU: real-time factor %.0f; mean speed %.2f m/s "
            "(%.2f kn); %.2f km of channel, %d breaks, channel memory %.0f KiB (%.0f KiB/km); "
            "first/last tenth %.3f/%.3f s (ratio %.3f)\n",
            what, duration, wall, out->rtf, r.mean_speed, r.mean_speed / 0.514444, out->km,
