@@ -154,7 +154,7 @@ int32_t ihi_captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_captiv
         }
         s.t = t;
         ihi_ice_forces fr = {.struct_size = sizeof fr};
-        st = ihi_ice_field_query(f, hull, &s, &fr, NULL, 0);
+        st = ihi__ice_query(f, hull, &s, NULL, 2, &fr); /* as ihi_ice_field_query */
         if (st)
             return st;
         if (d->record && out->recorded < d->record_capacity)
@@ -170,7 +170,7 @@ int32_t ihi_captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_captiv
             nwin++;
         }
         ihi_ice_commit_result cr = {.struct_size = sizeof cr};
-        st = ihi_ice_field_commit(f, hull, &s, &cr);
+        st = ihi__ice_commit(f, hull, &s, &cr);
         if (st)
             return st;
         out->breaks += cr.breaks;

@@ -464,6 +464,12 @@ int32_t ihi__ice_apply(ihi_ice_field *f)
 int32_t ihi_ice_field_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
                              ihi_ice_commit_result *out)
 {
+    return ihi__ice_commit(f, hull, s, out);
+}
+
+int32_t ihi__ice_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
+                        ihi_ice_commit_result *out)
+{
     if (!f || !hull || !s)
         return IHI_ERR_NULL;
     if (out && out->struct_size != sizeof *out)

@@ -105,6 +105,9 @@ IHI__HIDDEN int32_t ihi__ice_collect(ihi_ice_field *f, const ihi_hull *h, const 
                                      ihi__panel_cache *cache, ihi_ice_commit_result *res);
 IHI__HIDDEN int32_t ihi__ice_apply(ihi_ice_field *f);
 IHI__HIDDEN void ihi__ice_discard(ihi_ice_field *f);
+/* The public commit (library modules call this, not the exported symbol). */
+IHI__HIDDEN int32_t ihi__ice_commit(ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
+                                    ihi_ice_commit_result *out);
 IHI__HIDDEN double ihi__ice_thickness(const ihi_ice_field *f, double x, double y);
 IHI__HIDDEN double ihi__ice_strength_factor(const ihi_ice_field *f, double x, double y);
 IHI__HIDDEN double ihi__char_length(double E, double h, double nu, double rho_w);
