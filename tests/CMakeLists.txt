@@ -28,6 +28,9 @@ ihi_api_test(test_ship)
 ihi_api_test(test_manoeuvres)
 ihi_api_test(test_ice)
 ihi_api_test(test_free_ice)
+find_package(Threads REQUIRED)
+ihi_api_test(test_threads)
+target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 if(IHI_BUILD_SHARED)
   add_test(NAME exported_symbols
