@@ -30,6 +30,7 @@ ihi_api_test(test_ice)
 ihi_api_test(test_free_ice)
 find_package(Threads REQUIRED)
 ihi_api_test(test_threads)
+ihi_api_test(test_alloc_failure)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 if(IHI_BUILD_SHARED)

@@ -6,13 +6,28 @@
 
 #include "hull_internal.h"
 
-/* A growable list of polygon vertices with their slope angle. */
+/* A growable list of polygon vertices with their slope angle. The three
+ * arrays grow one after another, so each keeps its own capacity: when a later
+ * one fails to grow, the earlier ones are freed with their true size. */
 typedef struct vlist {
     double *x, *y, *s;
-    int32_t n, cap;
+    int32_t n, cap;        /* cap: the capacity all three have reached */
+    int32_t cx, cy, cs;    /* each array's own capacity */
     const ihi_allocator *a;
     int failed;
 } vlist;
+
+static int vl_grow(const ihi_allocator *a, double **p, int32_t *cap, int32_t nc)
+{
+    if (*cap >= nc)
+        return 1;
+    double *q = ihi__realloc(a, *p, (size_t)*cap * sizeof(double), (size_t)nc * sizeof(double));
+    if (!q)
+        return 0;
+    *p = q;
+    *cap = nc;
+    return 1;
+}
 
 static void vl_push(vlist *v, double x, double y, double s)
 {
@@ -20,25 +35,11 @@ static void vl_push(vlist *v, double x, double y, double s)
         return;
     if (v->n == v->cap) {
         int32_t nc = v->cap ? 2 * v->cap : 256;
-        size_t ob = (size_t)v->cap * sizeof(double), nb = (size_t)nc * sizeof(double);
-        double *nx = ihi__realloc(v->a, v->x, ob, nb);
-        if (!nx) {
+        if (!vl_grow(v->a, &v->x, &v->cx, nc) || !vl_grow(v->a, &v->y, &v->cy, nc) ||
+            !vl_grow(v->a, &v->s, &v->cs, nc)) {
             v->failed = 1;
             return;
         }
-        v->x = nx;
-        double *ny = ihi__realloc(v->a, v->y, ob, nb);
-        if (!ny) {
-            v->failed = 1;
-            return;
-        }
-        v->y = ny;
-        double *ns = ihi__realloc(v->a, v->s, ob, nb);
-        if (!ns) {
-            v->failed = 1;
-            return;
-        }
-        v->s = ns;
         v->cap = nc;
     }
     v->x[v->n] = x;
@@ -49,10 +50,9 @@ static void vl_push(vlist *v, double x, double y, double s)
 
 static void vl_free(vlist *v)
 {
-    size_t b = (size_t)v->cap * sizeof(double);
-    ihi__free(v->a, v->x, b);
-    ihi__free(v->a, v->y, b);
-    ihi__free(v->a, v->s, b);
+    ihi__free(v->a, v->x, (size_t)v->cx * sizeof(double));
+    ihi__free(v->a, v->y, (size_t)v->cy * sizeof(double));
+    ihi__free(v->a, v->s, (size_t)v->cs * sizeof(double));
     memset(v, 0, sizeof *v);
 }
 

@@ -1,0 +1,201 @@
+/* Allocation failure: the k-th allocation fails, for every k, on the create
+ * paths of the hull, the ship and the ice field, and on the step path of a
+ * ship breaking into ice (the ship's scratch and the channel's tiles). Each
+ * failure must return IHI_ERR_NOMEM, leave nothing allocated when a create
+ * fails, change neither the ship nor the field when a step fails, and leave
+ * the handles usable: after the failure the run continues to the same bits
+ * as a run that never failed. */
+#include "test_util.h"
+
+static void hull_create_every_k(void **state)
+{
+    (void)state;
+    long k = 1, failures = 0;
+    for (;; k++) {
+        counting_alloc ca = {.fail_at = k};
+        ihi_hull_def hd;
+        ASSERT_OK(ihi_preset_hull_def("healy", &hd));
+        hd.allocator = counting_allocator(&ca);
+        ihi_hull *h = (ihi_hull *)&ca; /* must be set to NULL on failure */
+        int32_t st = ihi_hull_create(&hd, &h);
+        if (st == IHI_OK) {
+            assert_true(ca.calls < k); /* succeeded: the k-th call never came */
+            ihi_hull_destroy(h);
+            assert_int_equal(ca.live_blocks, 0);
+            break;
+        }
+        ASSERT_STATUS(st, IHI_ERR_NOMEM);
+        assert_null(h);
+        assert_int_equal(ca.live_blocks, 0);
+        assert_int_equal(ca.live_bytes, 0);
+        failures++;
+    }
+    print_message("ihi_hull_create: %ld allocation points, each failed once\n", failures);
+    assert_true(failures >= 1);
+}
+
+static ihi_hull *healy(void)
+{
+    ihi_hull_def hd;
+    ASSERT_OK(ihi_preset_hull_def("healy", &hd));
+    ihi_hull *h;
+    ASSERT_OK(ihi_hull_create(&hd, &h));
+    return h;
+}
+
+static void ship_and_field_create_every_k(void **state)
+{
+    (void)state;
+    ihi_hull *h = healy();
+    long fails_ship = 0, fails_field = 0;
+    for (long k = 1;; k++) {
+        counting_alloc ca = {.fail_at = k};
+        ihi_ship_def sd;
+        ASSERT_OK(ihi_preset_ship_def("healy", h, &sd));
+        sd.allocator = counting_allocator(&ca);
+        ihi_ship *s = (ihi_ship *)&ca;
+        int32_t st = ihi_ship_create(&sd, &s);
+        if (st == IHI_OK) {
+            ihi_ship_destroy(s);
+            assert_int_equal(ca.live_blocks, 0);
+            break;
+        }
+        ASSERT_STATUS(st, IHI_ERR_NOMEM);
+        assert_null(s);
+        assert_int_equal(ca.live_blocks, 0);
+        fails_ship++;
+    }
+    for (long k = 1;; k++) {
+        counting_alloc ca = {.fail_at = k};
+        ihi_ice_field_def fd;
+        ihi_ice_field_def_init(&fd);
+        fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+        fd.allocator = counting_allocator(&ca);
+        ihi_ice_field *f = (ihi_ice_field *)&ca;
+        int32_t st = ihi_ice_field_create(&fd, &f);
+        if (st == IHI_OK) {
+            ihi_ice_field_destroy(f);
+            assert_int_equal(ca.live_blocks, 0);
+            break;
+        }
+        ASSERT_STATUS(st, IHI_ERR_NOMEM);
+        assert_null(f);
+        assert_int_equal(ca.live_blocks, 0);
+        fails_field++;
+    }
+    print_message("ihi_ship_create: %ld, ihi_ice_field_create: %ld allocation points\n", fails_ship,
+                  fails_field);
+    assert_true(fails_ship >= 1 && fails_field >= 1);
+    ihi_hull_destroy(h);
+}
+
+enum { STEPS = 150 };
+
+typedef struct rig {
+    ihi_ship *ship;
+    ihi_ice_field *field;
+} rig;
+
+/* Healy at 2 m/s with its stem 1 m short of a 1.0 m ice edge, a 10 deg turn:
+ * every step breaks ice and grows the channel. Ship and field share ca. */
+static rig make_rig(const ihi_hull *h, counting_alloc *ca)
+{
+    rig r;
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("healy", h, &sd));
+    sd.initial.u = 2.0;
+    sd.allocator = counting_allocator(ca);
+    ASSERT_OK(ihi_ship_create(&sd, &r.ship));
+    double P;
+    ASSERT_OK(ihi_preset_power("healy", &P));
+    ASSERT_OK(ihi_ship_set_propulsion(r.ship, IHI_PROPULSION_POWER, P));
+    ASSERT_OK(ihi_ship_set_rudder_order(r.ship, deg(10)));
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    ihi_ice_field_def fd;
+    ihi_ice_field_def_init(&fd);
+    fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+    fd.friction = 0.1, fd.seed = 5;
+    fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 1.0;
+    fd.allocator = counting_allocator(ca);
+    ASSERT_OK(ihi_ice_field_create(&fd, &r.field));
+    return r;
+}
+
+static void free_rig(rig *r)
+{
+    ihi_ice_field_destroy(r->field);
+    ihi_ship_destroy(r->ship);
+}
+
+static void step_in_ice_every_k(void **state)
+{
+    (void)state;
+    ihi_hull *h = healy();
+    /* the reference: no failure; count the allocations the steps make */
+    counting_alloc ref_ca = {0};
+    rig ref = make_rig(h, &ref_ca);
+    long first = ref_ca.calls;
+    for (int i = 0; i < STEPS; i++)
+        ASSERT_OK(ihi_ship_step_in_ice(ref.ship, ref.field, 0.02));
+    long last = ref_ca.calls;
+    ihi_state want;
+    ASSERT_OK(ihi_ship_get_state(ref.ship, &want));
+    ihi_ice_field_stats want_fs = {.struct_size = sizeof want_fs};
+    ASSERT_OK(ihi_ice_field_get_stats(ref.field, &want_fs));
+    free_rig(&ref);
+    assert_int_equal(ref_ca.live_blocks, 0);
+    assert_true(last > first); /* the steps do allocate: the sweep below is not empty */
+    assert_true(want_fs.breaks > 0);
+
+    long points = 0;
+    for (long k = first + 1; k <= last; k++) {
+        counting_alloc ca = {0};
+        rig r = make_rig(h, &ca);
+        ca.fail_at = k;
+        int failed = 0;
+        for (int i = 0; i < STEPS; i++) {
+            ihi_state before, after;
+            ihi_ice_field_stats fb = {.struct_size = sizeof fb}, fa = {.struct_size = sizeof fa};
+            ASSERT_OK(ihi_ship_get_state(r.ship, &before));
+            ASSERT_OK(ihi_ice_field_get_stats(r.field, &fb));
+            long calls_before = ca.calls;
+            int32_t st = ihi_ship_step_in_ice(r.ship, r.field, 0.02);
+            if (st == IHI_OK)
+                continue;
+            ASSERT_STATUS(st, IHI_ERR_NOMEM);
+            assert_true(calls_before < k && ca.calls >= k);
+            assert_non_null(ihi_ship_last_error(r.ship));
+            ASSERT_OK(ihi_ship_get_state(r.ship, &after));
+            ASSERT_OK(ihi_ice_field_get_stats(r.field, &fa));
+            assert_memory_equal(&before, &after, sizeof before); /* no state change */
+            assert_int_equal(fb.tiles, fa.tiles);
+            assert_int_equal(fb.breaks, fa.breaks);
+            assert_int_equal(fb.commits, fa.commits);
+            failed = 1;
+            i--; /* retry the same step: the allocator works again */
+        }
+        assert_int_equal(failed, 1);
+        ihi_state got;
+        ASSERT_OK(ihi_ship_get_state(r.ship, &got));
+        assert_memory_equal(&got, &want, sizeof got); /* the failure changed nothing */
+        free_rig(&r);
+        assert_int_equal(ca.live_blocks, 0);
+        assert_int_equal(ca.live_bytes, 0);
+        points++;
+    }
+    print_message("ihi_ship_step_in_ice: %ld allocation points in %d steps, each failed and "
+                  "retried to the reference bits\n",
+                  points, STEPS);
+    ihi_hull_destroy(h);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(hull_create_every_k),
+        cmocka_unit_test(ship_and_field_create_every_k),
+        cmocka_unit_test(step_in_ice_every_k),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
