@@ -65,15 +65,24 @@ static void ship_and_field_create_every_k(void **state)
         assert_int_equal(ca.live_blocks, 0);
         fails_ship++;
     }
+    /* a field with a pre-broken channel (tiles) and a thickness grid (copies) */
+    static const double cx[3] = {0.0, 200.0, 400.0}, cy[3] = {0.0, 30.0, 0.0};
+    static const double grid[6] = {0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
     for (long k = 1;; k++) {
         counting_alloc ca = {.fail_at = k};
         ihi_ice_field_def fd;
         ihi_ice_field_def_init(&fd);
         fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+        fd.channel_x = cx, fd.channel_y = cy, fd.channel_points = 3, fd.channel_width = 30.0;
+        fd.thickness_grid = grid, fd.grid_nx = 3, fd.grid_ny = 2;
+        fd.grid_dx = 100.0, fd.grid_dy = 100.0;
         fd.allocator = counting_allocator(&ca);
         ihi_ice_field *f = (ihi_ice_field *)&ca;
         int32_t st = ihi_ice_field_create(&fd, &f);
         if (st == IHI_OK) {
+            ihi_ice_field_stats fs = {.struct_size = sizeof fs};
+            ASSERT_OK(ihi_ice_field_get_stats(f, &fs));
+            assert_true(fs.tiles > 10); /* the channel was cut */
             ihi_ice_field_destroy(f);
             assert_int_equal(ca.live_blocks, 0);
             break;
@@ -81,6 +90,7 @@ static void ship_and_field_create_every_k(void **state)
         ASSERT_STATUS(st, IHI_ERR_NOMEM);
         assert_null(f);
         assert_int_equal(ca.live_blocks, 0);
+        assert_int_equal(ca.live_bytes, 0);
         fails_field++;
     }
     print_message("ihi_ship_create: %ld, ihi_ice_field_create: %ld allocation points\n", fails_ship,
