@@ -31,6 +31,11 @@ ihi_api_test(test_free_ice)
 find_package(Threads REQUIRED)
 ihi_api_test(test_threads)
 ihi_api_test(test_alloc_failure)
+ihi_api_test(test_bad_input)
+add_test(NAME bad_input_covers_header
+         COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/ihi
+                 -DTABLE=${CMAKE_CURRENT_SOURCE_DIR}/unit/test_bad_input.c
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input_coverage.cmake)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 if(IHI_BUILD_SHARED)

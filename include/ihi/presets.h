@@ -22,8 +22,8 @@ IHI_API const char *ihi_preset_notes(const char *name);
 /// Fill *out (initialised here) with the preset's hull. IHI_ERR_NOT_FOUND for an unknown name.
 IHI_API int32_t ihi_preset_hull_def(const char *name, ihi_hull_def *out);
 /// Fill *out (initialised here) with the preset's manoeuvring model and set out->hull = hull
-/// (which should be created from ihi_preset_hull_def of the same name). The initial state is at
-/// rest with the rudder amidships.
+/// (required, else IHI_ERR_NULL; create it from ihi_preset_hull_def of the same name). The
+/// initial state is at rest with the rudder amidships.
 IHI_API int32_t ihi_preset_ship_def(const char *name, const ihi_hull *hull, ihi_ship_def *out);
 
 /// Rated delivered power per propeller of a preset, W. IHI_ERR_UNSUPPORTED

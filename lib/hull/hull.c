@@ -359,6 +359,8 @@ int32_t ihi_hull_get_waterline(const ihi_hull *hull, ihi_waterline_node *nodes, 
 {
     if (!hull || !count)
         return IHI_ERR_NULL;
+    if (capacity < 0)
+        return IHI_ERR_OUT_OF_RANGE;
     *count = hull->n_nodes;
     if (capacity < hull->n_nodes)
         return IHI_ERR_BUFFER_TOO_SMALL;

@@ -272,7 +272,7 @@ int32_t ihi_preset_hull_def(const char *name, ihi_hull_def *out)
 
 int32_t ihi_preset_ship_def(const char *name, const ihi_hull *hull, ihi_ship_def *out)
 {
-    if (!name || !out)
+    if (!name || !hull || !out)
         return IHI_ERR_NULL;
     const preset *p = find(name);
     if (!p)

@@ -209,7 +209,7 @@ static void failed_step_leaves_state(void **state)
     }
     ASSERT_STATUS(ihi_ship_step(s, 0.0), IHI_ERR_OUT_OF_RANGE);
     ASSERT_STATUS(ihi_ship_step(s, -1.0), IHI_ERR_OUT_OF_RANGE);
-    ASSERT_STATUS(ihi_ship_step(s, NAN), IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_ship_step(s, NAN), IHI_ERR_NOT_FINITE);
     ASSERT_STATUS(ihi_ship_step(s, 100.0), IHI_ERR_OUT_OF_RANGE);
     assert_non_null(strstr(ihi_ship_last_error(s), "max_dt"));
     ihi_ship_get_state(s, &after);
