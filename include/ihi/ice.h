@@ -60,13 +60,13 @@ typedef double (*ihi_ice_variation_fn)(double x0, double y0, void *user_data);
 typedef struct ihi_ice_field_def {
     uint32_t struct_size;        ///< set by ihi_ice_field_def_init()
     ihi_allocator allocator;
-    double thickness;            ///< h, m, > 0 (nominal; see thickness_fn / grid)
-    double flexural_strength;    ///< sigma_f, Pa, > 0
-    double crushing_strength;    ///< sigma_c, Pa, > 0
-    double youngs_modulus;       ///< E, Pa, > 0; default 5e9
+    double thickness;            ///< h, m, [0.005, 20] (nominal; see thickness_fn / grid)
+    double flexural_strength;    ///< sigma_f, Pa, (0, 5e6]
+    double crushing_strength;    ///< sigma_c, Pa, (0, 50e6]
+    double youngs_modulus;       ///< E, Pa, [1e6, 50e9]; default 5e9
     double poisson_ratio;        ///< nu, [0, 0.5); default 0.3
-    double ice_density;          ///< rho_i, kg/m^3; default 900
-    double water_density;        ///< rho_w, kg/m^3; default 1025 (must exceed rho_i)
+    double ice_density;          ///< rho_i, kg/m^3, [500, 1000]; default 900
+    double water_density;        ///< rho_w, kg/m^3, [900, 1100]; default 1025 (must exceed rho_i)
     double friction;             ///< ice-hull friction mu, [0, 1); default 0.1
     int32_t extent;              ///< IHI_ICE_EVERYWHERE or IHI_ICE_HALF_PLANE
     double edge_x, edge_y;       ///< a point on the initial ice edge, m (half plane)
@@ -82,7 +82,7 @@ typedef struct ihi_ice_field_def {
     double grid_x0, grid_y0;      ///< position of grid[0], m
     double grid_dx, grid_dy;      ///< spacing, m, > 0
     uint64_t seed;                ///< random generator seed (cusp scatter)
-    double cell_size;             ///< channel-geometry grid cell, m; 0 = l_c / 40
+    double cell_size;             ///< channel-geometry grid cell, m, 0 = l_c / 40, else [1e-3, 100]
     ihi_ice_params params;
 } ihi_ice_field_def;
 

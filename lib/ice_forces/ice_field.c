@@ -38,6 +38,9 @@ void ihi_ice_field_def_init(ihi_ice_field_def *d)
     p->clearing_max_stem_angle = ihi__deg(70.0);
 }
 
+/* The thinnest ice accepted, m (see validate). */
+#define IHI__ICE_MIN_THICKNESS 0.005
+
 static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
 {
     if (!d)
@@ -46,16 +49,17 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
         return ihi__fail(m, c, IHI_ERR_STRUCT_SIZE,
                          "def.struct_size is %u, expected %u: call ihi_ice_field_def_init()",
                          (unsigned)d->struct_size, (unsigned)sizeof *d);
-    TRY(ihi__check_positive(m, c, "thickness", d->thickness));
-    if (d->thickness > 20.0)
-        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "thickness %g m is beyond level ice",
-                         d->thickness);
-    TRY(ihi__check_positive(m, c, "flexural_strength", d->flexural_strength));
-    TRY(ihi__check_positive(m, c, "crushing_strength", d->crushing_strength));
-    TRY(ihi__check_positive(m, c, "youngs_modulus", d->youngs_modulus));
+    /* Plausibility bounds (docs/api.md "Ice field"): values outside them are not
+     * level sea, lake or model-basin ice and are errors, not clamps. The lower
+     * thickness bound also bounds the channel grid: its default cell is l_c/40,
+     * and l_c grows as h^0.75 (5 mm of ice gives cells of about 7 mm). */
+    TRY(ihi__check_range(m, c, "thickness", d->thickness, IHI__ICE_MIN_THICKNESS, 20.0, 0, 0));
+    TRY(ihi__check_range(m, c, "flexural_strength", d->flexural_strength, 0.0, 5e6, 1, 0));
+    TRY(ihi__check_range(m, c, "crushing_strength", d->crushing_strength, 0.0, 50e6, 1, 0));
+    TRY(ihi__check_range(m, c, "youngs_modulus", d->youngs_modulus, 1e6, 50e9, 0, 0));
     TRY(ihi__check_range(m, c, "poisson_ratio", d->poisson_ratio, 0.0, 0.5, 0, 1));
-    TRY(ihi__check_positive(m, c, "ice_density", d->ice_density));
-    TRY(ihi__check_positive(m, c, "water_density", d->water_density));
+    TRY(ihi__check_range(m, c, "ice_density", d->ice_density, 500.0, 1000.0, 0, 0));
+    TRY(ihi__check_range(m, c, "water_density", d->water_density, 900.0, 1100.0, 0, 0));
     if (!(d->water_density > d->ice_density))
         return ihi__fail(m, c, IHI_ERR_INCONSISTENT,
                          "water_density %g must exceed ice_density %g (ice floats)",
@@ -100,6 +104,8 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
     if (d->thickness_grid && d->thickness_fn)
         return ihi__fail(m, c, IHI_ERR_INCONSISTENT, "give thickness_fn or thickness_grid, not both");
     TRY(ihi__check_nonneg(m, c, "cell_size", d->cell_size));
+    if (d->cell_size != 0.0)
+        TRY(ihi__check_range(m, c, "cell_size", d->cell_size, 1e-3, 100.0, 0, 0));
     const ihi_ice_params *p = &d->params;
     TRY(ihi__check_positive(m, c, "params.bending_coefficient", p->bending_coefficient));
     TRY(ihi__check_positive(m, c, "params.cusp_length_coefficient", p->cusp_length_coefficient));

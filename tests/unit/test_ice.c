@@ -438,6 +438,10 @@ static void field_def_validation(void **state)
         {4, IHI_ERR_INVALID_KIND, "extent"},      {5, IHI_ERR_TOO_FEW, "channel_points"},
         {6, IHI_ERR_OUT_OF_RANGE, "cusp_scatter"}, {7, IHI_ERR_STRUCT_SIZE, "struct_size"},
         {8, IHI_ERR_OUT_OF_RANGE, "poisson_ratio"}, {9, IHI_ERR_INCONSISTENT, "cusp_max_fraction"},
+        /* implausible but finite: errors, not clamps (the fuzzer found a 29 um sheet whose
+         * 0.14 mm channel cells took gigabytes) */
+        {10, IHI_ERR_OUT_OF_RANGE, "thickness"}, {11, IHI_ERR_OUT_OF_RANGE, "flexural_strength"},
+        {12, IHI_ERR_OUT_OF_RANGE, "cell_size"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         ihi_ice_field_def fd;
@@ -446,14 +450,18 @@ static void field_def_validation(void **state)
         switch (cases[i].k) {
         case 0: fd.thickness = -0.1; break;
         case 1: fd.flexural_strength = NAN; break;
-        case 2: fd.water_density = 800.0; break;
+        case 2: fd.water_density = 950.0, fd.ice_density = 980.0; break;
         case 3: fd.friction = 1.5; break;
         case 4: fd.extent = 5; break;
         case 5: fd.channel_points = 1, fd.channel_x = cx, fd.channel_y = cy; break;
         case 6: fd.params.cusp_scatter = 2.0; break;
         case 7: fd.struct_size = 3; break;
         case 8: fd.poisson_ratio = 0.5; break;
-        default: fd.params.cusp_max_fraction = 0.01; break;
+        case 10: fd.thickness = 1e-3; break;
+        case 11: fd.flexural_strength = 6.7e190; break;
+        case 12: fd.cell_size = 1e-5; break;
+        case 9: fd.params.cusp_max_fraction = 0.01; break;
+        default: break;
         }
         char msg[256];
         int32_t st = ihi_ice_field_def_check(&fd, msg, sizeof msg);
