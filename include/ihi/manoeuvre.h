@@ -40,8 +40,9 @@ enum {
 
 /// Called after the start state and after every accepted step. Return 0 to
 /// continue, > 0 to stop the run early (status IHI_OK, result.stopped = 1),
-/// < 0 to abort (IHI_ERR_CALLBACK). The ship must not be changed from here:
-/// its setters and step return IHI_ERR_BUSY.
+/// < 0 to abort (IHI_ERR_CALLBACK). The running simulation cannot be changed
+/// from here: the ship's setters, steps and runs, and steps and commits in the
+/// run's ice field, return IHI_ERR_BUSY. Queries are allowed.
 typedef int32_t (*ihi_observer_fn)(const ihi_ship *ship, const ihi_state *state, void *user_data);
 
 typedef struct ihi_run_def {

@@ -3,7 +3,23 @@
 #include <string.h>
 
 #include "manoeuvres.h"
+#include "ice_forces/ice_internal.h"
 #include "motion_solver/ship_internal.h"
+
+/* Call the observer with the ship (and the run's ice field) locked: whatever
+ * the observer tries to change in the running simulation is IHI_ERR_BUSY. */
+static int32_t call_observer(ihi_ship *s, const ihi_run_def *d)
+{
+    int32_t was_locked = d->ice ? d->ice->locked : 0;
+    s->busy = 1;
+    if (d->ice)
+        d->ice->locked = 1;
+    int32_t o = d->observer(s, &s->st, d->user_data);
+    if (d->ice)
+        d->ice->locked = was_locked;
+    s->busy = 0;
+    return o;
+}
 
 void ihi_run_def_init(ihi_run_def *d, int32_t kind)
 {
@@ -311,9 +327,7 @@ int32_t ihi_ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
     double win_sum = 0.0, win_t0 = s->st.t, win_prev = -1.0;
     record(&R, 1);
     if (d->observer) {
-        s->busy = 1;
-        int32_t o = d->observer(s, &s->st, d->user_data);
-        s->busy = 0;
+        int32_t o = call_observer(s, d);
         if (o < 0)
             return ihi__fail(s->err, sizeof s->err, IHI_ERR_CALLBACK, "the observer returned %d",
                              (int)o);
@@ -450,9 +464,7 @@ int32_t ihi_ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
         }
         record(&R, 0);
         if (d->observer) {
-            s->busy = 1;
-            int32_t o = d->observer(s, &s->st, d->user_data);
-            s->busy = 0;
+            int32_t o = call_observer(s, d);
             if (o < 0) {
                 st = ihi__fail(s->err, sizeof s->err, IHI_ERR_CALLBACK,
                                "the observer returned %d", (int)o);

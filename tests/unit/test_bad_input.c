@@ -611,6 +611,72 @@ static const row TABLE[] = {
     BAD(ihi_ship_self_propulsion_rps),
 };
 
+/* An observer that tries to change the running simulation: every attempt is
+ * IHI_ERR_BUSY, and the run ends on the same bits as one with a passive
+ * observer. (The observer gets a const ship; a caller may cast that away.) */
+typedef struct meddler {
+    int active, calls;
+    int32_t st[6];
+    ihi_ice_field *field;
+    const ihi_hull *hull;
+} meddler;
+
+static int32_t meddle(const ihi_ship *cship, const ihi_state *state, void *ud)
+{
+    meddler *m = ud;
+    m->calls++;
+    if (!m->active || m->calls != 10)
+        return 0;
+    ihi_ship *ship = (ihi_ship *)cship;
+    ihi_run_def rd;
+    ihi_run_def_init(&rd, IHI_MANOEUVRE_STRAIGHT);
+    ihi_run_result rr = {.struct_size = sizeof rr};
+    m->st[0] = ihi_ship_step(ship, 0.01);
+    m->st[1] = ihi_ship_step_in_ice(ship, m->field, 0.01);
+    m->st[2] = ihi_ship_set_state(ship, state);
+    m->st[3] = ihi_ship_set_rudder_order(ship, 0.1);
+    m->st[4] = ihi_ship_run(ship, &rd, &rr);
+    m->st[5] = ihi_ice_field_commit(m->field, m->hull, state, NULL);
+    return 0;
+}
+
+static ihi_state observed_run(int active, meddler *m)
+{
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("healy", G.hull, &sd));
+    sd.initial.u = 2.0;
+    ihi_ship *s;
+    ASSERT_OK(ihi_ship_create(&sd, &s));
+    ihi_ice_field_def fd;
+    ihi_ice_field_def_init(&fd);
+    fd.thickness = 0.8, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+    ASSERT_OK(ihi_ice_field_create(&fd, &m->field));
+    m->active = active, m->calls = 0, m->hull = G.hull;
+    ihi_run_def rd;
+    ihi_run_def_init(&rd, IHI_MANOEUVRE_STRAIGHT);
+    rd.dt = 0.02, rd.max_time = 1.0, rd.ice = m->field;
+    rd.observer = meddle, rd.user_data = m;
+    ihi_run_result r = {.struct_size = sizeof r};
+    ASSERT_OK(ihi_ship_run(s, &rd, &r));
+    ihi_state st;
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    ihi_ice_field_destroy(m->field);
+    ihi_ship_destroy(s);
+    return st;
+}
+
+static void observer_cannot_mutate(void **state)
+{
+    (void)state;
+    meddler quiet = {0}, loud = {0};
+    ihi_state a = observed_run(0, &quiet), b = observed_run(1, &loud);
+    for (int i = 0; i < 6; i++)
+        if (loud.st[i] != IHI_ERR_BUSY)
+            fail_msg("attempt %d from the observer returned %s", i, ihi_status_name(loud.st[i]));
+    assert_true(loud.calls > 10);
+    assert_memory_equal(&a, &b, sizeof a);
+}
+
 /* each row is its own cmocka case, named after the function */
 static void run_row(void **state)
 {
@@ -627,9 +693,11 @@ static int group_teardown(void **state) { return teardown(state); }
 int main(void)
 {
     enum { N = sizeof TABLE / sizeof TABLE[0] };
-    struct CMUnitTest tests[N];
+    struct CMUnitTest tests[N + 1];
     for (size_t i = 0; i < N; i++)
         tests[i] = (struct CMUnitTest){TABLE[i].name, run_row, NULL, NULL, (void *)&TABLE[i]};
+    tests[N] = (struct CMUnitTest){"observer_cannot_mutate", observer_cannot_mutate, NULL, NULL,
+                                   NULL};
     printf("%d public functions walked with bad input\n", (int)N);
-    return _cmocka_run_group_tests("bad_input", tests, N, group_setup, group_teardown);
+    return _cmocka_run_group_tests("bad_input", tests, N + 1, group_setup, group_teardown);
 }
