@@ -32,6 +32,7 @@ find_package(Threads REQUIRED)
 ihi_api_test(test_threads)
 ihi_api_test(test_alloc_failure)
 ihi_api_test(test_bad_input)
+ihi_api_test(test_degenerate)
 add_test(NAME bad_input_covers_header
          COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/ihi
                  -DTABLE=${CMAKE_CURRENT_SOURCE_DIR}/unit/test_bad_input.c

@@ -77,7 +77,8 @@ typedef struct ihi_ice_field_def {
     ihi_ice_variation_fn thickness_fn; ///< optional h(x0, y0), m, > 0; overrides thickness
     ihi_ice_variation_fn strength_fn;  ///< optional factor on sigma_f and sigma_c, > 0
     void *variation_user_data;
-    const double *thickness_grid; ///< optional row-major ny x nx grid of h, m (copied), bilinear
+    const double *thickness_grid; ///< optional row-major ny x nx grid of h, m (copied), bilinear;
+                                  ///< outside the grid the nearest edge value holds
     int32_t grid_nx, grid_ny;     ///< >= 2 each when a grid is given
     double grid_x0, grid_y0;      ///< position of grid[0], m
     double grid_dx, grid_dy;      ///< spacing, m, > 0

@@ -754,8 +754,10 @@ static int32_t advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_sta
     if (rc)
         return ihi__fail(s->err, sizeof s->err, rc,
                          rc == IHI_ERR_CALLBACK
-                             ? "a callback (external force, ice thickness or strength) failed "
-                               "at t = %g"
+                             ? "a callback failed in the step from t = %g: the external force "
+                               "hook returned an error, or the ice field's thickness_fn or "
+                               "strength_fn gave a value that is not finite and > 0; the state "
+                               "is unchanged"
                              : "the step from t = %g gave a non-finite state; the state is "
                                "unchanged",
                          s->st.t);
