@@ -677,6 +677,49 @@ static void observer_cannot_mutate(void **state)
     assert_memory_equal(&a, &b, sizeof a);
 }
 
+/* Hull, ship and field destroyed in each of the six orders: the ship keeps
+ * its hull alive (reference count), borrows the field per call, and a ship
+ * whose hull the caller has dropped still steps in ice. Nothing leaks. */
+static void any_destruction_order(void **state)
+{
+    (void)state;
+    static const int orders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                     {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (int o = 0; o < 6; o++) {
+        counting_alloc ca = {0};
+        ihi_hull_def hd;
+        ASSERT_OK(ihi_preset_hull_def("mackinaw", &hd));
+        hd.allocator = counting_allocator(&ca);
+        ihi_hull *h;
+        ASSERT_OK(ihi_hull_create(&hd, &h));
+        ihi_ship_def sd;
+        ASSERT_OK(ihi_preset_ship_def("mackinaw", h, &sd));
+        sd.initial.u = 2.0;
+        sd.allocator = counting_allocator(&ca);
+        ihi_ship *s;
+        ASSERT_OK(ihi_ship_create(&sd, &s));
+        ihi_ice_field_def fd;
+        ihi_ice_field_def_init(&fd);
+        fd.thickness = 0.5, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+        fd.allocator = counting_allocator(&ca);
+        ihi_ice_field *f;
+        ASSERT_OK(ihi_ice_field_create(&fd, &f));
+        for (int k = 0; k < 3; k++) {
+            switch (orders[o][k]) {
+            case 0: ihi_hull_destroy(h), h = NULL; break;
+            case 1: ihi_ship_destroy(s), s = NULL; break;
+            default: ihi_ice_field_destroy(f), f = NULL; break;
+            }
+            if (s && f) /* what is left still works */
+                ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
+            else if (s)
+                ASSERT_OK(ihi_ship_step(s, 0.02));
+        }
+        assert_int_equal(ca.live_blocks, 0);
+        assert_int_equal(ca.live_bytes, 0);
+    }
+}
+
 /* each row is its own cmocka case, named after the function */
 static void run_row(void **state)
 {
@@ -693,11 +736,13 @@ static int group_teardown(void **state) { return teardown(state); }
 int main(void)
 {
     enum { N = sizeof TABLE / sizeof TABLE[0] };
-    struct CMUnitTest tests[N + 1];
+    struct CMUnitTest tests[N + 2];
     for (size_t i = 0; i < N; i++)
         tests[i] = (struct CMUnitTest){TABLE[i].name, run_row, NULL, NULL, (void *)&TABLE[i]};
     tests[N] = (struct CMUnitTest){"observer_cannot_mutate", observer_cannot_mutate, NULL, NULL,
                                    NULL};
+    tests[N + 1] = (struct CMUnitTest){"any_destruction_order", any_destruction_order, NULL, NULL,
+                                       NULL};
     printf("%d public functions walked with bad input\n", (int)N);
-    return _cmocka_run_group_tests("bad_input", tests, N + 1, group_setup, group_teardown);
+    return _cmocka_run_group_tests("bad_input", tests, N + 2, group_setup, group_teardown);
 }
