@@ -200,12 +200,68 @@ static void step_in_ice_every_k(void **state)
     ihi_hull_destroy(h);
 }
 
+/* The run, captive and fleet paths allocate only through the field's tiles
+ * and the ship's scratch; fail each of their allocations in turn: the call
+ * returns IHI_ERR_NOMEM, nothing leaks, and the handles still work. */
+static void run_captive_fleet_every_k(void **state)
+{
+    (void)state;
+    ihi_hull *h = healy();
+    long points[3] = {0, 0, 0};
+    for (int path = 0; path < 3; path++) {
+        for (long k = 1;; k++) {
+            counting_alloc ca = {0};
+            rig r = make_rig(h, &ca);
+            long base = ca.calls;
+            ca.fail_at = base + k;
+            int32_t st;
+            if (path == 0) {
+                ihi_run_def rd;
+                ihi_run_def_init(&rd, IHI_MANOEUVRE_STRAIGHT);
+                rd.dt = 0.02, rd.max_time = 3.0, rd.ice = r.field;
+                ihi_run_result res = {.struct_size = sizeof res};
+                st = ihi_ship_run(r.ship, &rd, &res);
+            } else if (path == 1) {
+                ihi_captive_def cd;
+                ihi_captive_def_init(&cd, IHI_CAPTIVE_STRAIGHT);
+                cd.speed = 2.0, cd.dt = 0.02, cd.duration = 3.0;
+                ihi_hull_particulars p = {.struct_size = sizeof p};
+                ASSERT_OK(ihi_hull_get_particulars(h, &p));
+                cd.x0 = -p.x_fwd; /* stem at x = 0, 1 m short of the edge */
+                ihi_captive_result res = {.struct_size = sizeof res};
+                st = ihi_captive_run(h, r.field, &cd, &res);
+            } else {
+                ihi_ship *fleet[1] = {r.ship};
+                st = IHI_OK;
+                for (int i = 0; i < 150 && st == IHI_OK; i++)
+                    st = ihi_fleet_step(fleet, 1, r.field, 0.02);
+            }
+            if (st == IHI_OK && ca.calls < ca.fail_at) { /* past the last allocation */
+                free_rig(&r);
+                break;
+            }
+            ASSERT_STATUS(st, IHI_ERR_NOMEM);
+            ca.fail_at = 0; /* the handles still work */
+            ASSERT_OK(ihi_ship_step_in_ice(r.ship, r.field, 0.02));
+            free_rig(&r);
+            assert_int_equal(ca.live_blocks, 0);
+            assert_int_equal(ca.live_bytes, 0);
+            points[path]++;
+        }
+        assert_true(points[path] >= 1);
+    }
+    print_message("ihi_ship_run: %ld, ihi_captive_run: %ld, ihi_fleet_step: %ld allocation points\n",
+                  points[0], points[1], points[2]);
+    ihi_hull_destroy(h);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(hull_create_every_k),
         cmocka_unit_test(ship_and_field_create_every_k),
         cmocka_unit_test(step_in_ice_every_k),
+        cmocka_unit_test(run_captive_fleet_every_k),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
