@@ -34,19 +34,10 @@ static void hull_create_every_k(void **state)
     assert_true(failures >= 1);
 }
 
-static ihi_hull *healy(void)
-{
-    ihi_hull_def hd;
-    ASSERT_OK(ihi_preset_hull_def("healy", &hd));
-    ihi_hull *h;
-    ASSERT_OK(ihi_hull_create(&hd, &h));
-    return h;
-}
-
 static void ship_and_field_create_every_k(void **state)
 {
     (void)state;
-    ihi_hull *h = healy();
+    ihi_hull *h = preset_hull("healy");
     long fails_ship = 0, fails_field = 0;
     for (long k = 1;; k++) {
         counting_alloc ca = {.fail_at = k};
@@ -71,8 +62,7 @@ static void ship_and_field_create_every_k(void **state)
     for (long k = 1;; k++) {
         counting_alloc ca = {.fail_at = k};
         ihi_ice_field_def fd;
-        ihi_ice_field_def_init(&fd);
-        fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+        level_ice_def(&fd, 1.0);
         fd.channel_x = cx, fd.channel_y = cy, fd.channel_points = 3, fd.channel_width = 30.0;
         fd.thickness_grid = grid, fd.grid_nx = 3, fd.grid_ny = 2;
         fd.grid_dx = 100.0, fd.grid_dy = 100.0;
@@ -123,9 +113,8 @@ static rig make_rig(const ihi_hull *h, counting_alloc *ca)
     ihi_hull_particulars p = {.struct_size = sizeof p};
     ASSERT_OK(ihi_hull_get_particulars(h, &p));
     ihi_ice_field_def fd;
-    ihi_ice_field_def_init(&fd);
-    fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
-    fd.friction = 0.1, fd.seed = 5;
+    level_ice_def(&fd, 1.0);
+    fd.seed = 5;
     fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 1.0;
     fd.allocator = counting_allocator(ca);
     ASSERT_OK(ihi_ice_field_create(&fd, &r.field));
@@ -141,7 +130,7 @@ static void free_rig(rig *r)
 static void step_in_ice_every_k(void **state)
 {
     (void)state;
-    ihi_hull *h = healy();
+    ihi_hull *h = preset_hull("healy");
     /* the reference: no failure; count the allocations the steps make */
     counting_alloc ref_ca = {0};
     rig ref = make_rig(h, &ref_ca);
@@ -206,7 +195,7 @@ static void step_in_ice_every_k(void **state)
 static void run_captive_fleet_every_k(void **state)
 {
     (void)state;
-    ihi_hull *h = healy();
+    ihi_hull *h = preset_hull("healy");
     long points[3] = {0, 0, 0};
     for (int path = 0; path < 3; path++) {
         for (long k = 1;; k++) {

@@ -33,8 +33,7 @@ static int setup(void **state)
     sd.allocator = counting_allocator(&G.ca);
     ASSERT_OK(ihi_ship_create(&sd, &G.ship));
     ihi_ice_field_def fd;
-    ihi_ice_field_def_init(&fd);
-    fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+    level_ice_def(&fd, 1.0);
     fd.allocator = counting_allocator(&G.ca);
     ASSERT_OK(ihi_ice_field_create(&fd, &G.field));
     for (int i = 0; i < 5; i++) /* some channel and a warm cache */
@@ -157,8 +156,7 @@ static void bad_ihi_ice_field_def_check(void)
     char msg[128];
     ihi_ice_field_def d;
     ASSERT_STATUS(ihi_ice_field_def_check(NULL, msg, sizeof msg), IHI_ERR_NULL);
-    ihi_ice_field_def_init(&d);
-    d.thickness = 1.0, d.flexural_strength = 500e3, d.crushing_strength = 1.28e6;
+    level_ice_def(&d, 1.0);
     ASSERT_OK(ihi_ice_field_def_check(&d, msg, sizeof msg));
     d.friction = NaN_;
     ASSERT_STATUS(ihi_ice_field_def_check(&d, msg, sizeof msg), IHI_ERR_NOT_FINITE);
@@ -648,8 +646,7 @@ static ihi_state observed_run(int active, meddler *m)
     ihi_ship *s;
     ASSERT_OK(ihi_ship_create(&sd, &s));
     ihi_ice_field_def fd;
-    ihi_ice_field_def_init(&fd);
-    fd.thickness = 0.8, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+    level_ice_def(&fd, 0.8);
     ASSERT_OK(ihi_ice_field_create(&fd, &m->field));
     m->active = active, m->calls = 0, m->hull = G.hull;
     ihi_run_def rd;
@@ -699,8 +696,7 @@ static void any_destruction_order(void **state)
         ihi_ship *s;
         ASSERT_OK(ihi_ship_create(&sd, &s));
         ihi_ice_field_def fd;
-        ihi_ice_field_def_init(&fd);
-        fd.thickness = 0.5, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+        level_ice_def(&fd, 0.5);
         fd.allocator = counting_allocator(&ca);
         ihi_ice_field *f;
         ASSERT_OK(ihi_ice_field_create(&fd, &f));

@@ -4,15 +4,6 @@
  * Everything stays finite; what is an error is reported as one. */
 #include "test_util.h"
 
-static ihi_hull *healy_hull(void)
-{
-    ihi_hull_def hd;
-    ASSERT_OK(ihi_preset_hull_def("healy", &hd));
-    ihi_hull *h;
-    ASSERT_OK(ihi_hull_create(&hd, &h));
-    return h;
-}
-
 static ihi_ship *healy_ship(const ihi_hull *h, double u, int full_power)
 {
     ihi_ship_def sd;
@@ -30,9 +21,7 @@ static ihi_ship *healy_ship(const ihi_hull *h, double u, int full_power)
 
 static void def_ice(ihi_ice_field_def *fd, double h, double edge_x)
 {
-    ihi_ice_field_def_init(fd);
-    fd->thickness = h, fd->flexural_strength = 500e3, fd->crushing_strength = 1.28e6;
-    fd->friction = 0.1;
+    level_ice_def(fd, h);
     fd->extent = IHI_ICE_HALF_PLANE, fd->edge_x = edge_x;
 }
 
@@ -56,7 +45,7 @@ static void assert_finite_state(const ihi_state *s)
 static void from_rest_against_the_ice(void **state)
 {
     (void)state;
-    ihi_hull *h = healy_hull();
+    ihi_hull *h = preset_hull("healy");
     ihi_ship *s = healy_ship(h, 0.0, 1);
     ihi_ice_field_def fd;
     def_ice(&fd, 1.0, x_fwd(h) - 0.5);
@@ -86,7 +75,7 @@ static void from_rest_against_the_ice(void **state)
 static void stalls_in_ice_too_thick(void **state)
 {
     (void)state;
-    ihi_hull *h = healy_hull();
+    ihi_hull *h = preset_hull("healy");
     ihi_ship *s = healy_ship(h, 2.0, 1);
     ihi_ice_field_def fd;
     def_ice(&fd, 4.0, x_fwd(h) + 0.5);
@@ -116,7 +105,7 @@ static void stalls_in_ice_too_thick(void **state)
 static void astern_in_its_own_channel(void **state)
 {
     (void)state;
-    ihi_hull *h = healy_hull();
+    ihi_hull *h = preset_hull("healy");
     ihi_ship *s = healy_ship(h, 2.0, 1);
     ihi_ice_field_def fd;
     def_ice(&fd, 1.0, x_fwd(h) + 0.5);
@@ -156,7 +145,7 @@ static double thin_beyond_200(double x, double y, void *ud)
 static void zero_thickness_from_a_callback(void **state)
 {
     (void)state;
-    ihi_hull *h = healy_hull();
+    ihi_hull *h = preset_hull("healy");
     ihi_ship *s = healy_ship(h, 3.0, 1);
     ihi_ice_field_def fd;
     def_ice(&fd, 1.0, x_fwd(h) + 0.5);
@@ -188,7 +177,7 @@ static void zero_thickness_from_a_callback(void **state)
 static void outside_the_thickness_grid(void **state)
 {
     (void)state;
-    ihi_hull *h = healy_hull();
+    ihi_hull *h = preset_hull("healy");
     ihi_ship *s = healy_ship(h, 2.0, 0);
     static const double grid[4] = {0.6, 0.6, 0.6, 0.6};
     ihi_ice_field_def fg, fu;

@@ -4,15 +4,6 @@
  * determinism, and no NaN over a long run. */
 #include "test_util.h"
 
-static ihi_hull *preset_hull(const char *name)
-{
-    ihi_hull_def hd;
-    ASSERT_OK(ihi_preset_hull_def(name, &hd));
-    ihi_hull *h;
-    ASSERT_OK(ihi_hull_create(&hd, &h));
-    return h;
-}
-
 static ihi_ship *preset_ship(const char *name, ihi_hull *h, double u, double y0, int power)
 {
     ihi_ship_def sd;
@@ -35,9 +26,8 @@ static ihi_ship *preset_ship(const char *name, ihi_hull *h, double u, double y0,
 static ihi_ice_field *level_ice(double h, double edge_x)
 {
     ihi_ice_field_def fd;
-    ihi_ice_field_def_init(&fd);
-    fd.thickness = h, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
-    fd.friction = 0.1, fd.seed = 3;
+    level_ice_def(&fd, h);
+    fd.seed = 3;
     fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = edge_x;
     ihi_ice_field *f;
     ASSERT_OK(ihi_ice_field_create(&fd, &f));

@@ -43,6 +43,26 @@
 
 static inline double deg(double d) { return d * 3.14159265358979323846 / 180.0; }
 
+/* A preset's hull, created with the default allocator. */
+static inline ihi_hull *preset_hull(const char *name)
+{
+    ihi_hull_def hd;
+    ASSERT_OK(ihi_preset_hull_def(name, &hd));
+    ihi_hull *h = NULL;
+    ASSERT_OK(ihi_hull_create(&hd, &h));
+    return h;
+}
+
+/* Level ice of thickness h (m) for the ship tests: sigma_f 500 kPa, sigma_c
+ * 1.28 MPa, friction 0.1, the other fields at their defaults (ice
+ * everywhere, seed 0); callers set the extent, edge and seed they need. */
+static inline void level_ice_def(ihi_ice_field_def *fd, double h)
+{
+    ihi_ice_field_def_init(fd);
+    fd->thickness = h, fd->flexural_strength = 500e3, fd->crushing_strength = 1.28e6;
+    fd->friction = 0.1;
+}
+
 /* A counting allocator: lets tests prove that nothing is left allocated and
  * fail the k-th allocation. */
 typedef struct counting_alloc {
