@@ -10,20 +10,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/resource.h>
-#include <time.h>
 
-#include "ihi/ihi.h"
+#include "bench_util.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
-
-/* process CPU time: less disturbed than wall time by the other guests of a virtual machine */
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 typedef struct probe {
     double t_last, wall_last, *tenth_wall;
@@ -47,7 +37,7 @@ static int32_t observe(const ihi_ship *ship, const ihi_state *st, void *ud)
     p->x_prev = st->x0, p->y_prev = st->y0;
     int k = (int)(st->t / p->duration * 10.0);
     if (k > p->tenth && k <= 10) {
-        double w = now();
+        double w = cpu_now();
         p->tenth_wall[p->tenth] = w - p->wall_last;
         p->wall_last = w;
         p->tenth = k;
@@ -61,31 +51,14 @@ typedef struct result {
 
 static int run(const char *what, int turning, double duration, result *out)
 {
-    ihi_hull_def hd;
-    ihi_preset_hull_def("healy", &hd);
-    ihi_hull *hull = NULL;
-    if (ihi_hull_create(&hd, &hull) != IHI_OK)
+    ihi_hull *hull;
+    ihi_ship *ship;
+    ihi_ice_field *field;
+    int32_t st = healy_at_the_ice_edge(&hull, &ship, &field);
+    if (st != IHI_OK) {
+        fprintf(stderr, "%s: setup failed: %s\n", what, ihi_status_name(st));
         return 1;
-    ihi_ship_def sd;
-    ihi_preset_ship_def("healy", hull, &sd);
-    sd.initial.u = 2.0;
-    ihi_ship *ship = NULL;
-    if (ihi_ship_create(&sd, &ship) != IHI_OK)
-        return 1;
-    double P;
-    ihi_preset_power("healy", &P);
-    ihi_ship_set_propulsion(ship, IHI_PROPULSION_POWER, P);
-    ihi_ice_field_def fd;
-    ihi_ice_field_def_init(&fd);
-    fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
-    fd.friction = 0.1, fd.seed = 1;
-    fd.extent = IHI_ICE_HALF_PLANE; /* the ship starts with its stem at the ice edge */
-    ihi_hull_particulars hp = {.struct_size = sizeof hp};
-    ihi_hull_get_particulars(hull, &hp);
-    fd.edge_x = hp.x_fwd + 0.5;
-    ihi_ice_field *field = NULL;
-    if (ihi_ice_field_create(&fd, &field) != IHI_OK)
-        return 1;
+    }
     ihi_run_def rd;
     ihi_run_def_init(&rd, turning ? IHI_MANOEUVRE_TURNING : IHI_MANOEUVRE_STRAIGHT);
     rd.dt = 0.01;
@@ -93,20 +66,20 @@ static int run(const char *what, int turning, double duration, result *out)
     rd.heading_change = 1e9; /* keep turning for the whole hour */
     rd.ice = field;
     double tenths[11] = {0};
-    probe pr = {0.0, now(), tenths, 0, 10, duration, 0.0, 0.0, 0.0, 1};
+    probe pr = {0.0, cpu_now(), tenths, 0, 10, duration, 0.0, 0.0, 0.0, 1};
     rd.observer = observe;
     rd.user_data = &pr;
     ihi_run_result r = {.struct_size = sizeof r};
-    double t0 = now();
+    double t0 = cpu_now();
     pr.wall_last = t0;
-    int32_t st = ihi_ship_run(ship, &rd, &r);
-    double wall = now() - t0;
+    st = ihi_ship_run(ship, &rd, &r);
+    double wall = cpu_now() - t0;
     if (st != IHI_OK) {
         fprintf(stderr, "%s: %s\n", what, ihi_ship_last_error(ship));
         return 1;
     }
     if (pr.tenth < 10)
-        tenths[pr.tenth] = now() - pr.wall_last;
+        tenths[pr.tenth] = cpu_now() - pr.wall_last;
     ihi_ice_field_stats s = {.struct_size = sizeof s};
     ihi_ice_field_get_stats(field, &s);
     out->wall = wall;
@@ -138,9 +111,7 @@ int main(int argc, char **argv)
            "RK4, dt 0.01 s, one ice commit per step\n");
     if (run("straight", 0, duration, &a) || run("turning 35 deg", 1, duration, &b))
         return 1;
-    struct rusage ru;
-    getrusage(RUSAGE_SELF, &ru);
-    double rss = ru.ru_maxrss / 1024.0;
+    double rss = peak_rss_mib();
     double km = a.km + b.km;
     /* 5 evaluations of every panel per step (4 RK stages and the commit), cached or not */
     double ns = 1e9 * (a.wall + b.wall) / (a.panels + b.panels);

@@ -14,26 +14,10 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <sys/resource.h>
-#include <time.h>
 
-#include "ihi/ihi.h"
+#include "bench_util.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
-
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static double peak_rss_mib(void)
-{
-    struct rusage ru;
-    getrusage(RUSAGE_SELF, &ru);
-    return ru.ru_maxrss / 1024.0;
-}
 
 static int state_finite(const ihi_state *s)
 {
@@ -60,32 +44,12 @@ int main(int argc, char **argv)
     const double dt = 0.01, leg = 600.0;
     const long steps = lround(hours * 3600.0 / dt), block = steps / 24 > 0 ? steps / 24 : 1;
 
-    ihi_hull_def hd;
-    ihi_hull *hull = NULL;
-    int32_t st = ihi_preset_hull_def("healy", &hd);
-    if (st || (st = ihi_hull_create(&hd, &hull)))
-        return fail("hull", st, NULL);
-    ihi_ship_def sd;
-    if ((st = ihi_preset_ship_def("healy", hull, &sd)))
-        return fail("ship def", st, NULL);
-    sd.initial.u = 2.0;
-    ihi_ship *ship = NULL;
-    if ((st = ihi_ship_create(&sd, &ship)))
-        return fail("ship", st, NULL);
-    double P;
-    if ((st = ihi_preset_power("healy", &P)) ||
-        (st = ihi_ship_set_propulsion(ship, IHI_PROPULSION_POWER, P)))
-        return fail("power", st, ihi_ship_last_error(ship));
-    ihi_hull_particulars hp = {.struct_size = sizeof hp};
-    ihi_hull_get_particulars(hull, &hp);
-    ihi_ice_field_def fd;
-    ihi_ice_field_def_init(&fd);
-    fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
-    fd.friction = 0.1, fd.seed = 1;
-    fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = hp.x_fwd + 0.5;
-    ihi_ice_field *field = NULL;
-    if ((st = ihi_ice_field_create(&fd, &field)))
-        return fail("field", st, NULL);
+    ihi_hull *hull;
+    ihi_ship *ship;
+    ihi_ice_field *field;
+    int32_t st = healy_at_the_ice_edge(&hull, &ship, &field);
+    if (st)
+        return fail("setup", st, ship ? ihi_ship_last_error(ship) : NULL);
 
     printf("USCGC Healy preset, 1.0 m level ice, full power, rudder +/-10 deg every %.0f s, RK4 dt "
            "%.2f s, %.2f h simulated\n",
