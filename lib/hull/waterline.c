@@ -8,11 +8,12 @@
 
 /* A growable list of polygon vertices with their slope angle. The three
  * arrays grow one after another, so each keeps its own capacity: when a later
- * one fails to grow, the earlier ones are freed with their true size. */
+ * one fails to grow, the earlier ones are freed with their true size. s grows
+ * last, so cs is the capacity all three have reached. */
 typedef struct vlist {
     double *x, *y, *s;
-    int32_t n, cap;        /* cap: the capacity all three have reached */
-    int32_t cx, cy, cs;    /* each array's own capacity */
+    int32_t n;
+    int32_t cx, cy, cs; /* each array's own capacity */
     const ihi_allocator *a;
     int failed;
 } vlist;
@@ -33,14 +34,13 @@ static void vl_push(vlist *v, double x, double y, double s)
 {
     if (v->failed)
         return;
-    if (v->n == v->cap) {
-        int32_t nc = v->cap ? 2 * v->cap : 256;
+    if (v->n == v->cs) {
+        int32_t nc = v->cs ? 2 * v->cs : 256;
         if (!vl_grow(v->a, &v->x, &v->cx, nc) || !vl_grow(v->a, &v->y, &v->cy, nc) ||
             !vl_grow(v->a, &v->s, &v->cs, nc)) {
             v->failed = 1;
             return;
         }
-        v->cap = nc;
     }
     v->x[v->n] = x;
     v->y[v->n] = y;

@@ -727,12 +727,7 @@ static int32_t deriv(double t, const double *y, double *dy, void *ctx)
 
 static int32_t check_dt(ihi_ship *s, double dt)
 {
-    if (!isfinite(dt))
-        return ihi__fail(s->err, sizeof s->err, IHI_ERR_NOT_FINITE, "dt must be finite, got %g",
-                         dt);
-    if (!(dt > 0.0))
-        return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE, "dt must be > 0, got %g",
-                         dt);
+    TRY(ihi__check_positive(s->err, sizeof s->err, "dt", dt));
     if (dt > s->max_dt)
         return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
                          "dt %g s exceeds max_dt %g s (the integrator's stated stability "
@@ -877,10 +872,7 @@ int32_t ihi_ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps)
 {
     if (!s || !rps)
         return IHI_ERR_NULL;
-    if (!isfinite(u))
-        return IHI_ERR_NOT_FINITE;
-    if (!(u > 0.0))
-        return IHI_ERR_OUT_OF_RANGE;
+    TRY(ihi__check_positive(NULL, 0, "u", u)); /* a const ship: status only */
     if (s->def.propeller.count == 0)
         return IHI_ERR_UNSUPPORTED;
     ihi_ship tmp = *s; /* evaluate with rps control and no external hook */
