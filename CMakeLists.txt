@@ -30,17 +30,20 @@ add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototy
 if(IHI_WERROR)
   add_compile_options(-Werror)
 endif()
-if(IHI_SANITIZE)
-  add_compile_options(-fsanitize=${IHI_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=${IHI_SANITIZE})
-endif()
 if(IHI_BUILD_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "IHI_BUILD_FUZZ needs clang (libFuzzer)")
   endif()
-  # coverage instrumentation for the library; the harness links libFuzzer
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
+  # coverage instrumentation for the library, with address,undefined unless
+  # other sanitizers are asked for; the harness itself links libFuzzer
+  if(NOT IHI_SANITIZE)
+    set(IHI_SANITIZE "address,undefined")
+  endif()
+  set(IHI_SANITIZE "fuzzer-no-link,${IHI_SANITIZE}")
+endif()
+if(IHI_SANITIZE)
+  add_compile_options(-fsanitize=${IHI_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${IHI_SANITIZE})
 endif()
 
 configure_file(include/ihi/version.h.in ${PROJECT_BINARY_DIR}/include/ihi/version.h @ONLY)
