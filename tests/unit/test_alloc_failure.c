@@ -7,85 +7,102 @@
  * as a run that never failed. */
 #include "test_util.h"
 
-static void hull_create_every_k(void **state)
+/* One create path under the sweep: build the def with allocator ca, create
+ * into *out; and on success, check and destroy what was created. */
+typedef struct create_path {
+    const char *name;
+    int32_t (*create)(counting_alloc *ca, const ihi_hull *h, void **out);
+    void (*check_destroy)(void *handle);
+} create_path;
+
+/* Fail allocation k = 1, 2, ... of the path until it succeeds. Each failure
+ * must be IHI_ERR_NOMEM with *out NULL and nothing left allocated; the
+ * success must come before the k-th call. Returns the points exercised. */
+static long sweep_create(const create_path *cp, const ihi_hull *h)
 {
-    (void)state;
-    long k = 1, failures = 0;
-    for (;; k++) {
+    long failures = 0;
+    for (long k = 1;; k++) {
         counting_alloc ca = {.fail_at = k};
-        ihi_hull_def hd;
-        ASSERT_OK(ihi_preset_hull_def("healy", &hd));
-        hd.allocator = counting_allocator(&ca);
-        ihi_hull *h = (ihi_hull *)&ca; /* must be set to NULL on failure */
-        int32_t st = ihi_hull_create(&hd, &h);
+        void *out = &ca; /* must be set to NULL on failure */
+        int32_t st = cp->create(&ca, h, &out);
         if (st == IHI_OK) {
             assert_true(ca.calls < k); /* succeeded: the k-th call never came */
-            ihi_hull_destroy(h);
+            cp->check_destroy(out);
             assert_int_equal(ca.live_blocks, 0);
             break;
         }
         ASSERT_STATUS(st, IHI_ERR_NOMEM);
-        assert_null(h);
+        assert_null(out);
         assert_int_equal(ca.live_blocks, 0);
         assert_int_equal(ca.live_bytes, 0);
         failures++;
     }
-    print_message("ihi_hull_create: %ld allocation points, each failed once\n", failures);
+    print_message("%s: %ld allocation points, each failed once\n", cp->name, failures);
     assert_true(failures >= 1);
+    return failures;
 }
 
-static void ship_and_field_create_every_k(void **state)
+static int32_t create_hull(counting_alloc *ca, const ihi_hull *h, void **out)
 {
-    (void)state;
-    ihi_hull *h = preset_hull("healy");
-    long fails_ship = 0, fails_field = 0;
-    for (long k = 1;; k++) {
-        counting_alloc ca = {.fail_at = k};
-        ihi_ship_def sd;
-        ASSERT_OK(ihi_preset_ship_def("healy", h, &sd));
-        sd.allocator = counting_allocator(&ca);
-        ihi_ship *s = (ihi_ship *)&ca;
-        int32_t st = ihi_ship_create(&sd, &s);
-        if (st == IHI_OK) {
-            ihi_ship_destroy(s);
-            assert_int_equal(ca.live_blocks, 0);
-            break;
-        }
-        ASSERT_STATUS(st, IHI_ERR_NOMEM);
-        assert_null(s);
-        assert_int_equal(ca.live_blocks, 0);
-        fails_ship++;
-    }
-    /* a field with a pre-broken channel (tiles) and a thickness grid (copies) */
+    (void)h;
+    ihi_hull_def hd;
+    ASSERT_OK(ihi_preset_hull_def("healy", &hd));
+    hd.allocator = counting_allocator(ca);
+    ihi_hull *p = *out; /* typed; the library must write NULL on failure */
+    int32_t st = ihi_hull_create(&hd, &p);
+    *out = p;
+    return st;
+}
+static void destroy_hull(void *p) { ihi_hull_destroy(p); }
+
+static int32_t create_ship(counting_alloc *ca, const ihi_hull *h, void **out)
+{
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("healy", h, &sd));
+    sd.allocator = counting_allocator(ca);
+    ihi_ship *p = *out; /* typed; the library must write NULL on failure */
+    int32_t st = ihi_ship_create(&sd, &p);
+    *out = p;
+    return st;
+}
+static void destroy_ship(void *p) { ihi_ship_destroy(p); }
+
+/* a field with a pre-broken channel (tiles) and a thickness grid (copies) */
+static int32_t create_field(counting_alloc *ca, const ihi_hull *h, void **out)
+{
+    (void)h;
     static const double cx[3] = {0.0, 200.0, 400.0}, cy[3] = {0.0, 30.0, 0.0};
     static const double grid[6] = {0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
-    for (long k = 1;; k++) {
-        counting_alloc ca = {.fail_at = k};
-        ihi_ice_field_def fd;
-        level_ice_def(&fd, 1.0);
-        fd.channel_x = cx, fd.channel_y = cy, fd.channel_points = 3, fd.channel_width = 30.0;
-        fd.thickness_grid = grid, fd.grid_nx = 3, fd.grid_ny = 2;
-        fd.grid_dx = 100.0, fd.grid_dy = 100.0;
-        fd.allocator = counting_allocator(&ca);
-        ihi_ice_field *f = (ihi_ice_field *)&ca;
-        int32_t st = ihi_ice_field_create(&fd, &f);
-        if (st == IHI_OK) {
-            ihi_ice_field_stats fs = {.struct_size = sizeof fs};
-            ASSERT_OK(ihi_ice_field_get_stats(f, &fs));
-            assert_true(fs.tiles > 10); /* the channel was cut */
-            ihi_ice_field_destroy(f);
-            assert_int_equal(ca.live_blocks, 0);
-            break;
-        }
-        ASSERT_STATUS(st, IHI_ERR_NOMEM);
-        assert_null(f);
-        assert_int_equal(ca.live_blocks, 0);
-        assert_int_equal(ca.live_bytes, 0);
-        fails_field++;
-    }
-    print_message("ihi_ship_create: %ld, ihi_ice_field_create: %ld allocation points\n", fails_ship,
-                  fails_field);
-    assert_true(fails_ship >= 1 && fails_field >= 1);
+    ihi_ice_field_def fd;
+    level_ice_def(&fd, 1.0);
+    fd.channel_x = cx, fd.channel_y = cy, fd.channel_points = 3, fd.channel_width = 30.0;
+    fd.thickness_grid = grid, fd.grid_nx = 3, fd.grid_ny = 2;
+    fd.grid_dx = 100.0, fd.grid_dy = 100.0;
+    fd.allocator = counting_allocator(ca);
+    ihi_ice_field *p = *out; /* typed; the library must write NULL on failure */
+    int32_t st = ihi_ice_field_create(&fd, &p);
+    *out = p;
+    return st;
+}
+static void check_destroy_field(void *p)
+{
+    ihi_ice_field_stats fs = {.struct_size = sizeof fs};
+    ASSERT_OK(ihi_ice_field_get_stats(p, &fs));
+    assert_true(fs.tiles > 10); /* the channel was cut */
+    ihi_ice_field_destroy(p);
+}
+
+static void create_every_k(void **state)
+{
+    (void)state;
+    static const create_path paths[3] = {
+        {"ihi_hull_create", create_hull, destroy_hull},
+        {"ihi_ship_create", create_ship, destroy_ship},
+        {"ihi_ice_field_create", create_field, check_destroy_field},
+    };
+    ihi_hull *h = preset_hull("healy");
+    for (int i = 0; i < 3; i++)
+        sweep_create(&paths[i], h);
     ihi_hull_destroy(h);
 }
 
@@ -247,8 +264,7 @@ static void run_captive_fleet_every_k(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(hull_create_every_k),
-        cmocka_unit_test(ship_and_field_create_every_k),
+        cmocka_unit_test(create_every_k),
         cmocka_unit_test(step_in_ice_every_k),
         cmocka_unit_test(run_captive_fleet_every_k),
     };
