@@ -33,6 +33,7 @@ ihi_api_test(test_threads)
 ihi_api_test(test_alloc_failure)
 ihi_api_test(test_bad_input)
 ihi_api_test(test_degenerate)
+ihi_internal_test(test_ice_cache)
 add_test(NAME bad_input_covers_header
          COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/ihi
                  -DTABLE=${CMAKE_CURRENT_SOURCE_DIR}/unit/test_bad_input.c

@@ -7,12 +7,18 @@
 #define TN (IHI__TILE * IHI__TILE)
 #define QMAX 32767
 
-static int32_t floor_div(int64_t a, int32_t b)
+/* floor(a / IHI__TILE) without a division: ~a = -a - 1 >= 0 for a < 0 */
+static inline int32_t tile_of(int64_t a)
 {
-    int64_t q = a / b;
-    if ((a % b != 0) && ((a < 0) != (b < 0)))
-        q--;
-    return (int32_t)q;
+    return (int32_t)(a >= 0 ? a / IHI__TILE : ~(~a / IHI__TILE));
+}
+
+/* floor(f) for |f| < FAR: the cast truncates towards zero, one down for negative non-integers
+ * (libm's floor is a call where the target lacks a rounding instruction) */
+static inline int64_t ifloor(double f)
+{
+    int64_t i = (int64_t)f;
+    return i - (f < (double)i);
 }
 
 static uint32_t hash2(int32_t i, int32_t j)
@@ -80,15 +86,24 @@ static double base(const ihi__channel *ch, double x, double y)
     return ihi__clampd((x - ch->ex) * ch->enx + (y - ch->ey) * ch->eny, -ch->W, ch->W);
 }
 
-/* Value at grid point (i, j). */
-static double grid_value(const ihi__channel *ch, int64_t i, int64_t j, const ihi__tile **cache)
+/* The tile (ti, tj), or NULL when it is not stored: through the lookup's memo
+ * of the last tile found, which consecutive lookups along a hull mostly hit. */
+static const ihi__tile *find_memo(const ihi__channel *ch, int32_t ti, int32_t tj, ihi__lookup *lk)
 {
-    int32_t ti = floor_div(i, IHI__TILE), tj = floor_div(j, IHI__TILE);
-    const ihi__tile *t = *cache;
-    if (!t || t->ti != ti || t->tj != tj) {
-        t = find(ch, ti, tj);
-        *cache = t;
-    }
+    if (!lk)
+        return find(ch, ti, tj);
+    if (lk->has && lk->ti == ti && lk->tj == tj)
+        return lk->t;
+    lk->t = find(ch, ti, tj);
+    lk->ti = ti, lk->tj = tj, lk->has = 1;
+    return lk->t;
+}
+
+/* Value at grid point (i, j). */
+static double grid_value(const ihi__channel *ch, int64_t i, int64_t j, ihi__lookup *lk)
+{
+    int32_t ti = tile_of(i), tj = tile_of(j);
+    const ihi__tile *t = find_memo(ch, ti, tj, lk);
     if (!t)
         return base(ch, (double)i * ch->c, (double)j * ch->c);
     if (t->state == 1)
@@ -102,7 +117,7 @@ static double grid_value(const ihi__channel *ch, int64_t i, int64_t j, const ihi
 #define FAR 1.0e9
 
 double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double *gx, double *gy,
-                             int64_t *work)
+                             ihi__lookup *lk)
 {
     double fx = x * ch->inv_c, fy = y * ch->inv_c;
     if (!(fabs(fx) < FAR && fabs(fy) < FAR)) {
@@ -110,25 +125,32 @@ double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double 
             *gx = ch->halfplane ? ch->enx : 0.0, *gy = ch->halfplane ? ch->eny : 0.0;
         return base(ch, x, y);
     }
-    double ffx = floor(fx), ffy = floor(fy);
-    int64_t i = (int64_t)ffx, j = (int64_t)ffy;
-    double ax = fx - ffx, ay = fy - ffy;
+    int64_t i = ifloor(fx), j = ifloor(fy);
+    double ax = fx - (double)i, ay = fy - (double)j;
     double v00, v10, v01, v11;
-    int32_t ti = floor_div(i, IHI__TILE), tj = floor_div(j, IHI__TILE);
+    int32_t ti = tile_of(i), tj = tile_of(j);
     int32_t a = (int32_t)(i - (int64_t)ti * IHI__TILE), b = (int32_t)(j - (int64_t)tj * IHI__TILE);
-    const ihi__tile *t = NULL;
-    if (a < IHI__TILE - 1 && b < IHI__TILE - 1 && (t = find(ch, ti, tj)) != NULL && t->state == 0) {
-        /* all four corners in one stored tile: the common case, one hash probe */
-        const int16_t *v = &t->v[b * IHI__TILE + a];
-        v00 = v[0] * ch->q, v10 = v[1] * ch->q;
-        v01 = v[IHI__TILE] * ch->q, v11 = v[IHI__TILE + 1] * ch->q;
+    if (a < IHI__TILE - 1 && b < IHI__TILE - 1) {
+        /* all four corners in one tile: the common case */
+        const ihi__tile *t = find_memo(ch, ti, tj, lk);
+        if (t && t->state == 0) {
+            const int16_t *v = &t->v[b * IHI__TILE + a];
+            v00 = v[0] * ch->q, v10 = v[1] * ch->q;
+            v01 = v[IHI__TILE] * ch->q, v11 = v[IHI__TILE + 1] * ch->q;
+        } else if (t) { /* collapsed */
+            v00 = v10 = v01 = v11 = -1.5 * ch->c;
+        } else { /* not stored: the base */
+            double x0 = (double)i * ch->c, y0 = (double)j * ch->c;
+            double x1 = (double)(i + 1) * ch->c, y1 = (double)(j + 1) * ch->c;
+            v00 = base(ch, x0, y0), v10 = base(ch, x1, y0);
+            v01 = base(ch, x0, y1), v11 = base(ch, x1, y1);
+        }
     } else {
-        const ihi__tile *cache = t;
-        v00 = grid_value(ch, i, j, &cache), v10 = grid_value(ch, i + 1, j, &cache);
-        v01 = grid_value(ch, i, j + 1, &cache), v11 = grid_value(ch, i + 1, j + 1, &cache);
+        v00 = grid_value(ch, i, j, lk), v10 = grid_value(ch, i + 1, j, lk);
+        v01 = grid_value(ch, i, j + 1, lk), v11 = grid_value(ch, i + 1, j + 1, lk);
     }
-    if (work)
-        *work += 4;
+    if (lk)
+        lk->work += 4;
     if (gx) {
         *gx = ((v10 - v00) * (1.0 - ay) + (v11 - v01) * ay) * ch->inv_c;
         *gy = ((v01 - v00) * (1.0 - ax) + (v11 - v10) * ax) * ch->inv_c;
@@ -136,9 +158,9 @@ double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double 
     return (v00 * (1.0 - ax) + v10 * ax) * (1.0 - ay) + (v01 * (1.0 - ax) + v11 * ax) * ay;
 }
 
-double ihi__channel_psi(const ihi__channel *ch, double x, double y, int64_t *work)
+double ihi__channel_psi(const ihi__channel *ch, double x, double y, ihi__lookup *lk)
 {
-    return ihi__channel_psi_grad(ch, x, y, NULL, NULL, work);
+    return ihi__channel_psi_grad(ch, x, y, NULL, NULL, lk);
 }
 
 static int32_t grow(ihi__channel *ch)
@@ -226,8 +248,8 @@ static int32_t union_range(const ihi__channel *ch, double x0, double y0, double 
         return IHI_ERR_OUT_OF_RANGE;
     r->i0 = (int64_t)ceil(x0 * ch->inv_c), r->i1 = (int64_t)floor(x1 * ch->inv_c);
     r->j0 = (int64_t)ceil(y0 * ch->inv_c), r->j1 = (int64_t)floor(y1 * ch->inv_c);
-    r->ti0 = floor_div(r->i0, IHI__TILE), r->ti1 = floor_div(r->i1, IHI__TILE);
-    r->tj0 = floor_div(r->j0, IHI__TILE), r->tj1 = floor_div(r->j1, IHI__TILE);
+    r->ti0 = tile_of(r->i0), r->ti1 = tile_of(r->i1);
+    r->tj0 = tile_of(r->j0), r->tj1 = tile_of(r->j1);
     return IHI_OK;
 }
 
@@ -413,8 +435,8 @@ void ihi__channel_edges(const ihi__channel *ch, double x0, double y0, double x1,
     int64_t i0 = (int64_t)floor(x0 * ch->inv_c), i1 = (int64_t)ceil(x1 * ch->inv_c);
     int64_t j0 = (int64_t)floor(y0 * ch->inv_c), j1 = (int64_t)ceil(y1 * ch->inv_c);
     int32_t n = 0;
-    int32_t ti0 = floor_div(i0, IHI__TILE), ti1 = floor_div(i1, IHI__TILE);
-    int32_t tj0 = floor_div(j0, IHI__TILE), tj1 = floor_div(j1, IHI__TILE);
+    int32_t ti0 = tile_of(i0), ti1 = tile_of(i1);
+    int32_t tj0 = tile_of(j0), tj1 = tile_of(j1);
     for (int32_t tj = tj0; tj <= tj1; tj++)
         for (int32_t ti = ti0; ti <= ti1; ti++) {
             int s = tile_sign(ch, ti, tj);
@@ -429,10 +451,9 @@ void ihi__channel_edges(const ihi__channel *ch, double x0, double y0, double x1,
                     int64_t i = (int64_t)ti * IHI__TILE + a;
                     if (i < i0 || i >= i1)
                         continue;
-                    const ihi__tile *cache = NULL;
-                    double v[4] = {grid_value(ch, i, j, &cache), grid_value(ch, i + 1, j, &cache),
-                                   grid_value(ch, i + 1, j + 1, &cache),
-                                   grid_value(ch, i, j + 1, &cache)};
+                    ihi__lookup lk = {0};
+                    double v[4] = {grid_value(ch, i, j, &lk), grid_value(ch, i + 1, j, &lk),
+                                   grid_value(ch, i + 1, j + 1, &lk), grid_value(ch, i, j + 1, &lk)};
                     double px[4] = {0, 1, 1, 0}, py[4] = {0, 0, 1, 1};
                     double ex[4], ey[4];
                     int ne = 0;

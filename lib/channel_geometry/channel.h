@@ -50,11 +50,20 @@ IHI__HIDDEN int32_t ihi__channel_new_tiles(const ihi__channel *ch, double x0, do
  * create at most n tiles cannot fail. On failure nothing changes. */
 IHI__HIDDEN int32_t ihi__channel_reserve(ihi__channel *ch, int32_t n);
 
-/* psi at a point, bilinear; *work counts grid values read. */
-IHI__HIDDEN double ihi__channel_psi(const ihi__channel *ch, double x, double y, int64_t *work);
+/* State of a run of lookups while the channel does not change (one
+ * evaluation): the grid values read, and a memo of the last tile found.
+ * Zero-initialise it; NULL in place of one is allowed. */
+typedef struct ihi__lookup {
+    int64_t work;
+    int32_t ti, tj, has;
+    const ihi__tile *t;
+} ihi__lookup;
+
+/* psi at a point, bilinear. */
+IHI__HIDDEN double ihi__channel_psi(const ihi__channel *ch, double x, double y, ihi__lookup *lk);
 /* psi and its gradient at a point. */
 IHI__HIDDEN double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double *gx,
-                                         double *gy, int64_t *work);
+                                         double *gy, ihi__lookup *lk);
 
 /* psi <- min(psi, sd(p)) over the box [x0, x1] x [y0, y1] (expanded by W).
  * Allocates only when the reservation does not cover it. */

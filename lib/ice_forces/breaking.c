@@ -68,31 +68,46 @@ double ihi__ice_strength_factor(const ihi_ice_field *f, double x, double y)
     return isfinite(k) && k > 0.0 ? k : -1.0;
 }
 
-static double *cache_array(const ihi_allocator *a, size_t n, int *fail)
+static void *cache_array(const ihi_allocator *a, int32_t n, size_t size, int *fail)
 {
-    double *p = ihi__alloc(a, (n ? n : 1) * sizeof(double));
+    void *p = ihi__alloc(a, (size_t)(n ? n : 1) * size);
     if (!p)
         *fail = 1;
     return p;
 }
 
+/* The coverage samples: every second panel that does not face aft (behind the
+ * ship is its own open channel). */
+static int is_sample(const ihi_waterline_node *w, int32_t i) { return i % 2 == 0 && w[i].nx >= -0.5; }
+
 int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const ihi_hull *h)
 {
     memset(c, 0, sizeof *c);
-    int32_t n = h->n_nodes;
+    int32_t n = h->n_nodes, ns = 0;
+    for (int32_t i = 0; i < n; i++)
+        ns += is_sample(h->nodes, i);
     int fail = 0;
-    c->n = n;
+    c->n = n, c->ns = ns;
     c->nb = (n + IHI__BLOCK - 1) / IHI__BLOCK;
-    c->r = cache_array(a, (size_t)n, &fail), c->rc = cache_array(a, (size_t)n, &fail);
-    c->k = cache_array(a, (size_t)n, &fail), c->kc = cache_array(a, (size_t)n, &fail);
-    c->ki = cache_array(a, (size_t)n, &fail);
-    c->kb = cache_array(a, (size_t)c->nb, &fail), c->br = cache_array(a, (size_t)c->nb, &fail);
-    c->kcb = cache_array(a, (size_t)c->nb, &fail), c->brc = cache_array(a, (size_t)c->nb, &fail);
-    c->qg = ihi__alloc(a, (size_t)(n ? n : 1) * sizeof(int32_t));
-    if (fail || !c->qg) {
+    c->nsb = (ns + IHI__BLOCK - 1) / IHI__BLOCK;
+    const size_t D = sizeof(double);
+    c->r = cache_array(a, n, D, &fail), c->k = cache_array(a, n, D, &fail);
+    c->kb = cache_array(a, c->nb, D, &fail), c->br = cache_array(a, c->nb, D, &fail);
+    c->sp = cache_array(a, ns, sizeof(int32_t), &fail);
+    c->rc = cache_array(a, ns, D, &fail), c->kc = cache_array(a, ns, D, &fail);
+    c->ki = cache_array(a, ns, D, &fail), c->ix = cache_array(a, ns, D, &fail);
+    c->iy = cache_array(a, ns, D, &fail), c->ir = cache_array(a, ns, D, &fail);
+    c->qg = cache_array(a, ns, sizeof(uint32_t), &fail);
+    c->kcb = cache_array(a, c->nsb, D, &fail), c->brc = cache_array(a, c->nsb, D, &fail);
+    c->kib = cache_array(a, c->nsb, D, &fail);
+    c->qgb = cache_array(a, c->nsb, sizeof(uint32_t), &fail);
+    if (fail) {
         ihi__panel_cache_free(c, a);
         return IHI_ERR_NOMEM;
     }
+    for (int32_t i = 0, j = 0; i < n; i++)
+        if (is_sample(h->nodes, i))
+            c->sp[j++] = i;
     for (int32_t i = 0; i < n; i++)
         c->r[i] = sqrt(h->nodes[i].x * h->nodes[i].x + h->nodes[i].y * h->nodes[i].y);
     for (int32_t b = 0; b < c->nb; b++) {
@@ -107,14 +122,38 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
 
 void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
 {
-    size_t bn = (size_t)(c->n ? c->n : 1) * sizeof(double);
-    size_t bb = (size_t)(c->nb ? c->nb : 1) * sizeof(double);
-    ihi__free(a, c->r, bn), ihi__free(a, c->rc, bn), ihi__free(a, c->k, bn);
-    ihi__free(a, c->kc, bn), ihi__free(a, c->ki, bn);
-    ihi__free(a, c->kb, bb), ihi__free(a, c->br, bb), ihi__free(a, c->kcb, bb);
-    ihi__free(a, c->brc, bb);
-    ihi__free(a, c->qg, (size_t)(c->n ? c->n : 1) * sizeof(int32_t));
+    const size_t D = sizeof(double);
+    size_t bn = (size_t)(c->n ? c->n : 1), bb = (size_t)(c->nb ? c->nb : 1);
+    size_t bs = (size_t)(c->ns ? c->ns : 1), bsb = (size_t)(c->nsb ? c->nsb : 1);
+    ihi__free(a, c->r, bn * D), ihi__free(a, c->k, bn * D);
+    ihi__free(a, c->kb, bb * D), ihi__free(a, c->br, bb * D);
+    ihi__free(a, c->sp, bs * sizeof(int32_t));
+    ihi__free(a, c->rc, bs * D), ihi__free(a, c->kc, bs * D), ihi__free(a, c->ki, bs * D);
+    ihi__free(a, c->ix, bs * D), ihi__free(a, c->iy, bs * D), ihi__free(a, c->ir, bs * D);
+    ihi__free(a, c->qg, bs * sizeof(uint32_t));
+    ihi__free(a, c->kcb, bsb * D), ihi__free(a, c->brc, bsb * D), ihi__free(a, c->kib, bsb * D);
+    ihi__free(a, c->qgb, bsb * sizeof(uint32_t));
     memset(c, 0, sizeof *c);
+}
+
+/* Whether every commit after the one numbered since (and up to the field's
+ * last) lowered the distance only outside the disc (x, y, R). */
+static int commits_miss(const ihi_ice_field *f, uint32_t since, double x, double y, double R)
+{
+    uint32_t now = (uint32_t)f->commits;
+    if (now - since > IHI__COMMIT_LOG)
+        return 0; /* older than the log */
+    for (uint32_t g = since + 1; g != now + 1; g++) {
+        const int32_t nb = f->log[g % IHI__COMMIT_LOG].n;
+        for (int32_t b = 0; b < nb; b++) {
+            const double *bx = f->log[g % IHI__COMMIT_LOG].box[b];
+            double dx = fmax(fmax(bx[0] - x, x - bx[2]), 0.0);
+            double dy = fmax(fmax(bx[1] - y, y - bx[3]), 0.0);
+            if (dx * dx + dy * dy <= R * R)
+                return 0;
+        }
+    }
+    return 1;
 }
 
 /* Lipschitz factor of the bilinear interpolant of a 1-Lipschitz grid function
@@ -134,7 +173,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     ihi__node_tmp *T = f->tmp;
     ihi__zone *Z = f->zones;
     double c = cos(s->psi), sn = sin(s->psi);
-    int64_t work = 0;
+    ihi__lookup lk = {0};
     uint32_t size = out->struct_size;
     memset(out, 0, sizeof *out);
     out->struct_size = size;
@@ -148,18 +187,23 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             cache->st = cache->sr = 0.0;
             cache->has_last = 0;
             for (int32_t i = 0; i < n; i++)
-                cache->k[i] = cache->kc[i] = cache->ki[i] = -INFINITY, cache->qg[i] = -1;
+                cache->k[i] = -INFINITY;
             for (int32_t b = 0; b < cache->nb; b++)
-                cache->kb[b] = cache->kcb[b] = -INFINITY;
+                cache->kb[b] = -INFINITY;
+            for (int32_t j = 0; j < cache->ns; j++)
+                cache->kc[j] = cache->ki[j] = -INFINITY;
+            for (int32_t b = 0; b < cache->nsb; b++)
+                cache->kcb[b] = cache->kib[b] = -INFINITY;
             if (cache->dc != Dc) {
-                for (int32_t i = 0; i < n; i++) {
+                for (int32_t j = 0; j < cache->ns; j++) {
+                    int32_t i = cache->sp[j];
                     double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
-                    cache->rc[i] = sqrt(qx * qx + qy * qy);
+                    cache->rc[j] = sqrt(qx * qx + qy * qy);
                 }
-                for (int32_t b = 0; b < cache->nb; b++) {
+                for (int32_t b = 0; b < cache->nsb; b++) {
                     double rmax = 0.0;
-                    for (int32_t i = b * IHI__BLOCK; i < n && i < (b + 1) * IHI__BLOCK; i++)
-                        rmax = cache->rc[i] > rmax ? cache->rc[i] : rmax;
+                    for (int32_t j = b * IHI__BLOCK; j < cache->ns && j < (b + 1) * IHI__BLOCK; j++)
+                        rmax = cache->rc[j] > rmax ? cache->rc[j] : rmax;
                     cache->brc[b] = rmax;
                 }
                 cache->dc = Dc;
@@ -174,64 +218,77 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         St = cache->st, Sr = cache->sr;
     }
 
-    /* 1. panels in intact ice and their penetration */
+    /* 1. panels in intact ice and their penetration; CL lists them in ascending order */
     uint8_t *FL = f->flag;
-    int32_t ncontact = 0, first_free = -1;
-    for (int32_t b0 = 0; b0 < n; b0 += IHI__BLOCK) {
-        int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n, blk = b0 / IHI__BLOCK;
-        if (cache && St + Sr * cache->br[blk] < cache->kb[blk]) {
-            /* the whole block is provably still in open water */
-            memset(FL + b0, 0, (size_t)(b1 - b0));
-            if (first_free < 0)
-                first_free = b0;
-            continue;
-        }
-        double kmin = INFINITY;
-        for (int32_t i = b0; i < b1; i++) {
+    int32_t *CL = f->clist;
+    int32_t ncontact = 0;
+    memset(FL, 0, (size_t)n);
+    if (!cache) {
+        for (int32_t i = 0; i < n; i++) {
             ihi__node_tmp *t = &T[i];
             t->zone = -1;
-            if (cache && St + Sr * cache->r[i] < cache->k[i]) {
-                /* provably still in open water (only a cached evaluation gets here, and nothing
-                 * reads the other fields of a panel out of contact there) */
-                t->d = 0.0, FL[i] = 0;
-                kmin = cache->k[i] < kmin ? cache->k[i] : kmin;
-                if (first_free < 0)
-                    first_free = i;
-                continue;
-            }
             t->area = t->fcr = t->fv = t->vn = t->h = 0.0;
             t->px = s->x0 + w[i].x * c - w[i].y * sn;
             t->py = s->y0 + w[i].x * sn + w[i].y * c;
-            double psi = ihi__channel_psi(&f->ch, t->px, t->py, &work);
-            if (cache) {
-                cache->k[i] = psi < -qslack ? St + Sr * cache->r[i] + (-psi - qslack) / LIP : -INFINITY;
-                kmin = cache->k[i] < kmin ? cache->k[i] : kmin;
-            }
+            double psi = ihi__channel_psi(&f->ch, t->px, t->py, &lk);
             t->d = psi > 0.0 ? psi : 0.0;
-            FL[i] = psi > 0.0;
-            if (FL[i])
-                ncontact++;
-            else if (first_free < 0)
-                first_free = i;
+            if (psi > 0.0)
+                FL[i] = 1, CL[ncontact++] = i;
         }
-        if (cache)
+    } else {
+        for (int32_t b0 = 0, blk = 0; b0 < n; b0 += IHI__BLOCK, blk++) {
+            if (St + Sr * cache->br[blk] < cache->kb[blk])
+                continue; /* the whole block is provably still in open water */
+            int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n;
+            double kmin = INFINITY;
+            for (int32_t i = b0; i < b1; i++) {
+                double base_k = St + Sr * cache->r[i];
+                if (base_k < cache->k[i]) { /* provably still in open water */
+                    kmin = cache->k[i] < kmin ? cache->k[i] : kmin;
+                    continue;
+                }
+                double px = s->x0 + w[i].x * c - w[i].y * sn;
+                double py = s->y0 + w[i].x * sn + w[i].y * c;
+                double psi = ihi__channel_psi(&f->ch, px, py, &lk);
+                cache->k[i] = psi < -qslack ? base_k + (-psi - qslack) / LIP : -INFINITY;
+                kmin = cache->k[i] < kmin ? cache->k[i] : kmin;
+                if (psi > 0.0) {
+                    /* only the panels in contact are read further on a cached evaluation */
+                    ihi__node_tmp *t = &T[i];
+                    t->area = t->fcr = t->fv = t->vn = t->h = 0.0;
+                    t->px = px, t->py = py, t->d = psi;
+                    FL[i] = 1, CL[ncontact++] = i;
+                }
+            }
             cache->kb[blk] = kmin;
+        }
     }
-    /* 2. contact zones: cyclic runs of panels in ice */
+    /* 2. contact zones: cyclic runs of panels in ice, in the order of a walk that starts after
+     * the first panel in open water (a run through panel 0 comes last, joined to a run that
+     * ends at panel n - 1) */
     int32_t nz = 0;
     if (ncontact == n) {
         Z[0] = (ihi__zone){.first = 0, .count = n};
         nz = 1;
     } else if (ncontact > 0) {
-        int32_t i = first_free;
-        for (int32_t k = 1; k <= n; k++) {
-            int32_t prev = i;
-            i = i + 1 == n ? 0 : i + 1;
-            if (!FL[i])
-                continue;
-            if (!FL[prev])
-                Z[nz++] = (ihi__zone){.first = i, .count = 0};
-            Z[nz - 1].count++;
+        int32_t k = 0, head = 0;
+        if (CL[0] == 0) {
+            while (head + 1 < ncontact && CL[head + 1] == head + 1)
+                head++;
+            k = ++head; /* panels 0 .. head - 1 */
+        }
+        while (k < ncontact) {
+            int32_t first = CL[k], len = 1;
+            while (k + len < ncontact && CL[k + len] == first + len)
+                len++;
+            Z[nz++] = (ihi__zone){.first = first, .count = len};
+            k += len;
+        }
+        if (head > 0) {
+            if (nz > 0 && Z[nz - 1].first + Z[nz - 1].count == n)
+                Z[nz - 1].count += head;
+            else
+                Z[nz++] = (ihi__zone){.first = 0, .count = head};
         }
     }
     /* 3. crushing, friction and bending per zone */
@@ -317,7 +374,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
          * smallest cannot fail, one above the largest fails whatever the angle */
         if (failure == 2 || (failure && zn->fv >= pf_min && zn->fv < pf_pi)) {
             double gx, gy;
-            double pc = ihi__channel_psi_grad(&f->ch, zn->cx, zn->cy, &gx, &gy, &work);
+            double pc = ihi__channel_psi_grad(&f->ch, zn->cx, zn->cy, &gx, &gy, &lk);
             double gl = hypot(gx, gy);
             double ex = zn->cx, ey = zn->cy;
             if (gl > 0.0 && pc > 0.0)
@@ -329,7 +386,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             int in = 0;
             for (int k = 0; k < IHI__THETA_SAMPLES; k++)
                 if (ihi__channel_psi(&f->ch, ex + rho * theta_dir[k][0], ey + rho * theta_dir[k][1],
-                                     &work) > 0.0)
+                                     &lk) > 0.0)
                     in++;
             theta = 2.0 * IHI__PI * in / IHI__THETA_SAMPLES;
             if (theta > IHI__PI)
@@ -350,43 +407,74 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
 
     /* 4. ice around the hull: coverage of the forward- and side-facing panels */
     int32_t looked = 0, covered = 0;
-    if (pr->buoyancy || pr->clearing) {
-        for (int32_t b0 = 0; b0 < n; b0 += IHI__BLOCK) {
-            int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n, blk = b0 / IHI__BLOCK;
-            int skip_block = cache && St + Sr * cache->brc[blk] < cache->kcb[blk];
-            double kmin = INFINITY;
-            for (int32_t i = b0; i < b1; i += 2) {
-                if (w[i].nx < -0.5)
-                    continue; /* aft-facing: behind the ship is its own open channel */
-                looked++;
-                if (FL[i] || skip_block ||
-                    (cache && St + Sr * cache->rc[i] < cache->kc[i])) {
-                    if (FL[i])
-                        covered++; /* the panel itself is in ice */
-                    if (cache)
-                        kmin = cache->kc[i] < kmin ? cache->kc[i] : kmin;
-                    continue; /* (else) the sample is still in open water */
+    if ((pr->buoyancy || pr->clearing) && !cache) {
+        for (int32_t i = 0; i < n; i++) {
+            if (!is_sample(w, i))
+                continue;
+            looked++;
+            if (FL[i]) {
+                covered++; /* the panel itself is in ice */
+                continue;
+            }
+            double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
+            if (ihi__channel_psi(&f->ch, s->x0 + qx * c - qy * sn, s->y0 + qx * sn + qy * c,
+                                 &lk) > 0.0)
+                covered++;
+        }
+    } else if (pr->buoyancy || pr->clearing) {
+        looked = cache->ns;
+        const int32_t *sp = cache->sp;
+        for (int32_t j0 = 0, blk = 0; j0 < cache->ns; j0 += IHI__BLOCK, blk++) {
+            int32_t j1 = j0 + IHI__BLOCK < cache->ns ? j0 + IHI__BLOCK : cache->ns;
+            if (St + Sr * cache->brc[blk] < cache->kcb[blk]) {
+                /* every sample is still in open water: only the panels in ice count */
+                for (int32_t j = j0; j < j1; j++)
+                    covered += FL[sp[j]];
+                continue;
+            }
+            if (cache->qgb[blk] == (uint32_t)f->commits && St + Sr * cache->brc[blk] < cache->kib[blk]) {
+                covered += j1 - j0; /* every sample is still inside ice */
+                continue;
+            }
+            double kmin = INFINITY, kimin = INFINITY;
+            int all_in = 1;
+            for (int32_t j = j0; j < j1; j++) {
+                int32_t i = sp[j];
+                double base_k = St + Sr * cache->rc[j];
+                int in_ice = base_k < cache->ki[j] &&
+                             (cache->qg[j] == (uint32_t)f->commits ||
+                              commits_miss(f, cache->qg[j], cache->ix[j], cache->iy[j], cache->ir[j]));
+                if (in_ice) {
+                    cache->qg[j] = (uint32_t)f->commits;
+                    kimin = cache->ki[j] < kimin ? cache->ki[j] : kimin;
+                } else {
+                    all_in = 0;
                 }
-                if (cache && cache->qg[i] == f->commits && St + Sr * cache->rc[i] < cache->ki[i]) {
-                    covered++; /* still inside ice: no commit since it was measured */
-                    kmin = cache->kc[i] < kmin ? cache->kc[i] : kmin;
+                if (in_ice || FL[i] || base_k < cache->kc[j]) {
+                    /* inside ice, in ice itself, or still in open water */
+                    covered += in_ice || FL[i];
+                    kmin = cache->kc[j] < kmin ? cache->kc[j] : kmin;
                     continue;
                 }
                 double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
-                double psi = ihi__channel_psi(&f->ch, s->x0 + qx * c - qy * sn,
-                                              s->y0 + qx * sn + qy * c, &work);
-                if (cache) {
-                    double base_k = St + Sr * cache->rc[i];
-                    cache->kc[i] = psi < -qslack ? base_k + (-psi - qslack) / LIP : -INFINITY;
-                    cache->ki[i] = psi > qslack ? base_k + (psi - qslack) / LIP : -INFINITY;
-                    cache->qg[i] = f->commits;
-                    kmin = cache->kc[i] < kmin ? cache->kc[i] : kmin;
-                }
+                double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c;
+                double psi = ihi__channel_psi(&f->ch, ex, ey, &lk);
+                cache->kc[j] = psi < -qslack ? base_k + (-psi - qslack) / LIP : -INFINITY;
+                cache->ki[j] = psi > qslack ? base_k + (psi - qslack) / LIP : -INFINITY;
+                cache->ix[j] = ex, cache->iy[j] = ey;
+                cache->ir[j] = psi > qslack ? (psi - qslack) / LIP : 0.0;
+                cache->qg[j] = (uint32_t)f->commits;
+                kmin = cache->kc[j] < kmin ? cache->kc[j] : kmin;
+                if (psi > qslack)
+                    kimin = cache->ki[j] < kimin ? cache->ki[j] : kimin;
+                else
+                    all_in = 0;
                 if (psi > 0.0)
                     covered++;
             }
-            if (cache && !skip_block)
-                cache->kcb[blk] = kmin;
+            cache->kcb[blk] = kmin;
+            cache->kib[blk] = all_in ? kimin : -INFINITY;
+            cache->qgb[blk] = (uint32_t)f->commits;
         }
     }
     out->coverage = looked ? (double)covered / looked : 0.0;
@@ -403,7 +491,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     }
     for (int k = 0; k < 3; k++)
         out->total[k] = out->breaking[k] + out->buoyancy[k] + out->clearing[k];
-    out->cells_visited = work;
+    out->cells_visited = lk.work;
     *nzones = nz;
     if (cache)
         cache->valid = 1;

@@ -165,6 +165,7 @@ void ihi_ice_field_destroy(ihi_ice_field *f)
     ihi__free(&a, f->tmp, (size_t)f->scratch_cap * sizeof *f->tmp);
     ihi__free(&a, f->zones, (size_t)f->scratch_cap * sizeof *f->zones);
     ihi__free(&a, f->flag, (size_t)f->scratch_cap);
+    ihi__free(&a, f->clist, (size_t)f->scratch_cap * sizeof *f->clist);
     ihi__free(&a, f->shapes, (size_t)f->shapes_cap * sizeof *f->shapes);
     ihi__free(&a, f, sizeof *f);
 }
@@ -245,7 +246,7 @@ int32_t ihi_ice_field_get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out
         return IHI_ERR_STRUCT_SIZE;
     out->bytes = (int64_t)sizeof *f + f->ch.bytes + (int64_t)f->channel_bytes +
                  (int64_t)f->grid_bytes +
-                 (int64_t)f->scratch_cap * (int64_t)(sizeof *f->tmp + sizeof *f->zones + 1) +
+                 (int64_t)f->scratch_cap * (int64_t)(sizeof *f->tmp + sizeof *f->zones + 1 + sizeof *f->clist) +
                  (int64_t)f->shapes_cap * (int64_t)sizeof *f->shapes;
     out->tiles = f->ch.stored;
     out->broken_tiles = f->ch.collapsed;
@@ -264,17 +265,20 @@ int32_t ihi__ice_scratch(ihi_ice_field *f, int32_t n)
     ihi__node_tmp *t = ihi__alloc(&f->alloc, (size_t)n * sizeof *t);
     ihi__zone *z = ihi__alloc(&f->alloc, (size_t)n * sizeof *z);
     uint8_t *fl = ihi__alloc(&f->alloc, (size_t)n);
-    if (!t || !z || !fl) {
+    int32_t *cl = ihi__alloc(&f->alloc, (size_t)n * sizeof *cl);
+    if (!t || !z || !fl || !cl) {
         ihi__free(&f->alloc, t, (size_t)n * sizeof *t);
         ihi__free(&f->alloc, z, (size_t)n * sizeof *z);
         ihi__free(&f->alloc, fl, (size_t)n);
+        ihi__free(&f->alloc, cl, (size_t)n * sizeof *cl);
         return IHI_ERR_NOMEM;
     }
     size_t oc = (size_t)f->scratch_cap;
     ihi__free(&f->alloc, f->tmp, oc * sizeof *f->tmp);
     ihi__free(&f->alloc, f->zones, oc * sizeof *f->zones);
     ihi__free(&f->alloc, f->flag, oc);
-    f->tmp = t, f->zones = z, f->flag = fl, f->scratch_cap = n;
+    ihi__free(&f->alloc, f->clist, oc * sizeof *f->clist);
+    f->tmp = t, f->zones = z, f->flag = fl, f->clist = cl, f->scratch_cap = n;
     return IHI_OK;
 }
 
@@ -436,6 +440,44 @@ static double shape_sd(const ihi__shape *s, ihi__sd_fn *fn, const void **obj, do
     return s->r;
 }
 
+/* Count a commit and log where it can have lowered the distance: the boxes of
+ * its shapes grown by the band (a union's reach) and two cells (the stencil of
+ * an interpolation), merged into at most IHI__COMMIT_BOXES boxes. */
+static void log_commit(ihi_ice_field *f)
+{
+    uint32_t g = (uint32_t)f->commits + 1u;
+    f->commits = (int32_t)(g & 0x7fffffffu);
+    g = (uint32_t)f->commits;
+    int32_t *nb = &f->log[g % IHI__COMMIT_LOG].n;
+    double(*box)[4] = f->log[g % IHI__COMMIT_LOG].box;
+    double grow = f->ch.W + 2.0 * f->ch.c;
+    *nb = 0;
+    for (int32_t k = 0; k < f->nshapes; k++) {
+        ihi__sd_fn fn;
+        const void *obj;
+        double cx, cy, r = shape_sd(&f->shapes[k], &fn, &obj, &cx, &cy) + grow;
+        double b[4] = {cx - r, cy - r, cx + r, cy + r};
+        int32_t into = -1;
+        double best = INFINITY;
+        for (int32_t m = 0; m < *nb; m++) {
+            double mx = 0.5 * (box[m][0] + box[m][2]) - cx, my = 0.5 * (box[m][1] + box[m][3]) - cy;
+            int overlaps = b[0] <= box[m][2] && box[m][0] <= b[2] && b[1] <= box[m][3] &&
+                           box[m][1] <= b[3];
+            double d = overlaps ? -1.0 : mx * mx + my * my;
+            if (d < best)
+                best = d, into = m;
+        }
+        if (best >= 0.0 && *nb < IHI__COMMIT_BOXES)
+            into = -1; /* no overlap and room for another box */
+        if (into < 0) {
+            memcpy(box[(*nb)++], b, sizeof b);
+        } else {
+            box[into][0] = fmin(box[into][0], b[0]), box[into][1] = fmin(box[into][1], b[1]);
+            box[into][2] = fmax(box[into][2], b[2]), box[into][3] = fmax(box[into][3], b[3]);
+        }
+    }
+}
+
 int32_t ihi__ice_apply(ihi_ice_field *f)
 {
     /* reserve every tile the unions may create before changing anything, so that a commit
@@ -458,13 +500,23 @@ int32_t ihi__ice_apply(ihi_ice_field *f)
         double cx, cy, r = shape_sd(&f->shapes[k], &fn, &obj, &cx, &cy);
         st = ihi__channel_union(&f->ch, cx - r, cy - r, cx + r, cy + r, fn, obj);
         if (st) { /* only a position beyond the grid (1e9 cells out) can get here */
+            if (k > 0)
+                log_commit(f); /* the shapes before it were applied */
             f->nshapes = 0;
             return ihi__fail(f->err, sizeof f->err, st, "commit: a break lies outside the grid");
         }
     }
+    log_commit(f);
     f->nshapes = 0;
-    f->commits++;
     return IHI_OK;
+}
+
+int32_t ihi__ice_remove_disc(ihi_ice_field *f, double x, double y, double r)
+{
+    if (shapes_room(f, 1))
+        return IHI_ERR_NOMEM;
+    f->shapes[f->nshapes++] = (ihi__shape){.is_box = 0, .disc = {x, y, r}, .r = r};
+    return ihi__ice_apply(f);
 }
 
 int32_t ihi_ice_field_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,

@@ -7,10 +7,13 @@
 #include "hull/hull_internal.h"
 #include "ihi/ice.h"
 
+#define IHI__COMMIT_LOG 16
+#define IHI__COMMIT_BOXES 4
+
 typedef struct ihi__node_tmp {
     double px, py;      /* earth position */
     double d, h, area, fcr, fv, vn;
-    int32_t contact, zone;
+    int32_t zone;
 } ihi__node_tmp;
 
 typedef struct ihi__zone {
@@ -36,10 +39,17 @@ struct ihi_ice_field {
     double lc;              /* characteristic length at the nominal thickness */
     uint64_t rng;
     int32_t breaks, commits;
+    /* where the last IHI__COMMIT_LOG commits lowered the distance: commit g's boxes are in
+     * log[g % IHI__COMMIT_LOG], grown by the band and two cells */
+    struct {
+        int32_t n;
+        double box[IHI__COMMIT_BOXES][4]; /* x0, y0, x1, y1 */
+    } log[IHI__COMMIT_LOG];
     int32_t locked;         /* a ship is stepping in the field */
     /* scratch of one evaluation (the field is used by one thread at a time) */
     ihi__node_tmp *tmp;
     uint8_t *flag;          /* contact flag per panel (scratch) */
+    int32_t *clist;         /* the panels in contact, ascending (scratch) */
     ihi__zone *zones;
     ihi__shape *shapes;  /* pending shapes of a commit */
     int32_t nshapes, shapes_cap;
@@ -56,23 +66,34 @@ struct ihi_ice_field {
  * at most dSt + r dSr between two evaluations. At a lookup a panel gets the
  * deadline K = St + r Sr + m / 1.5 and is skipped while St + r Sr < K: one
  * multiply-add, no reference pose to refresh. Blocks of panels keep the
- * smallest deadline and largest r. Valid only within one call that holds the
- * field (the caller sets valid = 0 at the start of each such call). A skip
- * never changes a result. */
+ * smallest deadline and largest r.
+ *
+ * The coverage samples (every second panel that does not face aft, pushed out
+ * by the coverage distance) also keep an in-ice deadline: a sample found m
+ * inside ice stays in ice while it moves less than m / 1.5, unless a commit
+ * lowered a grid value near it. The disc the sample can reach before its
+ * deadline is kept (centre and radius); a commit whose logged boxes miss the
+ * disc leaves the deadline standing.
+ *
+ * Valid only within one call that holds the field (the caller sets valid = 0
+ * at the start of each such call). A skip never changes a result. */
 typedef struct ihi__panel_cache {
     int32_t n, valid;
     int32_t has_last;
     double lx, ly, lpsi;  /* the last evaluated pose */
     double st, sr;        /* odometers: path length of midship, total heading change */
     double dc;            /* coverage distance the sample radii were made for */
-    double *r, *rc;       /* distances from midship: panel centres, coverage samples */
-    double *k, *kc;       /* open-water deadlines: panels, coverage samples */
-    double *ki;           /* in-ice deadline of a coverage sample, valid while the field's
-                           * commit count equals its qg (ice can vanish at any commit) */
-    int32_t *qg;
+    double *r, *k;        /* panels: distance from midship, open-water deadline */
     int32_t nb;           /* blocks of IHI__BLOCK consecutive panels */
     double *kb, *br;      /* per block: smallest deadline, largest r */
-    double *kcb, *brc;    /* the same for the coverage samples */
+    int32_t ns, nsb;      /* coverage samples, and their blocks */
+    int32_t *sp;          /* the panel of each sample */
+    double *rc, *kc, *ki; /* samples: distance from midship, open-water and in-ice deadlines */
+    double *ix, *iy, *ir; /* the disc an in-ice sample can reach before its deadline */
+    uint32_t *qg;         /* the field's commit count when the sample was looked up */
+    double *kcb, *brc;    /* per block of samples: smallest open-water deadline, largest r */
+    double *kib;          /* per block of samples: smallest in-ice deadline when all are in ice */
+    uint32_t *qgb;        /* ... valid while the commit count equals this */
 } ihi__panel_cache;
 
 #define IHI__BLOCK 8
@@ -105,6 +126,9 @@ IHI__HIDDEN int32_t ihi__ice_collect(ihi_ice_field *f, const ihi_hull *h, const 
                                      ihi__panel_cache *cache, ihi_ice_commit_result *res);
 IHI__HIDDEN int32_t ihi__ice_apply(ihi_ice_field *f);
 IHI__HIDDEN void ihi__ice_discard(ihi_ice_field *f);
+/* Break a disc out of the ice as one commit (the shapes pending are applied
+ * with it). */
+IHI__HIDDEN int32_t ihi__ice_remove_disc(ihi_ice_field *f, double x, double y, double r);
 /* The public commit (library modules call this, not the exported symbol). */
 IHI__HIDDEN int32_t ihi__ice_commit(ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
                                     ihi_ice_commit_result *out);

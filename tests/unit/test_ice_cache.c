@@ -1,0 +1,191 @@
+/* The per-ship panel cache against commits (internal): a cached evaluation
+ * gives the bits of a fresh one after any commit, near or far, and a commit
+ * far from the hull leaves the cached margins standing (no grid value is
+ * read again). The coverage samples' in-ice deadlines survive only commits
+ * whose logged boxes miss them; a commit log overrun forgets them all. */
+#include "ice_forces/ice_internal.h"
+#include "test_util.h"
+
+typedef struct fixture {
+    ihi_hull *hull;
+    ihi_ice_field *field;
+    ihi__panel_cache cache;
+    ihi_state st;
+} fixture;
+
+static int setup(void **state)
+{
+    fixture *fx = calloc(1, sizeof *fx);
+    fx->hull = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(fx->hull, &p));
+    ihi_ice_field_def fd;
+    level_ice_def(&fd, 1.0);
+    fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd - 20.0; /* the fore body in the ice */
+    ASSERT_OK(ihi_ice_field_create(&fd, &fx->field));
+    /* as if the ship had sailed in: a channel one beam wide up to 6 m short of the stem */
+    for (double x = fd.edge_x - 10.0; x < p.x_fwd - 6.0; x += 2.0)
+        ASSERT_OK(ihi__ice_remove_disc(fx->field, x, 0.0, 0.5 * p.beam));
+    ASSERT_OK(ihi__panel_cache_init(&fx->cache, NULL, fx->hull));
+    fx->st = (ihi_state){.u = 3.0, .v = 0.05, .r = 0.002};
+    *state = fx;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    fixture *fx = *state;
+    ihi__panel_cache_free(&fx->cache, NULL);
+    ihi_ice_field_destroy(fx->field);
+    ihi_hull_destroy(fx->hull);
+    free(fx);
+    return 0;
+}
+
+/* Evaluate with the cache and afresh; the two must agree bit for bit (all but
+ * the count of grid values read). Returns the cached evaluation. */
+static ihi_ice_forces both(fixture *fx)
+{
+    ihi_ice_forces a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
+    int32_t nz;
+    ASSERT_OK(ihi__ice_scratch(fx->field, fx->hull->n_nodes));
+    ASSERT_OK(ihi__ice_evaluate(fx->field, fx->hull, &fx->st, &fx->cache, 0, &a, &nz));
+    ASSERT_OK(ihi__ice_evaluate(fx->field, fx->hull, &fx->st, NULL, 0, &b, &nz));
+    int64_t cells = a.cells_visited;
+    a.cells_visited = b.cells_visited = 0;
+    assert_memory_equal(&a, &b, sizeof a);
+    a.cells_visited = cells;
+    return a;
+}
+
+/* A sample of the cache that lies inside ice, with its reach. */
+static int32_t sample_in_ice(const ihi__panel_cache *c)
+{
+    for (int32_t j = 0; j < c->ns; j++)
+        if (c->ki[j] > -INFINITY && c->ir[j] > 1.0)
+            return j;
+    fail_msg("no coverage sample inside ice");
+    return -1;
+}
+
+static void commit_at_a_sample_is_seen(void **state)
+{
+    fixture *fx = *state;
+    fx->cache.valid = 0;
+    ihi_ice_forces a = both(fx);
+    assert_true(a.coverage > 0.0 && a.coverage < 1.0);
+    int32_t j = sample_in_ice(&fx->cache);
+    /* break the ice out around that sample only: its coverage must drop */
+    ASSERT_OK(ihi__ice_remove_disc(fx->field, fx->cache.ix[j], fx->cache.iy[j], 0.5));
+    ihi_ice_forces b = both(fx);
+    assert_true(b.coverage < a.coverage);
+}
+
+static void distant_commit_reads_nothing_again(void **state)
+{
+    fixture *fx = *state;
+    fx->cache.valid = 0;
+    both(fx);
+    ihi_ice_forces again = both(fx); /* the same pose: only the panels in contact are read */
+    ASSERT_OK(ihi__ice_remove_disc(fx->field, fx->st.x0 - 500.0, 300.0, 5.0));
+    ihi_ice_forces after = both(fx);
+    assert_int_equal(after.cells_visited, again.cells_visited);
+    assert_true(after.coverage == again.coverage);
+}
+
+static void log_overrun_forgets_the_deadlines(void **state)
+{
+    fixture *fx = *state;
+    fx->cache.valid = 0;
+    both(fx);
+    ihi_ice_forces again = both(fx);
+    for (int k = 0; k <= IHI__COMMIT_LOG; k++) /* one more than the log holds */
+        ASSERT_OK(ihi__ice_remove_disc(fx->field, fx->st.x0 - 500.0, 300.0 + k, 5.0));
+    ihi_ice_forces after = both(fx);
+    assert_true(after.cells_visited > again.cells_visited);
+}
+
+/* Random breaks around the hull while it creeps ahead: every evaluation
+ * matches a fresh one. */
+static void random_commits_never_change_a_result(void **state)
+{
+    fixture *fx = *state;
+    fx->cache.valid = 0;
+    uint64_t x = 0x9e3779b97f4a7c15ULL;
+    int seen_drop = 0;
+    double last = both(fx).coverage;
+    for (int k = 0; k < 300; k++) {
+        x ^= x >> 12, x ^= x << 25, x ^= x >> 27;
+        double u1 = (double)((x * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
+        x ^= x >> 12, x ^= x << 25, x ^= x >> 27;
+        double u2 = (double)((x * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
+        double bx = fx->st.x0 + 40.0 + 40.0 * u1, by = fx->st.y0 - 20.0 + 40.0 * u2;
+        ASSERT_OK(ihi__ice_remove_disc(fx->field, bx, by, 0.3 + 1.5 * u1 * u2));
+        fx->st.x0 += 0.02, fx->st.psi += 1e-4;
+        double cov = both(fx).coverage;
+        seen_drop |= cov < last;
+        last = cov;
+    }
+    assert_true(seen_drop); /* some breaks reached the samples */
+}
+
+/* The log is sound: every grid value a commit lowers lies inside one of the
+ * boxes it logged (values read at the grid points before and after; a tile
+ * that collapses to open water reads higher, which no in-ice claim minds). */
+static void logged_boxes_hold_every_changed_value(void **state)
+{
+    fixture *fx = *state;
+    ihi_ice_field *f = fx->field;
+    double c = f->ch.c, W = f->ch.W;
+    uint64_t x = 0x2545f4914f6cdd1dULL;
+    int32_t changed_total = 0;
+    for (int k = 0; k < 40; k++) {
+        x ^= x >> 12, x ^= x << 25, x ^= x >> 27;
+        double u1 = (double)((x * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
+        x ^= x >> 12, x ^= x << 25, x ^= x >> 27;
+        double u2 = (double)((x * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
+        /* around the channel's head and its edges */
+        double cx = 40.0 + 30.0 * u1, cy = -15.0 + 30.0 * u2, r = 0.2 + 2.0 * u1 * u2;
+        double reach = r + W + 4.0 * c;
+        int32_t i0 = (int32_t)floor((cx - reach) / c), i1 = (int32_t)ceil((cx + reach) / c);
+        int32_t j0 = (int32_t)floor((cy - reach) / c), j1 = (int32_t)ceil((cy + reach) / c);
+        int32_t ni = i1 - i0 + 1, nj = j1 - j0 + 1;
+        double *before = malloc((size_t)ni * (size_t)nj * sizeof *before);
+        for (int32_t j = 0; j < nj; j++)
+            for (int32_t i = 0; i < ni; i++)
+                before[j * ni + i] = ihi__channel_psi(&f->ch, (i0 + i) * c, (j0 + j) * c, NULL);
+        ASSERT_OK(ihi__ice_remove_disc(f, cx, cy, r));
+        const int32_t nb = f->log[(uint32_t)f->commits % IHI__COMMIT_LOG].n;
+        const double(*box)[4] = f->log[(uint32_t)f->commits % IHI__COMMIT_LOG].box;
+        assert_true(nb >= 1);
+        for (int32_t j = 0; j < nj; j++)
+            for (int32_t i = 0; i < ni; i++) {
+                double gx = (i0 + i) * c, gy = (j0 + j) * c;
+                /* (a tile that collapses to open water reads higher: never lower) */
+                if (!(ihi__channel_psi(&f->ch, gx, gy, NULL) < before[j * ni + i]))
+                    continue;
+                changed_total++;
+                int inside = 0;
+                for (int32_t b = 0; b < nb; b++)
+                    inside |= gx >= box[b][0] && gx <= box[b][2] && gy >= box[b][1] &&
+                               gy <= box[b][3];
+                if (!inside)
+                    fail_msg("commit %d lowered psi at (%g, %g), outside its logged boxes", k, gx,
+                             gy);
+            }
+        free(before);
+    }
+    assert_true(changed_total > 1000);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(commit_at_a_sample_is_seen, setup, teardown),
+        cmocka_unit_test_setup_teardown(distant_commit_reads_nothing_again, setup, teardown),
+        cmocka_unit_test_setup_teardown(log_overrun_forgets_the_deadlines, setup, teardown),
+        cmocka_unit_test_setup_teardown(random_commits_never_change_a_result, setup, teardown),
+        cmocka_unit_test_setup_teardown(logged_boxes_hold_every_changed_value, setup, teardown),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
