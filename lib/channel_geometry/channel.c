@@ -163,6 +163,15 @@ double ihi__channel_psi(const ihi__channel *ch, double x, double y, ihi__lookup 
     return ihi__channel_psi_grad(ch, x, y, NULL, NULL, lk);
 }
 
+/* lround(x) for |x| < 2^52, exactly (half away from zero) and without a libm
+ * call: x - trunc(x) is exact. */
+static inline long qround(double x)
+{
+    long t = (long)x;
+    double fr = x - (double)t;
+    return t + (fr >= 0.5) - (fr <= -0.5);
+}
+
 static int32_t grow(ihi__channel *ch)
 {
     uint32_t ncap = ch->cap * 2;
@@ -220,7 +229,7 @@ static int32_t tile_for_write(ihi__channel *ch, int32_t ti, int32_t tj, ihi__til
     for (int b = 0; b < IHI__TILE; b++)
         for (int a = 0; a < IHI__TILE; a++) {
             double x = ((double)ti * IHI__TILE + a) * ch->c, y = ((double)tj * IHI__TILE + b) * ch->c;
-            v[b * IHI__TILE + a] = (int16_t)lround(base(ch, x, y) / ch->q);
+            v[b * IHI__TILE + a] = (int16_t)qround(base(ch, x, y) / ch->q);
         }
     ihi__tile *t = &ch->slots[s];
     t->ti = ti, t->tj = tj, t->state = 0, t->v = v;
@@ -277,8 +286,8 @@ static int lowers_absent(const ihi__channel *ch, int32_t ti, int32_t tj, const t
                 continue;
             double x = (double)i * ch->c, y = (double)j * ch->c;
             double s = sd(x, y, shape);
-            if (s < ch->W && lround(ihi__clampd(s, -ch->W, ch->W) / ch->q) <
-                                 lround(base(ch, x, y) / ch->q))
+            if (s < ch->W && qround(ihi__clampd(s, -ch->W, ch->W) / ch->q) <
+                                 qround(base(ch, x, y) / ch->q))
                 return 1;
         }
     }
@@ -338,7 +347,7 @@ int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, do
      * It then reads as -1.5 cells: an upper bound of what it held, so that a margin measured
      * there can only be understated (the panel cache relies on margins never being overstated),
      * and the sign of every value, the edge and the ice are unchanged */
-    const long collapse_q = lround(-1.5 * ch->c / ch->q);
+    const long collapse_q = qround(-1.5 * ch->c / ch->q);
     for (int32_t tj = rg.tj0; tj <= rg.tj1; tj++)
         for (int32_t ti = rg.ti0; ti <= rg.ti1; ti++) {
             if (!tile_reachable(ch, ti, tj, sd, shape))
@@ -351,24 +360,31 @@ int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, do
                 return st;
             if (!t)
                 continue; /* already all open water */
-            int all_open = 1;
-            for (int b = 0; b < IHI__TILE; b++) {
-                int64_t j = (int64_t)tj * IHI__TILE + b;
-                for (int a = 0; a < IHI__TILE; a++) {
-                    int64_t i = (int64_t)ti * IHI__TILE + a;
+            /* the part of the tile inside the union's grid range */
+            int64_t ta = (int64_t)ti * IHI__TILE, tb = (int64_t)tj * IHI__TILE;
+            int a0 = (int)(i0 > ta ? i0 - ta : 0);
+            int a1 = (int)(i1 < ta + IHI__TILE - 1 ? i1 - ta : IHI__TILE - 1);
+            int b0 = (int)(j0 > tb ? j0 - tb : 0);
+            int b1 = (int)(j1 < tb + IHI__TILE - 1 ? j1 - tb : IHI__TILE - 1);
+            int lowered = 0;
+            for (int b = b0; b <= b1; b++) {
+                double y = (double)(tb + b) * ch->c;
+                for (int a = a0; a <= a1; a++) {
                     int16_t *v = &t->v[b * IHI__TILE + a];
-                    if (i >= i0 && i <= i1 && j >= j0 && j <= j1) {
-                        double s = sd((double)i * ch->c, (double)j * ch->c, shape);
-                        if (s < W) {
-                            long qv = lround(ihi__clampd(s, -W, W) / ch->q);
-                            if (qv < *v)
-                                *v = (int16_t)qv;
-                        }
+                    double s = sd((double)(ta + a) * ch->c, y, shape);
+                    if (s < W) {
+                        long qv = qround(ihi__clampd(s, -W, W) / ch->q);
+                        if (qv < *v)
+                            *v = (int16_t)qv, lowered = 1;
                     }
-                    if (*v > collapse_q)
-                        all_open = 0;
                 }
             }
+            /* only a tile that was lowered can have become all open water (one that was all
+             * open before collapsed then) */
+            int all_open = lowered;
+            for (int k = 0; all_open && k < TN; k++)
+                if (t->v[k] > collapse_q)
+                    all_open = 0;
             if (all_open) { /* collapse: memory follows the edge, not the open water */
                 ihi__free(&ch->alloc, t->v, TN * sizeof(int16_t));
                 t->v = NULL;

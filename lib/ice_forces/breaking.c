@@ -98,16 +98,22 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
     c->ki = cache_array(a, ns, D, &fail), c->ix = cache_array(a, ns, D, &fail);
     c->iy = cache_array(a, ns, D, &fail), c->ir = cache_array(a, ns, D, &fail);
     c->qg = cache_array(a, ns, sizeof(uint32_t), &fail);
-    c->kcb = cache_array(a, c->nsb, D, &fail), c->brc = cache_array(a, c->nsb, D, &fail);
-    c->kib = cache_array(a, c->nsb, D, &fail);
+    c->kbs = cache_array(a, c->nsb, D, &fail), c->brc = cache_array(a, c->nsb, D, &fail);
+    c->bbs = cache_array(a, 4 * c->nsb, D, &fail);
+    c->inm = cache_array(a, c->nsb, sizeof(uint32_t), &fail);
+    c->nin = cache_array(a, c->nsb, sizeof(int32_t), &fail);
+    c->skip = cache_array(a, c->nsb, 1, &fail);
+    c->sj = cache_array(a, n, sizeof(int32_t), &fail);
     c->qgb = cache_array(a, c->nsb, sizeof(uint32_t), &fail);
     if (fail) {
         ihi__panel_cache_free(c, a);
         return IHI_ERR_NOMEM;
     }
-    for (int32_t i = 0, j = 0; i < n; i++)
-        if (is_sample(h->nodes, i))
+    for (int32_t i = 0, j = 0; i < n; i++) {
+        c->sj[i] = is_sample(h->nodes, i) ? j : -1;
+        if (c->sj[i] >= 0)
             c->sp[j++] = i;
+    }
     for (int32_t i = 0; i < n; i++)
         c->r[i] = sqrt(h->nodes[i].x * h->nodes[i].x + h->nodes[i].y * h->nodes[i].y);
     for (int32_t b = 0; b < c->nb; b++) {
@@ -131,24 +137,31 @@ void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
     ihi__free(a, c->rc, bs * D), ihi__free(a, c->kc, bs * D), ihi__free(a, c->ki, bs * D);
     ihi__free(a, c->ix, bs * D), ihi__free(a, c->iy, bs * D), ihi__free(a, c->ir, bs * D);
     ihi__free(a, c->qg, bs * sizeof(uint32_t));
-    ihi__free(a, c->kcb, bsb * D), ihi__free(a, c->brc, bsb * D), ihi__free(a, c->kib, bsb * D);
-    ihi__free(a, c->qgb, bsb * sizeof(uint32_t));
+    ihi__free(a, c->kbs, bsb * D), ihi__free(a, c->brc, bsb * D);
+    ihi__free(a, c->bbs, 4 * bsb * D);
+    ihi__free(a, c->inm, bsb * sizeof(uint32_t)), ihi__free(a, c->qgb, bsb * sizeof(uint32_t));
+    ihi__free(a, c->nin, bsb * sizeof(int32_t)), ihi__free(a, c->skip, bsb);
+    ihi__free(a, c->sj, bn * sizeof(int32_t));
     memset(c, 0, sizeof *c);
 }
 
+static inline double mind(double a, double b) { return a < b ? a : b; }
+static inline double maxd(double a, double b) { return a > b ? a : b; }
+
 /* Whether every commit after the one numbered since (and up to the field's
- * last) lowered the distance only outside the disc (x, y, R). */
-static int commits_miss(const ihi_ice_field *f, uint32_t since, double x, double y, double R)
+ * last) lowered the distance only farther than R from the box b (x0, y0, x1,
+ * y1). */
+static int commits_miss(const ihi_ice_field *f, uint32_t since, const double b[4], double R)
 {
     uint32_t now = (uint32_t)f->commits;
     if (now - since > IHI__COMMIT_LOG)
         return 0; /* older than the log */
     for (uint32_t g = since + 1; g != now + 1; g++) {
         const int32_t nb = f->log[g % IHI__COMMIT_LOG].n;
-        for (int32_t b = 0; b < nb; b++) {
-            const double *bx = f->log[g % IHI__COMMIT_LOG].box[b];
-            double dx = fmax(fmax(bx[0] - x, x - bx[2]), 0.0);
-            double dy = fmax(fmax(bx[1] - y, y - bx[3]), 0.0);
+        for (int32_t k = 0; k < nb; k++) {
+            const double *lb = f->log[g % IHI__COMMIT_LOG].box[k];
+            double dx = maxd(maxd(lb[0] - b[2], b[0] - lb[2]), 0.0);
+            double dy = maxd(maxd(lb[1] - b[3], b[1] - lb[3]), 0.0);
             if (dx * dx + dy * dy <= R * R)
                 return 0;
         }
@@ -193,7 +206,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             for (int32_t j = 0; j < cache->ns; j++)
                 cache->kc[j] = cache->ki[j] = -INFINITY;
             for (int32_t b = 0; b < cache->nsb; b++)
-                cache->kcb[b] = cache->kib[b] = -INFINITY;
+                cache->kbs[b] = -INFINITY, cache->inm[b] = 0, cache->nin[b] = 0;
             if (cache->dc != Dc) {
                 for (int32_t j = 0; j < cache->ns; j++) {
                     int32_t i = cache->sp[j];
@@ -244,14 +257,14 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             for (int32_t i = b0; i < b1; i++) {
                 double base_k = St + Sr * cache->r[i];
                 if (base_k < cache->k[i]) { /* provably still in open water */
-                    kmin = cache->k[i] < kmin ? cache->k[i] : kmin;
+                    kmin = mind(kmin, cache->k[i] + Sr * (cache->br[blk] - cache->r[i]));
                     continue;
                 }
                 double px = s->x0 + w[i].x * c - w[i].y * sn;
                 double py = s->y0 + w[i].x * sn + w[i].y * c;
                 double psi = ihi__channel_psi(&f->ch, px, py, &lk);
                 cache->k[i] = psi < -qslack ? base_k + (-psi - qslack) / LIP : -INFINITY;
-                kmin = cache->k[i] < kmin ? cache->k[i] : kmin;
+                kmin = mind(kmin, cache->k[i] + Sr * (cache->br[blk] - cache->r[i]));
                 if (psi > 0.0) {
                     /* only the panels in contact are read further on a cached evaluation */
                     ihi__node_tmp *t = &T[i];
@@ -382,7 +395,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             /* at the scale of the zone itself: half its chord, and at least 3 cells */
             int32_t ia = zn->first, ib = (zn->first + zn->count - 1) % n;
             double chx = T[ib].px - T[ia].px, chy = T[ib].py - T[ia].py;
-            double rho = fmax(3.0 * f->ch.c, 0.5 * sqrt(chx * chx + chy * chy));
+            double rho = maxd(3.0 * f->ch.c, 0.5 * sqrt(chx * chx + chy * chy));
             int in = 0;
             for (int k = 0; k < IHI__THETA_SAMPLES; k++)
                 if (ihi__channel_psi(&f->ch, ex + rho * theta_dir[k][0], ey + rho * theta_dir[k][1],
@@ -424,57 +437,80 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     } else if (pr->buoyancy || pr->clearing) {
         looked = cache->ns;
         const int32_t *sp = cache->sp;
+        const uint32_t now = (uint32_t)f->commits;
         for (int32_t j0 = 0, blk = 0; j0 < cache->ns; j0 += IHI__BLOCK, blk++) {
-            int32_t j1 = j0 + IHI__BLOCK < cache->ns ? j0 + IHI__BLOCK : cache->ns;
-            if (St + Sr * cache->brc[blk] < cache->kcb[blk]) {
-                /* every sample is still in open water: only the panels in ice count */
-                for (int32_t j = j0; j < j1; j++)
-                    covered += FL[sp[j]];
+            int32_t nq = j0 + IHI__BLOCK < cache->ns ? IHI__BLOCK : cache->ns - j0;
+            unsigned inm = cache->inm[blk];
+            uint32_t qgb = cache->qgb[blk];
+            cache->skip[blk] = 0;
+            if (St + Sr * cache->brc[blk] < cache->kbs[blk] &&
+                (!inm || qgb == now || commits_miss(f, qgb, cache->bbs + 4 * blk, 0.0))) {
+                /* every sample still where it was: inside ice, or in open water where only a
+                 * panel in ice itself counts (added below from the contact list) */
+                covered += cache->nin[blk];
+                cache->qgb[blk] = now;
+                cache->skip[blk] = 1;
                 continue;
             }
-            if (cache->qgb[blk] == (uint32_t)f->commits && St + Sr * cache->brc[blk] < cache->kib[blk]) {
-                covered += j1 - j0; /* every sample is still inside ice */
-                continue;
-            }
-            double kmin = INFINITY, kimin = INFINITY;
-            int all_in = 1;
-            for (int32_t j = j0; j < j1; j++) {
-                int32_t i = sp[j];
+            double kmin = INFINITY, bb[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+            unsigned inm_was = inm;
+            int32_t nin = 0;
+            inm = 0;
+            for (int32_t q = 0; q < nq; q++) {
+                int32_t j = j0 + q, i = sp[j];
                 double base_k = St + Sr * cache->rc[j];
+                double rs = Sr * (cache->brc[blk] - cache->rc[j]); /* see the panel blocks */
+                /* the commits checked since its lookup: for the block's box, if it was in ice
+                 * then and the box was checked later (the box holds its disc) */
+                uint32_t since = cache->qg[j];
+                if ((inm_was >> q & 1u) && now - qgb < now - since)
+                    since = qgb;
                 int in_ice = base_k < cache->ki[j] &&
-                             (cache->qg[j] == (uint32_t)f->commits ||
-                              commits_miss(f, cache->qg[j], cache->ix[j], cache->iy[j], cache->ir[j]));
+                             (since == now ||
+                              commits_miss(f, since,
+                                           (const double[4]){cache->ix[j], cache->iy[j],
+                                                             cache->ix[j], cache->iy[j]},
+                                           cache->ir[j]));
                 if (in_ice) {
-                    cache->qg[j] = (uint32_t)f->commits;
-                    kimin = cache->ki[j] < kimin ? cache->ki[j] : kimin;
-                } else {
-                    all_in = 0;
-                }
-                if (in_ice || FL[i] || base_k < cache->kc[j]) {
-                    /* inside ice, in ice itself, or still in open water */
-                    covered += in_ice || FL[i];
-                    kmin = cache->kc[j] < kmin ? cache->kc[j] : kmin;
+                    cache->qg[j] = now;
+                } else if (FL[i] || base_k < cache->kc[j]) {
+                    /* in ice itself, or the sample still in open water */
+                    covered += FL[i];
+                    kmin = mind(kmin, base_k < cache->kc[j] ? cache->kc[j] + rs : -INFINITY);
                     continue;
+                } else {
+                    double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
+                    double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c;
+                    double psi = ihi__channel_psi(&f->ch, ex, ey, &lk);
+                    cache->kc[j] = psi < -qslack ? base_k + (-psi - qslack) / LIP : -INFINITY;
+                    cache->ki[j] = psi > qslack ? base_k + (psi - qslack) / LIP : -INFINITY;
+                    cache->ix[j] = ex, cache->iy[j] = ey;
+                    cache->ir[j] = psi > qslack ? (psi - qslack) / LIP : 0.0;
+                    cache->qg[j] = now;
+                    if (!(psi > qslack)) {
+                        covered += psi > 0.0 || FL[i];
+                        kmin = mind(kmin, cache->kc[j] + rs);
+                        continue;
+                    }
                 }
-                double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
-                double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c;
-                double psi = ihi__channel_psi(&f->ch, ex, ey, &lk);
-                cache->kc[j] = psi < -qslack ? base_k + (-psi - qslack) / LIP : -INFINITY;
-                cache->ki[j] = psi > qslack ? base_k + (psi - qslack) / LIP : -INFINITY;
-                cache->ix[j] = ex, cache->iy[j] = ey;
-                cache->ir[j] = psi > qslack ? (psi - qslack) / LIP : 0.0;
-                cache->qg[j] = (uint32_t)f->commits;
-                kmin = cache->kc[j] < kmin ? cache->kc[j] : kmin;
-                if (psi > qslack)
-                    kimin = cache->ki[j] < kimin ? cache->ki[j] : kimin;
-                else
-                    all_in = 0;
-                if (psi > 0.0)
-                    covered++;
+                covered++; /* inside ice */
+                inm |= 1u << q, nin++;
+                kmin = mind(kmin, cache->ki[j] + rs);
+                double R = cache->ir[j];
+                bb[0] = mind(bb[0], cache->ix[j] - R), bb[1] = mind(bb[1], cache->iy[j] - R);
+                bb[2] = maxd(bb[2], cache->ix[j] + R), bb[3] = maxd(bb[3], cache->iy[j] + R);
             }
-            cache->kcb[blk] = kmin;
-            cache->kib[blk] = all_in ? kimin : -INFINITY;
-            cache->qgb[blk] = (uint32_t)f->commits;
+            cache->kbs[blk] = kmin;
+            cache->inm[blk] = inm;
+            cache->nin[blk] = nin;
+            cache->qgb[blk] = now;
+            memcpy(cache->bbs + 4 * blk, bb, sizeof bb);
+        }
+        for (int32_t k = 0; k < ncontact; k++) { /* panels in ice in the skipped blocks */
+            int32_t j = cache->sj[CL[k]];
+            if (j >= 0 && cache->skip[j / IHI__BLOCK] &&
+                !(cache->inm[j / IHI__BLOCK] >> (j % IHI__BLOCK) & 1u))
+                covered++;
         }
     }
     out->coverage = looked ? (double)covered / looked : 0.0;

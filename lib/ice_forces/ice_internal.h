@@ -65,15 +65,20 @@ struct ihi_ice_field {
  * the heading's total change Sr; a panel at distance r from midship has moved
  * at most dSt + r dSr between two evaluations. At a lookup a panel gets the
  * deadline K = St + r Sr + m / 1.5 and is skipped while St + r Sr < K: one
- * multiply-add, no reference pose to refresh. Blocks of panels keep the
- * smallest deadline and largest r.
+ * multiply-add, no reference pose to refresh. A block of panels keeps its
+ * largest r, R, and the deadline min(K + Sr (R - r)) over its panels (Sr when
+ * it was computed): while St + R Sr stays below it, every panel's own test
+ * holds, however far the heading has turned (a plain min(K) against R would
+ * fail every block once Sr (R - r) exceeds the margins).
  *
  * The coverage samples (every second panel that does not face aft, pushed out
  * by the coverage distance) also keep an in-ice deadline: a sample found m
  * inside ice stays in ice while it moves less than m / 1.5, unless a commit
  * lowered a grid value near it. The disc the sample can reach before its
  * deadline is kept (centre and radius); a commit whose logged boxes miss the
- * disc leaves the deadline standing.
+ * disc leaves the deadline standing. A block of samples whose every state
+ * (inside ice, or open water) still holds is skipped whole, its commits
+ * checked against the box of its discs.
  *
  * Valid only within one call that holds the field (the caller sets valid = 0
  * at the start of each such call). A skip never changes a result. */
@@ -91,9 +96,14 @@ typedef struct ihi__panel_cache {
     double *rc, *kc, *ki; /* samples: distance from midship, open-water and in-ice deadlines */
     double *ix, *iy, *ir; /* the disc an in-ice sample can reach before its deadline */
     uint32_t *qg;         /* the field's commit count when the sample was looked up */
-    double *kcb, *brc;    /* per block of samples: smallest open-water deadline, largest r */
-    double *kib;          /* per block of samples: smallest in-ice deadline when all are in ice */
-    uint32_t *qgb;        /* ... valid while the commit count equals this */
+    /* per block of samples: the largest r, the smallest deadline of their states (in ice or
+     * in open water; -inf when one is neither), which are in ice (a bit each), the box of
+     * the discs those can reach, and the commit count that box was last checked against */
+    double *brc, *kbs, *bbs;
+    uint32_t *inm, *qgb;
+    int32_t *nin;         /* ... how many are in ice */
+    uint8_t *skip;        /* ... skipped in this evaluation (scratch) */
+    int32_t *sj;          /* per panel: its sample, or -1 */
 } ihi__panel_cache;
 
 #define IHI__BLOCK 8
