@@ -88,7 +88,8 @@ static double base(const ihi__channel *ch, double x, double y)
 
 /* The tile (ti, tj), or NULL when it is not stored: through the lookup's memo
  * of the last tile found, which consecutive lookups along a hull mostly hit. */
-static const ihi__tile *find_memo(const ihi__channel *ch, int32_t ti, int32_t tj, ihi__lookup *lk)
+static inline const ihi__tile *find_memo(const ihi__channel *ch, int32_t ti, int32_t tj,
+                                         ihi__lookup *lk)
 {
     if (!lk)
         return find(ch, ti, tj);
@@ -97,6 +98,17 @@ static const ihi__tile *find_memo(const ihi__channel *ch, int32_t ti, int32_t tj
     lk->t = find(ch, ti, tj);
     lk->ti = ti, lk->tj = tj, lk->has = 1;
     return lk->t;
+}
+
+/* Value at grid point (i, j), which is (a, b) in tile t (NULL: not stored). */
+static inline double tile_value(const ihi__channel *ch, const ihi__tile *t, int a, int b,
+                                int64_t i, int64_t j)
+{
+    if (!t)
+        return base(ch, (double)i * ch->c, (double)j * ch->c);
+    if (t->state == 1)
+        return -1.5 * ch->c;
+    return t->v[b * IHI__TILE + a] * ch->q;
 }
 
 /* Value at grid point (i, j). */
@@ -130,9 +142,9 @@ double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double 
     double v00, v10, v01, v11;
     int32_t ti = tile_of(i), tj = tile_of(j);
     int32_t a = (int32_t)(i - (int64_t)ti * IHI__TILE), b = (int32_t)(j - (int64_t)tj * IHI__TILE);
+    const ihi__tile *t = find_memo(ch, ti, tj, lk);
     if (a < IHI__TILE - 1 && b < IHI__TILE - 1) {
         /* all four corners in one tile: the common case */
-        const ihi__tile *t = find_memo(ch, ti, tj, lk);
         if (t && t->state == 0) {
             const int16_t *v = &t->v[b * IHI__TILE + a];
             v00 = v[0] * ch->q, v10 = v[1] * ch->q;
@@ -146,8 +158,14 @@ double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double 
             v01 = base(ch, x0, y1), v11 = base(ch, x1, y1);
         }
     } else {
-        v00 = grid_value(ch, i, j, lk), v10 = grid_value(ch, i + 1, j, lk);
-        v01 = grid_value(ch, i, j + 1, lk), v11 = grid_value(ch, i + 1, j + 1, lk);
+        /* the cell straddles a tile edge: the corners' tiles, each found once */
+        int ea = a == IHI__TILE - 1, eb = b == IHI__TILE - 1;
+        const ihi__tile *t10 = ea ? find(ch, ti + 1, tj) : t;
+        const ihi__tile *t01 = eb ? find(ch, ti, tj + 1) : t;
+        const ihi__tile *t11 = ea && eb ? find(ch, ti + 1, tj + 1) : (ea ? t10 : t01);
+        int a1 = ea ? 0 : a + 1, b1 = eb ? 0 : b + 1;
+        v00 = tile_value(ch, t, a, b, i, j), v10 = tile_value(ch, t10, a1, b, i + 1, j);
+        v01 = tile_value(ch, t01, a, b1, i, j + 1), v11 = tile_value(ch, t11, a1, b1, i + 1, j + 1);
     }
     if (lk)
         lk->work += 4;
@@ -469,7 +487,8 @@ void ihi__channel_edges(const ihi__channel *ch, double x0, double y0, double x1,
                         continue;
                     ihi__lookup lk = {0};
                     double v[4] = {grid_value(ch, i, j, &lk), grid_value(ch, i + 1, j, &lk),
-                                   grid_value(ch, i + 1, j + 1, &lk), grid_value(ch, i, j + 1, &lk)};
+                                   grid_value(ch, i + 1, j + 1, &lk),
+                                   grid_value(ch, i, j + 1, &lk)};
                     double px[4] = {0, 1, 1, 0}, py[4] = {0, 0, 1, 1};
                     double ex[4], ey[4];
                     int ne = 0;

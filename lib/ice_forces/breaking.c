@@ -8,9 +8,8 @@
 
 #include "ice_internal.h"
 
-/* samples of the circle that measures the edge opening angle */
-#define IHI__THETA_SAMPLES 24
-/* their directions, cos and sin of 2 pi (k + 0.5) / 24 */
+/* directions of the samples of the circle that measures the edge opening
+ * angle: cos and sin of 2 pi (k + 0.5) / 24 */
 static const double theta_dir[IHI__THETA_SAMPLES][2] = {
     {0.99144486137381, 0.13052619222005},   {0.92387953251129, 0.38268343236509},
     {0.79335334029124, 0.60876142900872},   {0.60876142900872, 0.79335334029124},
@@ -78,7 +77,10 @@ static void *cache_array(const ihi_allocator *a, int32_t n, size_t size, int *fa
 
 /* The coverage samples: every second panel that does not face aft (behind the
  * ship is its own open channel). */
-static int is_sample(const ihi_waterline_node *w, int32_t i) { return i % 2 == 0 && w[i].nx >= -0.5; }
+static int is_sample(const ihi_waterline_node *w, int32_t i)
+{
+    return i % 2 == 0 && w[i].nx >= -0.5;
+}
 
 int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const ihi_hull *h)
 {
@@ -172,6 +174,40 @@ static int commits_miss(const ihi_ice_field *f, uint32_t since, const double b[4
 /* Lipschitz factor of the bilinear interpolant of a 1-Lipschitz grid function
  * (its gradient is below sqrt(2)); 2 quanta cover the rounding of the values. */
 #define LIP 1.5
+
+/* Every third point is looked up; a point between is decided by a looked-up
+ * neighbour whose |psi| exceeds LIP times their distance (plus the rounding
+ * slack), which the Lipschitz bound makes exact, and looked up otherwise. */
+int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double y, double rho, ihi__lookup *lk)
+{
+    const double qslack = 2.0 * f->ch.q;
+    enum { N = IHI__THETA_SAMPLES, STRIDE = 3 };
+    _Static_assert(N % STRIDE == 0, "the coarse points divide the circle");
+    double pv[N / STRIDE];
+    int in = 0;
+    for (int m = 0; m < N / STRIDE; m++) {
+        int k = m * STRIDE;
+        pv[m] = ihi__channel_psi(&f->ch, x + rho * theta_dir[k][0], y + rho * theta_dir[k][1], lk);
+        in += pv[m] > 0.0;
+    }
+    /* chords to the looked-up points one and two steps away */
+    const double d1 = LIP * 2.0 * rho * sin(IHI__PI / N) + qslack;
+    const double d2 = LIP * 2.0 * rho * sin(2.0 * IHI__PI / N) + qslack;
+    for (int m = 0; m < N / STRIDE; m++) {
+        double lo = pv[m], hi = pv[(m + 1) % (N / STRIDE)];
+        for (int o = 1; o < STRIDE; o++) {
+            int k = m * STRIDE + o;
+            double near = o == 1 ? lo : hi, far = o == 1 ? hi : lo; /* one and two steps away */
+            if (near > d1 || far > d2)
+                in++;
+            else if (!(near < -d1 || far < -d2) &&
+                     ihi__channel_psi(&f->ch, x + rho * theta_dir[k][0],
+                                      y + rho * theta_dir[k][1], lk) > 0.0)
+                in++;
+        }
+    }
+    return in;
+}
 
 int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
                           ihi__panel_cache *cache, int failure, ihi_ice_forces *out,
@@ -396,11 +432,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             int32_t ia = zn->first, ib = (zn->first + zn->count - 1) % n;
             double chx = T[ib].px - T[ia].px, chy = T[ib].py - T[ia].py;
             double rho = maxd(3.0 * f->ch.c, 0.5 * sqrt(chx * chx + chy * chy));
-            int in = 0;
-            for (int k = 0; k < IHI__THETA_SAMPLES; k++)
-                if (ihi__channel_psi(&f->ch, ex + rho * theta_dir[k][0], ey + rho * theta_dir[k][1],
-                                     &lk) > 0.0)
-                    in++;
+            int in = ihi__ice_samples_in_ice(f, ex, ey, rho, &lk);
             theta = 2.0 * IHI__PI * in / IHI__THETA_SAMPLES;
             if (theta > IHI__PI)
                 theta = IHI__PI; /* a concave (re-entrant) edge fails like a straight one */

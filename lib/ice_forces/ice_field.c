@@ -246,7 +246,8 @@ int32_t ihi_ice_field_get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out
         return IHI_ERR_STRUCT_SIZE;
     out->bytes = (int64_t)sizeof *f + f->ch.bytes + (int64_t)f->channel_bytes +
                  (int64_t)f->grid_bytes +
-                 (int64_t)f->scratch_cap * (int64_t)(sizeof *f->tmp + sizeof *f->zones + 1 + sizeof *f->clist) +
+                 (int64_t)f->scratch_cap *
+                     (int64_t)(sizeof *f->tmp + sizeof *f->zones + 1 + sizeof *f->clist) +
                  (int64_t)f->shapes_cap * (int64_t)sizeof *f->shapes;
     out->tiles = f->ch.stored;
     out->broken_tiles = f->ch.collapsed;

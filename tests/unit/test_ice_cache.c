@@ -1,8 +1,13 @@
-/* The per-ship panel cache against commits (internal): a cached evaluation
+/* Internal shortcuts of the ice evaluation that must never change a result.
+ *
+ * The per-ship panel cache against commits: a cached evaluation
  * gives the bits of a fresh one after any commit, near or far, and a commit
  * far from the hull leaves the cached margins standing (no grid value is
  * read again). The coverage samples' in-ice deadlines survive only commits
- * whose logged boxes miss them; a commit log overrun forgets them all. */
+ * whose logged boxes miss them; a commit log overrun forgets them all.
+ *
+ * The opening-angle sample count, which decides most samples from their
+ * neighbours, against looking every sample up. */
 #include "ice_forces/ice_internal.h"
 #include "test_util.h"
 
@@ -178,6 +183,61 @@ static void logged_boxes_hold_every_changed_value(void **state)
     assert_true(changed_total > 1000);
 }
 
+/* The opening-angle count takes shortcuts; it must equal the count of
+ * looking every sample up, on random circles around broken edges, and give
+ * half the circle on a straight edge and a quarter at a right-angled corner. */
+static void opening_angle_samples_exact(void **state)
+{
+    fixture *fx = *state;
+    ihi_ice_field *f = fx->field;
+    const double TWO_PI = 6.283185307179586;
+    uint64_t x = 0x853c49e6748fea9bULL;
+    int32_t partial = 0;
+    for (int k = 0; k < 4000; k++) {
+        double u[3];
+        for (int m = 0; m < 3; m++) {
+            x ^= x >> 12, x ^= x << 25, x ^= x >> 27;
+            u[m] = (double)((x * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
+        }
+        if (k % 200 == 0) /* more broken edges as the test goes */
+            ASSERT_OK(ihi__ice_remove_disc(f, 40.0 + 30.0 * u[0], -15.0 + 30.0 * u[1],
+                                           1.0 + 3.0 * u[2]));
+        double cx = 35.0 + 40.0 * u[0], cy = -20.0 + 40.0 * u[1];
+        double rho = f->ch.c * (1.0 + 12.0 * u[2]);
+        int want = 0;
+        for (int j = 0; j < IHI__THETA_SAMPLES; j++) {
+            double a = TWO_PI * (j + 0.5) / IHI__THETA_SAMPLES;
+            want += ihi__channel_psi(&f->ch, cx + rho * cos(a), cy + rho * sin(a), NULL) > 0.0;
+        }
+        ihi__lookup lk = {0};
+        int got = ihi__ice_samples_in_ice(f, cx, cy, rho, &lk);
+        if (got != want)
+            fail_msg("circle (%g, %g, %g): %d samples in ice, looking each up gives %d", cx, cy,
+                     rho, got, want);
+        partial += want > 0 && want < IHI__THETA_SAMPLES;
+        assert_true(lk.work <= 4 * IHI__THETA_SAMPLES);
+    }
+    assert_true(partial > 500); /* most circles cross an edge */
+}
+
+static void opening_angle_edge_and_corner(void **state)
+{
+    (void)state;
+    ihi_ice_field_def fd;
+    level_ice_def(&fd, 1.0);
+    fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = 0.3; /* ice where x >= 0.3 */
+    ihi_ice_field *f;
+    ASSERT_OK(ihi_ice_field_create(&fd, &f));
+    double rho = 4.0 * f->ch.c;
+    /* a point on the straight edge: half the circle */
+    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 1.7, rho, NULL), IHI__THETA_SAMPLES / 2);
+    /* break out everything below y = 0.1: a right-angled corner of ice at (0.3, 0.1) */
+    for (double bx = -40.0; bx <= 40.0; bx += 1.0)
+        ASSERT_OK(ihi__ice_remove_disc(f, bx, -39.9, 40.0));
+    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 0.1, rho, NULL), IHI__THETA_SAMPLES / 4);
+    ihi_ice_field_destroy(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -186,6 +246,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(log_overrun_forgets_the_deadlines, setup, teardown),
         cmocka_unit_test_setup_teardown(random_commits_never_change_a_result, setup, teardown),
         cmocka_unit_test_setup_teardown(logged_boxes_hold_every_changed_value, setup, teardown),
+        cmocka_unit_test_setup_teardown(opening_angle_samples_exact, setup, teardown),
+        cmocka_unit_test(opening_angle_edge_and_corner),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
