@@ -233,6 +233,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     double St = 0.0, Sr = 0.0, qslack = 2.0 * f->ch.q;
     if (cache) {
         if (!cache->valid || cache->dc != Dc) { /* a new call: every panel is looked up */
+            cache->blen = ihi__ice_buoyancy_length(hull);
+            cache->ccos2 = ihi__ice_clearing_cos2(f, hull);
             cache->st = cache->sr = 0.0;
             cache->has_last = 0;
             for (int32_t i = 0; i < n; i++)
@@ -553,9 +555,11 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         if (!(hb > 0.0))
             return IHI_ERR_CALLBACK;
         if (pr->buoyancy)
-            ihi__ice_buoyancy(f, hull, s, hb, out->coverage, out->buoyancy);
+            ihi__ice_buoyancy(f, hull, s, hb, out->coverage,
+                              cache ? cache->blen : ihi__ice_buoyancy_length(hull), out->buoyancy);
         if (pr->clearing)
-            ihi__ice_clearing(f, hull, s, hb, out->coverage, out->clearing);
+            ihi__ice_clearing(f, hull, s, hb, out->coverage,
+                              cache ? cache->ccos2 : ihi__ice_clearing_cos2(f, hull), out->clearing);
     }
     for (int k = 0; k < 3; k++)
         out->total[k] = out->breaking[k] + out->buoyancy[k] + out->clearing[k];

@@ -16,22 +16,27 @@
 
 #define STATIONS 8
 
-void ihi__ice_buoyancy(const ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
-                       double thickness, double coverage, double out[3])
+double ihi__ice_buoyancy_length(const ihi_hull *h)
 {
     const ihi_hull_particulars *p = &h->part;
-    const ihi_ice_field_def *d = &f->def;
     double L = p->lwl, B = p->beam, T = p->draft_mean;
     double phi = p->stem_angle, alpha = h->def.waterline_kind == IHI_WATERLINE_PARAMETRIC
                                             ? h->def.bow.entrance_angle
                                             : p->half_entrance_angle;
     double psi = atan(tan(phi) / sin(alpha));
-    double pb = (d->water_density - d->ice_density) * IHI__G * thickness;
-    double pressure = pb * B * T * (B + T) / (B + 2.0 * T);
     double len = 0.7 * L - T / tan(phi) - B / (4.0 * tan(alpha)) +
                  T * cos(phi) * cos(psi) * sqrt(1.0 / ihi__sq(sin(phi)) + 1.0 / ihi__sq(tan(alpha)));
-    if (len < 0.0)
-        len = 0.0;
+    return len < 0.0 ? 0.0 : len;
+}
+
+void ihi__ice_buoyancy(const ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
+                       double thickness, double coverage, double len, double out[3])
+{
+    const ihi_hull_particulars *p = &h->part;
+    const ihi_ice_field_def *d = &f->def;
+    double L = p->lwl, B = p->beam, T = p->draft_mean;
+    double pb = (d->water_density - d->ice_density) * IHI__G * thickness;
+    double pressure = pb * B * T * (B + T) / (B + 2.0 * T);
     double friction = d->friction * pb * B * len;
     double vf = f->def.params.friction_speed_floor;
     double su = s->u / sqrt(s->u * s->u + vf * vf);

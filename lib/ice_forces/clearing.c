@@ -12,19 +12,23 @@
 
 #include "ice_internal.h"
 
+double ihi__ice_clearing_cos2(const ihi_ice_field *f, const ihi_hull *h)
+{
+    /* a vertical stem would make V / cos(phi) infinite: the angle is bounded [D] */
+    return ihi__sq(cos(fmin(h->part.stem_angle, f->def.params.clearing_max_stem_angle)));
+}
+
 void ihi__ice_clearing(const ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
-                       double thickness, double coverage, double out[3])
+                       double thickness, double coverage, double cos2, double out[3])
 {
     const ihi_hull_particulars *p = &h->part;
     const ihi_ice_params *pr = &f->def.params;
     double B = p->beam, xb = p->x_fwd;
-    /* a vertical stem would make V / cos(phi) infinite: the angle is bounded [D] */
-    double phi = fmin(p->stem_angle, pr->clearing_max_stem_angle);
     double vx = s->u, vy = s->v + s->r * xb;
     double V2 = vx * vx + vy * vy;
     double vf = pr->friction_speed_floor;
     double inertia = 0.5 * (1.0 + pr->clearing_added_mass) * f->def.ice_density * thickness * B /
-                     ihi__sq(cos(phi));
+                     cos2;
     double drag = 0.5 * f->def.water_density *
                   (pr->clearing_drag + pr->clearing_wave + pr->clearing_ventilation) * B * thickness;
     double mag = coverage * (inertia + drag) * V2;

@@ -410,7 +410,7 @@ int32_t ihi__ice_collect(ihi_ice_field *f, const ihi_hull *hull, const ihi_state
         for (int32_t k = 0; k < zn->count; k++) {
             int32_t i = (zn->first + k) % n;
             const ihi__node_tmp *t = &f->tmp[i];
-            double keep = t->h / tan(w[i].slope);
+            double keep = t->h / hull->trig[3 * i + 2]; /* tan of the slope */
             if (!(t->d > keep + 0.05 * f->ch.c))
                 continue;
             double enx = w[i].nx * c - w[i].ny * sn, eny = w[i].nx * sn + w[i].ny * c;

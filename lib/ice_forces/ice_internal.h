@@ -88,6 +88,7 @@ typedef struct ihi__panel_cache {
     double lx, ly, lpsi;  /* the last evaluated pose */
     double st, sr;        /* odometers: path length of midship, total heading change */
     double dc;            /* coverage distance the sample radii were made for */
+    double blen, ccos2;   /* the hull's buoyancy length and clearing cos^2 (set per call) */
     double *r, *k;        /* panels: distance from midship, open-water deadline */
     int32_t nb;           /* blocks of IHI__BLOCK consecutive panels */
     double *kb, *br;      /* per block: smallest deadline, largest r */
@@ -153,10 +154,14 @@ IHI__HIDDEN double ihi__ice_thickness(const ihi_ice_field *f, double x, double y
 IHI__HIDDEN double ihi__ice_strength_factor(const ihi_ice_field *f, double x, double y);
 IHI__HIDDEN double ihi__char_length(double E, double h, double nu, double rho_w);
 
-/* Buoyancy (THEORY 8.4) and clearing (8.5) of the broken ice around the hull. */
+/* Buoyancy (THEORY 8.4) and clearing (8.5) of the broken ice around the hull.
+ * Their terms of the hull alone (the buoyancy's friction length, and cos^2 of
+ * the bounded stem angle the clearing uses) are computed once per call. */
+IHI__HIDDEN double ihi__ice_buoyancy_length(const ihi_hull *h);
+IHI__HIDDEN double ihi__ice_clearing_cos2(const ihi_ice_field *f, const ihi_hull *h);
 IHI__HIDDEN void ihi__ice_buoyancy(const ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
-                                   double thickness, double coverage, double out[3]);
+                                   double thickness, double coverage, double len, double out[3]);
 IHI__HIDDEN void ihi__ice_clearing(const ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
-                                   double thickness, double coverage, double out[3]);
+                                   double thickness, double coverage, double cos2, double out[3]);
 
 #endif

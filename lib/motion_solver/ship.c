@@ -545,7 +545,8 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
     double u = st->u, v = st->v, r = st->r, L = s->L;
     double U = hypot(u, v);
     double beta = U > 0.0 ? atan2(-v, u) : 0.0;
-    double beta_fwd = U > 0.0 ? atan2(-v, fabs(u)) : 0.0; /* for wake and rudder astern */
+    /* for wake and rudder astern (ahead it is beta) */
+    double beta_fwd = U > 0.0 ? (u > 0.0 ? beta : atan2(-v, fabs(u))) : 0.0;
     double r_prime = r * L / (U > s->u_floor ? U : s->u_floor);
 
     ihi__hull_forces(&s->hydro, s->rho, L, s->d, s->u_floor, U, v, r, f->hull);
