@@ -21,7 +21,7 @@ static inline int64_t ifloor(double f)
     return i - (f < (double)i);
 }
 
-static uint32_t hash2(int32_t i, int32_t j)
+static inline uint32_t hash2(int32_t i, int32_t j)
 {
     uint64_t k = ((uint64_t)(uint32_t)i << 32) | (uint32_t)j;
     k ^= k >> 33;
@@ -66,7 +66,7 @@ void ihi__channel_free(ihi__channel *ch)
     ch->pool = NULL;
 }
 
-static const ihi__tile *find(const ihi__channel *ch, int32_t ti, int32_t tj)
+static inline const ihi__tile *find(const ihi__channel *ch, int32_t ti, int32_t tj)
 {
     uint32_t m = ch->cap - 1, s = hash2(ti, tj) & m;
     for (;;) {
@@ -128,8 +128,16 @@ static double grid_value(const ihi__channel *ch, int64_t i, int64_t j, ihi__look
  * take the base value (about 1e9 cells: 10^5 km at 0.1 m). */
 #define FAR 1.0e9
 
-double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double *gx, double *gy,
-                             ihi__lookup *lk)
+#if defined(__GNUC__)
+#define ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#define ALWAYS_INLINE static inline
+#endif
+
+/* The lookup, inlined into each entry point so that the one without a
+ * gradient loses its branches. */
+ALWAYS_INLINE double lookup(const ihi__channel *ch, double x, double y, double *gx, double *gy,
+                            ihi__lookup *lk)
 {
     double fx = x * ch->inv_c, fy = y * ch->inv_c;
     if (!(fabs(fx) < FAR && fabs(fy) < FAR)) {
@@ -176,9 +184,15 @@ double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double 
     return (v00 * (1.0 - ax) + v10 * ax) * (1.0 - ay) + (v01 * (1.0 - ax) + v11 * ax) * ay;
 }
 
+double ihi__channel_psi_grad(const ihi__channel *ch, double x, double y, double *gx, double *gy,
+                             ihi__lookup *lk)
+{
+    return lookup(ch, x, y, gx, gy, lk);
+}
+
 double ihi__channel_psi(const ihi__channel *ch, double x, double y, ihi__lookup *lk)
 {
-    return ihi__channel_psi_grad(ch, x, y, NULL, NULL, lk);
+    return lookup(ch, x, y, NULL, NULL, lk);
 }
 
 /* lround(x) for |x| < 2^52, exactly (half away from zero) and without a libm

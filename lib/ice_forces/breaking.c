@@ -454,7 +454,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
 
     /* 4. ice around the hull: coverage of the forward- and side-facing panels */
     int32_t looked = 0, covered = 0;
-    if ((pr->buoyancy || pr->clearing) && !cache) {
+    int around = (pr->buoyancy || pr->clearing) && failure != 1; /* a commit needs none of it */
+    if (around && !cache) {
         for (int32_t i = 0; i < n; i++) {
             if (!is_sample(w, i))
                 continue;
@@ -468,7 +469,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                                  &lk) > 0.0)
                 covered++;
         }
-    } else if (pr->buoyancy || pr->clearing) {
+    } else if (around) {
         looked = cache->ns;
         const int32_t *sp = cache->sp;
         const uint32_t now = (uint32_t)f->commits;

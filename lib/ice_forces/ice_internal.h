@@ -114,10 +114,12 @@ IHI__HIDDEN int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocat
 IHI__HIDDEN void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a);
 
 /* Evaluate the ice forces; fills the field's scratch (nodes and zones). */
-/* failure = 1 also decides which zones fail in bending (measuring theta only
- * where it can change the outcome), 2 also measures theta for every zone (for
- * the reported capacity); the forces do not depend on it, so the RK stages
- * pass 0. */
+/* failure = 1 (a commit) decides which zones fail in bending, measuring theta
+ * only where it can change the outcome, and leaves out the broken ice around
+ * the hull (coverage, buoyancy and clearing are reported as 0: a commit does
+ * not use them); 2 (a query) also measures theta for every zone, for the
+ * reported capacity. The breaking forces do not depend on it, so the RK
+ * stages pass 0. */
 IHI__HIDDEN int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *h,
                                       const ihi_state *s, ihi__panel_cache *cache, int failure,
                                       ihi_ice_forces *out, int32_t *nzones);
