@@ -536,6 +536,37 @@ static double resistance(const ihi_ship *s, double U)
     }
 }
 
+/* Speed, drift, the drift seen by the wake and rudder, and r'. */
+typedef struct kinematics {
+    double U, beta, beta_fwd, r_prime;
+} kinematics;
+
+static kinematics kinematics_of(const ihi_ship *s, const ihi_state *st)
+{
+    kinematics k;
+    double u = st->u, v = st->v;
+    k.U = hypot(u, v);
+    k.beta = k.U > 0.0 ? atan2(-v, u) : 0.0;
+    /* for wake and rudder astern (ahead it is beta) */
+    k.beta_fwd = k.U > 0.0 ? (u > 0.0 ? k.beta : atan2(-v, fabs(u))) : 0.0;
+    k.r_prime = st->r * s->L / (k.U > s->u_floor ? k.U : s->u_floor);
+    return k;
+}
+
+/* The propeller's rps (solved for in the power and thrust modes), wake
+ * fraction and advance speed at a state. */
+static double prop_rps(const ihi_ship *s, const ihi_state *st, const kinematics *k, double *w,
+                       double *va)
+{
+    *w = ihi__prop_wake(&s->prop, k->beta_fwd, k->r_prime);
+    *va = st->u * (1.0 - *w);
+    if (s->prop_mode == IHI_PROPULSION_POWER)
+        return ihi__prop_rps_for_power(&s->prop, *va, s->prop_value); /* per propeller */
+    if (s->prop_mode == IHI_PROPULSION_THRUST)
+        return ihi__prop_rps_for_thrust(&s->prop, *va, s->prop_value);
+    return st->rps;
+}
+
 int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_cache *cache,
                        const ihi_state *st, ihi_forces *f)
 {
@@ -543,11 +574,8 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
     memset(f, 0, sizeof *f);
     f->struct_size = size;
     double u = st->u, v = st->v, r = st->r, L = s->L;
-    double U = hypot(u, v);
-    double beta = U > 0.0 ? atan2(-v, u) : 0.0;
-    /* for wake and rudder astern (ahead it is beta) */
-    double beta_fwd = U > 0.0 ? (u > 0.0 ? beta : atan2(-v, fabs(u))) : 0.0;
-    double r_prime = r * L / (U > s->u_floor ? U : s->u_floor);
+    kinematics km = kinematics_of(s, st);
+    double U = km.U, beta = km.beta, beta_fwd = km.beta_fwd;
 
     ihi__hull_forces(&s->hydro, s->rho, L, s->d, s->u_floor, U, v, r, f->hull);
 
@@ -560,14 +588,7 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
     ihi__prop_out po = {0};
     double n = 0.0, w = 0.0, va = u;
     if (pd->count > 0) {
-        w = ihi__prop_wake(&s->prop, beta_fwd, r_prime);
-        va = u * (1.0 - w);
-        if (s->prop_mode == IHI_PROPULSION_POWER)
-            n = ihi__prop_rps_for_power(&s->prop, va, s->prop_value); /* per propeller */
-        else if (s->prop_mode == IHI_PROPULSION_THRUST)
-            n = ihi__prop_rps_for_thrust(&s->prop, va, s->prop_value);
-        else
-            n = st->rps;
+        n = prop_rps(s, st, &km, &w, &va);
         ihi__prop_eval(&s->prop, n, va, &po);
         f->propeller[0] = pd->count * (1.0 - s->prop.t) * po.thrust;
     }
@@ -759,9 +780,9 @@ static int32_t advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_sta
                          s->st.t);
     stage_state(&c, s->st.t + dt, y1, nst);
     if (s->def.propeller.count > 0 && s->prop_mode != IHI_PROPULSION_RPS) {
-        ihi_forces f = {.struct_size = sizeof f};
-        if (ihi__ship_eval(s, NULL, NULL, nst, &f) == IHI_OK) /* n depends on the inflow only */
-            nst->rps = f.rps;
+        kinematics km = kinematics_of(s, nst); /* n depends on the inflow only */
+        double w, va;
+        nst->rps = prop_rps(s, nst, &km, &w, &va);
     }
     return IHI_OK;
 }
