@@ -33,6 +33,7 @@ ihi_api_test(test_threads)
 ihi_api_test(test_alloc_failure)
 ihi_api_test(test_bad_input)
 ihi_api_test(test_degenerate)
+ihi_api_test(test_def_fields)
 ihi_internal_test(test_ice_cache)
 add_test(NAME bad_input_covers_header
          COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/ihi
@@ -51,6 +52,14 @@ if(IHI_BUILD_SHARED)
                      $<TARGET_FILE:ihi> ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
                      ${CMAKE_C_COMPILER})
   endif()
+endif()
+
+# Every double field of the public defs has a row in test_def_fields.c.
+find_program(IHI_PYTHON3 NAMES python3)
+if(IHI_PYTHON3)
+  add_test(NAME def_fields_cover_header
+           COMMAND ${IHI_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_def_fields.py
+                   ${PROJECT_SOURCE_DIR}/include/ihi ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_def_fields.c)
 endif()
 
 if(IHI_BUILD_BENCH)

@@ -53,6 +53,17 @@ int32_t ihi__check_finite(char *msg, size_t cap, const char *what, double v)
     return IHI_OK;
 }
 
+int32_t ihi__check_fields_finite(char *msg, size_t cap, const void *def,
+                                 const ihi__field *fields, size_t n)
+{
+    for (size_t k = 0; k < n; k++) {
+        double v;
+        memcpy(&v, (const char *)def + fields[k].offset, sizeof v);
+        TRY(ihi__check_finite(msg, cap, fields[k].name, v));
+    }
+    return IHI_OK;
+}
+
 int32_t ihi__check_positive(char *msg, size_t cap, const char *what, double v)
 {
     int32_t s = ihi__check_finite(msg, cap, what, v);

@@ -41,6 +41,44 @@ void ihi_ice_field_def_init(ihi_ice_field_def *d)
 /* The thinnest ice accepted, m (see validate). */
 #define IHI__ICE_MIN_THICKNESS 0.005
 
+static const ihi__field ice_fields[] = {
+    IHI__FIELD(ihi_ice_field_def, thickness),
+    IHI__FIELD(ihi_ice_field_def, flexural_strength),
+    IHI__FIELD(ihi_ice_field_def, crushing_strength),
+    IHI__FIELD(ihi_ice_field_def, youngs_modulus),
+    IHI__FIELD(ihi_ice_field_def, poisson_ratio),
+    IHI__FIELD(ihi_ice_field_def, ice_density),
+    IHI__FIELD(ihi_ice_field_def, water_density),
+    IHI__FIELD(ihi_ice_field_def, friction),
+    IHI__FIELD(ihi_ice_field_def, edge_x),
+    IHI__FIELD(ihi_ice_field_def, edge_y),
+    IHI__FIELD(ihi_ice_field_def, edge_nx),
+    IHI__FIELD(ihi_ice_field_def, edge_ny),
+    IHI__FIELD(ihi_ice_field_def, channel_width),
+    IHI__FIELD(ihi_ice_field_def, grid_x0),
+    IHI__FIELD(ihi_ice_field_def, grid_y0),
+    IHI__FIELD(ihi_ice_field_def, grid_dx),
+    IHI__FIELD(ihi_ice_field_def, grid_dy),
+    IHI__FIELD(ihi_ice_field_def, cell_size),
+    IHI__FIELD(ihi_ice_field_def, params.bending_coefficient),
+    IHI__FIELD(ihi_ice_field_def, params.cusp_length_coefficient),
+    IHI__FIELD(ihi_ice_field_def, params.cusp_speed_coefficient),
+    IHI__FIELD(ihi_ice_field_def, params.cusp_min_fraction),
+    IHI__FIELD(ihi_ice_field_def, params.cusp_max_fraction),
+    IHI__FIELD(ihi_ice_field_def, params.cusp_scatter),
+    IHI__FIELD(ihi_ice_field_def, params.pressure_area_exponent),
+    IHI__FIELD(ihi_ice_field_def, params.pressure_area_reference),
+    IHI__FIELD(ihi_ice_field_def, params.min_opening_angle),
+    IHI__FIELD(ihi_ice_field_def, params.friction_speed_floor),
+    IHI__FIELD(ihi_ice_field_def, params.crush_clearance),
+    IHI__FIELD(ihi_ice_field_def, params.coverage_distance),
+    IHI__FIELD(ihi_ice_field_def, params.clearing_added_mass),
+    IHI__FIELD(ihi_ice_field_def, params.clearing_drag),
+    IHI__FIELD(ihi_ice_field_def, params.clearing_wave),
+    IHI__FIELD(ihi_ice_field_def, params.clearing_ventilation),
+    IHI__FIELD(ihi_ice_field_def, params.clearing_max_stem_angle),
+};
+
 static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
 {
     if (!d)
@@ -49,6 +87,7 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
         return ihi__fail(m, c, IHI_ERR_STRUCT_SIZE,
                          "def.struct_size is %u, expected %u: call ihi_ice_field_def_init()",
                          (unsigned)d->struct_size, (unsigned)sizeof *d);
+    TRY(ihi__check_fields_finite(m, c, d, ice_fields, IHI__COUNT(ice_fields)));
     /* Plausibility bounds (docs/api.md "Ice field"): values outside them are not
      * level sea, lake or model-basin ice and are errors, not clamps. The lower
      * thickness bound also bounds the channel grid: its default cell is l_c/40,

@@ -101,6 +101,88 @@ _Static_assert(offsetof(ihi_forces, ice_clearing) + 2 * sizeof(double) - offseto
                    51 * sizeof(double), /* 8 x 3 + 19 + 3 x 3 = 52 doubles */
                "ihi_forces: hull .. ice_clearing must be contiguous doubles");
 
+static const ihi__field ship_fields[] = {
+    IHI__FIELD(ihi_ship_def, hydro.u_ref),
+    IHI__FIELD(ihi_ship_def, hydro.mx),
+    IHI__FIELD(ihi_ship_def, hydro.my),
+    IHI__FIELD(ihi_ship_def, hydro.jz),
+    IHI__FIELD(ihi_ship_def, hydro.xvv),
+    IHI__FIELD(ihi_ship_def, hydro.xvr),
+    IHI__FIELD(ihi_ship_def, hydro.xrr),
+    IHI__FIELD(ihi_ship_def, hydro.xvvvv),
+    IHI__FIELD(ihi_ship_def, hydro.yv),
+    IHI__FIELD(ihi_ship_def, hydro.yr),
+    IHI__FIELD(ihi_ship_def, hydro.yvvv),
+    IHI__FIELD(ihi_ship_def, hydro.yvvr),
+    IHI__FIELD(ihi_ship_def, hydro.yvrr),
+    IHI__FIELD(ihi_ship_def, hydro.yrrr),
+    IHI__FIELD(ihi_ship_def, hydro.yvav),
+    IHI__FIELD(ihi_ship_def, hydro.yrar),
+    IHI__FIELD(ihi_ship_def, hydro.nv),
+    IHI__FIELD(ihi_ship_def, hydro.nr),
+    IHI__FIELD(ihi_ship_def, hydro.nvvv),
+    IHI__FIELD(ihi_ship_def, hydro.nvvr),
+    IHI__FIELD(ihi_ship_def, hydro.nvrr),
+    IHI__FIELD(ihi_ship_def, hydro.nrrr),
+    IHI__FIELD(ihi_ship_def, hydro.nvav),
+    IHI__FIELD(ihi_ship_def, hydro.nrar),
+    IHI__FIELD(ihi_ship_def, resistance.r0_prime),
+    IHI__FIELD(ihi_ship_def, resistance.appendage_area),
+    IHI__FIELD(ihi_ship_def, resistance.appendage_k2),
+    IHI__FIELD(ihi_ship_def, resistance.correlation_allowance),
+    IHI__FIELD(ihi_ship_def, resistance.kinematic_viscosity),
+    IHI__FIELD(ihi_ship_def, propeller.diameter),
+    IHI__FIELD(ihi_ship_def, propeller.x_prime),
+    IHI__FIELD(ihi_ship_def, propeller.y),
+    IHI__FIELD(ihi_ship_def, propeller.kt[0]),
+    IHI__FIELD(ihi_ship_def, propeller.kt[1]),
+    IHI__FIELD(ihi_ship_def, propeller.kt[2]),
+    IHI__FIELD(ihi_ship_def, propeller.kq[0]),
+    IHI__FIELD(ihi_ship_def, propeller.kq[1]),
+    IHI__FIELD(ihi_ship_def, propeller.kq[2]),
+    IHI__FIELD(ihi_ship_def, propeller.pitch_ratio),
+    IHI__FIELD(ihi_ship_def, propeller.area_ratio),
+    IHI__FIELD(ihi_ship_def, propeller.ittc78_dcd),
+    IHI__FIELD(ihi_ship_def, propeller.ittc78_cz_d),
+    IHI__FIELD(ihi_ship_def, propeller.wake),
+    IHI__FIELD(ihi_ship_def, propeller.thrust_deduction),
+    IHI__FIELD(ihi_ship_def, propeller.wake_c1),
+    IHI__FIELD(ihi_ship_def, propeller.wake_c2_pos),
+    IHI__FIELD(ihi_ship_def, propeller.wake_c2_neg),
+    IHI__FIELD(ihi_ship_def, propeller.eta_r),
+    IHI__FIELD(ihi_ship_def, propeller.eta_s),
+    IHI__FIELD(ihi_ship_def, propeller.astern_kt_ratio),
+    IHI__FIELD(ihi_ship_def, propeller.max_rps),
+    IHI__FIELD(ihi_ship_def, propeller.rps_rate),
+    IHI__FIELD(ihi_ship_def, rudder.area),
+    IHI__FIELD(ihi_ship_def, rudder.span),
+    IHI__FIELD(ihi_ship_def, rudder.aspect_ratio),
+    IHI__FIELD(ihi_ship_def, rudder.f_alpha),
+    IHI__FIELD(ihi_ship_def, rudder.x_prime),
+    IHI__FIELD(ihi_ship_def, rudder.y),
+    IHI__FIELD(ihi_ship_def, rudder.t_r),
+    IHI__FIELD(ihi_ship_def, rudder.a_h),
+    IHI__FIELD(ihi_ship_def, rudder.xh_prime),
+    IHI__FIELD(ihi_ship_def, rudder.gamma_neg),
+    IHI__FIELD(ihi_ship_def, rudder.gamma_pos),
+    IHI__FIELD(ihi_ship_def, rudder.l_r),
+    IHI__FIELD(ihi_ship_def, rudder.epsilon),
+    IHI__FIELD(ihi_ship_def, rudder.kappa),
+    IHI__FIELD(ihi_ship_def, rudder.max_angle),
+    IHI__FIELD(ihi_ship_def, rudder.rate),
+    IHI__FIELD(ihi_ship_def, low_speed_floor),
+    IHI__FIELD(ihi_ship_def, max_dt),
+    IHI__FIELD(ihi_ship_def, initial.t),
+    IHI__FIELD(ihi_ship_def, initial.x0),
+    IHI__FIELD(ihi_ship_def, initial.y0),
+    IHI__FIELD(ihi_ship_def, initial.psi),
+    IHI__FIELD(ihi_ship_def, initial.u),
+    IHI__FIELD(ihi_ship_def, initial.v),
+    IHI__FIELD(ihi_ship_def, initial.r),
+    IHI__FIELD(ihi_ship_def, initial.rudder),
+    IHI__FIELD(ihi_ship_def, initial.rps),
+};
+
 static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
 {
     if (!d)
@@ -111,13 +193,8 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
                          (unsigned)d->struct_size, (unsigned)sizeof *d);
     if (!d->hull)
         return ihi__fail(m, c, IHI_ERR_NULL, "def.hull is NULL");
+    TRY(ihi__check_fields_finite(m, c, d, ship_fields, IHI__COUNT(ship_fields)));
     const ihi_hydro_def *h = &d->hydro;
-    const double *hv = &h->u_ref;
-    int nh = (int)((&h->nrar - hv) + 1);
-    for (int i = 0; i < nh; i++)
-        if (!isfinite(hv[i]))
-            return ihi__fail(m, c, IHI_ERR_NOT_FINITE, "hydro coefficient #%d is not finite (%g)",
-                             i, hv[i]);
     if (h->dimensional != 0 && h->dimensional != 1)
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "hydro.dimensional must be 0 or 1, got %d",
                          (int)h->dimensional);

@@ -15,7 +15,7 @@ static void def_validation(void **state)
         {"diameter", "propeller.diameter", IHI_ERR_OUT_OF_RANGE},
         {"rudder rate", "rudder.rate", IHI_ERR_OUT_OF_RANGE},
         {"integrator", "integrator", IHI_ERR_INVALID_KIND},
-        {"initial u NaN", "state.u", IHI_ERR_NOT_FINITE},
+        {"initial u NaN", "initial.u", IHI_ERR_NOT_FINITE},
         {"initial rudder", "state.rudder", IHI_ERR_OUT_OF_RANGE},
         {"propeller count", "propeller.count", IHI_ERR_OUT_OF_RANGE},
         {"hydro NaN", "hydro", IHI_ERR_NOT_FINITE},
