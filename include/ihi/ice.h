@@ -189,6 +189,9 @@ typedef struct ihi_ice_resistance {
 } ihi_ice_resistance;
 
 /// Lindqvist (1989). stem_angle phi and entrance_angle alpha in rad, lengths in m, V m/s.
+/// Bounds (else IHI_ERR_OUT_OF_RANGE): lengths [0.01, 1e4] m, thickness [0.005, 20] m,
+/// flexural strength (0, 5e6] Pa, E [1e6, 50e9] Pa, densities as ihi_ice_field_def, speed
+/// [0, 50] m/s, angles [1 deg, 90 deg). out is written only on success.
 IHI_API int32_t ihi_lindqvist_resistance(double length, double beam, double draft,
                                          double stem_angle, double entrance_angle,
                                          double thickness, double flexural_strength,
@@ -197,7 +200,8 @@ IHI_API int32_t ihi_lindqvist_resistance(double length, double beam, double draf
                                          double water_density, double speed,
                                          ihi_ice_resistance *out);
 
-/// Riska (1997). stem_angle in rad (the formula uses degrees internally).
+/// Riska (1997). stem_angle in rad (the formula uses degrees internally). Bounds as
+/// Lindqvist; stem angle [1 deg, 90 deg], parallel midbody [0, length].
 IHI_API int32_t ihi_riska_resistance(double length, double beam, double draft,
                                      double parallel_midbody_length, double bow_length,
                                      double stem_angle, double thickness, double speed,

@@ -39,7 +39,6 @@ void ihi_ice_field_def_init(ihi_ice_field_def *d)
 }
 
 /* The thinnest ice accepted, m (see validate). */
-#define IHI__ICE_MIN_THICKNESS 0.005
 
 static const ihi__field ice_fields[] = {
     IHI__FIELD(ihi_ice_field_def, thickness),

@@ -7,6 +7,10 @@
 #include "hull/hull_internal.h"
 #include "ihi/ice.h"
 
+/* The smallest level-ice thickness accepted anywhere (ice-field defs and the
+ * regressions), m. */
+#define IHI__ICE_MIN_THICKNESS 0.005
+
 #define IHI__COMMIT_LOG 16
 #define IHI__COMMIT_BOXES 4
 

@@ -264,6 +264,12 @@ static void bad_ihi_lindqvist_resistance(void)
     ASSERT_STATUS(LQ(120.0, 0.0, 2.0, &r), IHI_ERR_OUT_OF_RANGE);
     ASSERT_STATUS(LQ(120.0, 1.0, -2.0, &r), IHI_ERR_OUT_OF_RANGE);
     ASSERT_STATUS(LQ(-120.0, 1.0, 2.0, &r), IHI_ERR_OUT_OF_RANGE);
+    /* found by fuzz_captive: subnormal thickness and angles gave a NaN submersion term */
+    ASSERT_STATUS(ihi_lindqvist_resistance(7.0, 1.27, 0.667, 6.95e-310, 1.87e-307, 1.66e-314,
+                                           500e3, 5e9, 0.3, 1e-312, 900.0, 1025.0, 1e-321, &r),
+                  IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(LQ(120.0, 0.004, 2.0, &r), IHI_ERR_OUT_OF_RANGE); /* below 5 mm */
+    ASSERT_STATUS(LQ(120.0, 1.0, 60.0, &r), IHI_ERR_OUT_OF_RANGE);  /* beyond 50 m/s */
     r.struct_size = 0;
     ASSERT_STATUS(LQ(120.0, 1.0, 2.0, &r), IHI_ERR_STRUCT_SIZE);
 #undef LQ
@@ -278,6 +284,10 @@ static void bad_ihi_riska_resistance(void)
                   IHI_ERR_NOT_FINITE);
     ASSERT_STATUS(ihi_riska_resistance(120.0, 24.0, 8.5, 40.0, 30.0, 0.35, -1.0, 2.0, &r),
                   IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_riska_resistance(120.0, 24.0, 8.5, 40.0, 30.0, 1e-310, 1.0, 2.0, &r),
+                  IHI_ERR_OUT_OF_RANGE); /* a stem angle below 1 deg */
+    ASSERT_STATUS(ihi_riska_resistance(120.0, 24.0, 8.5, 140.0, 30.0, 0.35, 1.0, 2.0, &r),
+                  IHI_ERR_OUT_OF_RANGE); /* a parallel midbody longer than the ship */
 }
 static void bad_ihi_captive_def_init(void)
 {
