@@ -128,6 +128,13 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
     return IHI_OK;
 }
 
+void ihi__panel_cache_bind(ihi__panel_cache *c, const ihi_ice_field *f)
+{
+    if (c->field != f || c->field_uid != f->uid)
+        c->valid = 0;
+    c->field = f, c->field_uid = f->uid;
+}
+
 void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
 {
     const size_t D = sizeof(double);

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "ice_internal.h"
 
@@ -208,6 +209,24 @@ void ihi_ice_field_destroy(ihi_ice_field *f)
     ihi__free(&a, f, sizeof *f);
 }
 
+static uint64_t mix64(uint64_t x)
+{
+    x ^= x >> 30, x *= 0xbf58476d1ce4e5b9ULL;
+    x ^= x >> 27, x *= 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+}
+
+/* An identity for this field, so that a ship's panel cache can tell it from a
+ * field later created at the same address: the address and the clock. It
+ * decides only whether cached margins are reused, never a result. */
+static uint64_t instance_id(const ihi_ice_field *f)
+{
+    struct timespec ts = {0, 0};
+    (void)timespec_get(&ts, TIME_UTC);
+    return mix64((uint64_t)(uintptr_t)f) ^ mix64((uint64_t)ts.tv_sec * 1000000000ULL +
+                                                 (uint64_t)ts.tv_nsec + 0x632be59bd9b4e019ULL);
+}
+
 int32_t ihi_ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out)
 {
     if (!out)
@@ -230,6 +249,7 @@ int32_t ihi_ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out)
     double cell = def->cell_size > 0.0 ? def->cell_size : f->lc / 40.0;
     f->def.cell_size = cell;
     f->rng = def->seed ? def->seed : 0x9E3779B97F4A7C15ULL;
+    f->uid = instance_id(f);
     int32_t st = ihi__channel_init(&f->ch, a, cell, 8.0 * cell);
     if (st)
         goto fail;

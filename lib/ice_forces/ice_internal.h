@@ -42,6 +42,7 @@ struct ihi_ice_field {
     ihi__channel ch;
     double lc;              /* characteristic length at the nominal thickness */
     uint64_t rng;
+    uint64_t uid;           /* identity for the panel caches (see instance_id) */
     int32_t breaks, commits;
     /* where the last IHI__COMMIT_LOG commits lowered the distance: commit g's boxes are in
      * log[g % IHI__COMMIT_LOG], grown by the band and two cells */
@@ -84,10 +85,15 @@ struct ihi_ice_field {
  * (inside ice, or open water) still holds is skipped whole, its commits
  * checked against the box of its discs.
  *
- * Valid only within one call that holds the field (the caller sets valid = 0
- * at the start of each such call). A skip never changes a result. */
+ * The margins stay valid from call to call while the ship keeps to one field
+ * (ihi__panel_cache_bind restarts them for another): other ships' and the
+ * caller's commits are in the field's commit log, and the odometers add up
+ * whatever the ship did between evaluations, a set_state included. A skip
+ * never changes a result. */
 typedef struct ihi__panel_cache {
     int32_t n, valid;
+    const ihi_ice_field *field; /* the field the margins were measured in, and its identity */
+    uint64_t field_uid;
     int32_t has_last;
     double lx, ly, lpsi;  /* the last evaluated pose */
     double st, sr;        /* odometers: path length of midship, total heading change */
@@ -116,6 +122,8 @@ typedef struct ihi__panel_cache {
 IHI__HIDDEN int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a,
                                           const ihi_hull *h);
 IHI__HIDDEN void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a);
+/* Keep the margins if they were measured in this field, else restart them. */
+IHI__HIDDEN void ihi__panel_cache_bind(ihi__panel_cache *c, const ihi_ice_field *f);
 
 /* Evaluate the ice forces; fills the field's scratch (nodes and zones). */
 /* failure = 1 (a commit) decides which zones fail in bending, measuring theta

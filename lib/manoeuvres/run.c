@@ -428,7 +428,7 @@ int32_t ihi_ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
             }
         }
 
-        st = ihi__ship_step(s, d->ice, d->dt, res->steps > 0); /* the run holds the field */
+        st = ihi__ship_step(s, d->ice, d->dt);
         if (st)
             break;
         res->steps++;

@@ -864,11 +864,11 @@ static int32_t advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_sta
     return IHI_OK;
 }
 
-int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt, int keep_cache)
+int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
 {
     TRY(check_dt(s, dt));
-    if (!keep_cache)
-        s->cache.valid = 0;
+    if (ice)
+        ihi__panel_cache_bind(&s->cache, ice);
     if (ice && ice->locked)
         return ihi__fail(s->err, sizeof s->err, IHI_ERR_BUSY, "the ice field is in use by a step");
     if (ice)
@@ -903,13 +903,13 @@ int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt, int keep_cach
 int32_t ihi_ship_step_in_ice(ihi_ship *s, ihi_ice_field *ice, double dt)
 {
     GUARD(s);
-    return ihi__ship_step(s, ice, dt, 0);
+    return ihi__ship_step(s, ice, dt);
 }
 
 int32_t ihi_ship_step(ihi_ship *s, double dt)
 {
     GUARD(s);
-    return ihi__ship_step(s, NULL, dt, 0);
+    return ihi__ship_step(s, NULL, dt);
 }
 
 #define IHI__FLEET_MAX 64
@@ -936,7 +936,8 @@ int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice
     if (ice)
         ice->locked = 1;
     for (int32_t i = 0; i < count && rc == IHI_OK; i++) {
-        ships[i]->cache.valid = 0;
+        if (ice)
+            ihi__panel_cache_bind(&ships[i]->cache, ice);
         rc = advance(ships[i], ice, dt, &nst[i]);
     }
     if (rc == IHI_OK && ice) {

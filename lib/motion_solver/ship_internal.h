@@ -38,8 +38,8 @@ struct ihi_ship {
 IHI__HIDDEN int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice,
                                    ihi__panel_cache *cache, const ihi_state *st, ihi_forces *f);
 
-/* One step; keep_cache = 1 keeps the panel cache of the previous step (only
- * within a call that holds the field throughout, such as a run). */
-IHI__HIDDEN int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt, int keep_cache);
+/* One step (in the field when ice is not NULL); the panel cache carries over
+ * from the ship's previous steps in the same field. */
+IHI__HIDDEN int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt);
 
 #endif

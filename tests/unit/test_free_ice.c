@@ -34,40 +34,125 @@ static ihi_ice_field *level_ice(double h, double edge_x)
     return f;
 }
 
+/* One step of a ship created afresh (as preset_ship does: its Holtrop wake is
+ * evaluated at the initial 2 m/s) and put in the state: no cached margin
+ * carries over. */
+static void fresh_step(ihi_hull *h, ihi_ice_field *f, ihi_state *st, double rudder, double dt)
+{
+    ihi_ship *s = preset_ship("healy", h, 2.0, 0.0, 1);
+    ASSERT_OK(ihi_ship_set_state(s, st));
+    ASSERT_OK(ihi_ship_set_rudder_order(s, rudder));
+    ASSERT_OK(ihi_ship_step_in_ice(s, f, dt));
+    ihi_ship_get_state(s, st);
+    ihi_ship_destroy(s);
+}
+
+/* The panel cache skips lookups it can prove would change nothing; it must
+ * never change a result. A run (the cache kept from step to step), single
+ * steps (the cache carried over between calls) and a ship created afresh for
+ * every step (no cache carried) give the same bits, and so do single steps
+ * and fresh ships when another hull's breaks are committed into the field
+ * between steps, or the ship is moved by set_state. */
 static void cache_never_changes_a_result(void **state)
 {
     (void)state;
     ihi_hull *h = preset_hull("healy");
     ihi_hull_particulars p = {.struct_size = sizeof p};
     ihi_hull_get_particulars(h, &p);
-    ihi_state a, b;
-    for (int k = 0; k < 2; k++) {
+    ihi_state a, b, c, d, e;
+    const int steps = 3000;
+    const double dt = 0.02;
+    for (int k = 0; k < 5; k++) {
         ihi_ship *s = preset_ship("healy", h, 2.0, 0.0, 1);
         ASSERT_OK(ihi_ship_set_rudder_order(s, deg(10)));
         ihi_ice_field *f = level_ice(0.8, p.x_fwd + 0.5);
-        if (k == 0) { /* a run keeps the cache from step to step */
+        ihi_state st;
+        ihi_ship_get_state(s, &st);
+        if (k == 0) { /* a run */
             ihi_run_def rd;
             ihi_run_def_init(&rd, IHI_MANOEUVRE_SCHEDULE);
             double t0[1] = {0.0}, r0[1] = {deg(10)};
             rd.schedule_time = t0, rd.schedule_rudder = r0, rd.schedule_count = 1;
-            rd.dt = 0.02, rd.max_time = 120.0, rd.ice = f;
+            rd.dt = dt, rd.max_time = steps * dt, rd.ice = f;
             ihi_run_result r = {.struct_size = sizeof r};
             ASSERT_OK(ihi_ship_run(s, &rd, &r));
             ihi_ship_get_state(s, &a);
-        } else { /* single steps start the cache afresh every time */
-            for (int i = 0; i < 6000; i++)
-                ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
-            ihi_ship_get_state(s, &b);
         }
+        for (int i = 0; k > 0 && i < steps; i++) {
+            if (k >= 3 && i % 50 == 25) {
+                /* another hull breaks ice across the ship's path, ahead and to port */
+                ihi_state o = st;
+                o.x0 += 0.6 * p.lpp, o.y0 -= 0.3 * p.beam, o.psi += 0.5, o.u = 3.0;
+                ASSERT_OK(ihi_ice_field_commit(f, h, &o, NULL));
+                if (k == 3 || k == 4) { /* and the ship is nudged */
+                    st.y0 += 0.05;
+                    if (k == 3)
+                        ASSERT_OK(ihi_ship_set_state(s, &st));
+                }
+            }
+            if (k == 1 || k == 3) {
+                ASSERT_OK(ihi_ship_step_in_ice(s, f, dt));
+                ihi_ship_get_state(s, &st);
+            } else {
+                fresh_step(h, f, &st, deg(10), dt);
+            }
+        }
+        if (k == 1)
+            b = st;
+        else if (k == 2)
+            c = st;
+        else if (k == 3)
+            d = st;
+        else if (k == 4)
+            e = st;
         ihi_ice_field_destroy(f);
         ihi_ship_destroy(s);
     }
     print_message("run: x0 %.17g y0 %.17g psi %.17g u %.17g\n", a.x0, a.y0, a.psi, a.u);
     print_message("steps: x0 %.17g y0 %.17g psi %.17g u %.17g\n", b.x0, b.y0, b.psi, b.u);
     assert_memory_equal(&a, &b, sizeof a);
+    assert_memory_equal(&b, &c, sizeof b);
+    print_message("with commits and set_state: x0 %.17g y0 %.17g psi %.17g u %.17g\n", d.x0, d.y0,
+                  d.psi, d.u);
+    assert_memory_equal(&d, &e, sizeof d);
+    assert_true(memcmp(&b, &d, sizeof b) != 0); /* the commits did reach the ship */
     ihi_hull_destroy(h);
 }
 
+/* A ship that moves from one field to another (or to one created where the
+ * last was) starts its cached margins again: stepping on in the second field
+ * gives the bits of a ship that never saw the first. */
+static void cache_follows_the_field(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    ihi_ship *s = preset_ship("healy", h, 3.0, 0.0, 1);
+    ihi_ice_field *a = level_ice(0.8, p.x_fwd + 60.0); /* open water for a while */
+    for (int i = 0; i < 200; i++)
+        ASSERT_OK(ihi_ship_step_in_ice(s, a, 0.02));
+    ihi_ice_field_destroy(a);
+    ihi_ice_field *b = level_ice(0.8, p.x_fwd - 40.0); /* the hull in ice at once */
+    ihi_state mid, x, y;
+    ihi_ship_get_state(s, &mid);
+    for (int i = 0; i < 100; i++)
+        ASSERT_OK(ihi_ship_step_in_ice(s, b, 0.02));
+    ihi_ship_get_state(s, &x);
+    ihi_ice_field_destroy(b);
+    ihi_ship *t = preset_ship("healy", h, 3.0, 0.0, 1);
+    ASSERT_OK(ihi_ship_set_state(t, &mid));
+    b = level_ice(0.8, p.x_fwd - 40.0);
+    for (int i = 0; i < 100; i++)
+        ASSERT_OK(ihi_ship_step_in_ice(t, b, 0.02));
+    ihi_ship_get_state(t, &y);
+    assert_memory_equal(&x, &y, sizeof x);
+    assert_true(y.u < mid.u); /* the second field did brake it */
+    ihi_ice_field_destroy(b);
+    ihi_ship_destroy(t);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
 
 static void one_commit_per_step_and_queries_do_not(void **state)
 {
@@ -280,6 +365,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(cache_never_changes_a_result),
+        cmocka_unit_test(cache_follows_the_field),
         cmocka_unit_test(one_commit_per_step_and_queries_do_not),
         cmocka_unit_test(field_locked_during_a_step),
         cmocka_unit_test(thicker_ice_stops_sooner),
