@@ -21,14 +21,14 @@ void ihi_captive_def_init(ihi_captive_def *d, int32_t kind)
 
 static const ihi__field captive_fields[] = {
     IHI__FIELD(ihi_captive_def, speed),
-    IHI__FIELD(ihi_captive_def, amplitude),
-    IHI__FIELD(ihi_captive_def, yaw_amplitude),
-    IHI__FIELD(ihi_captive_def, period),
-    IHI__FIELD(ihi_captive_def, radius),
-    IHI__FIELD(ihi_captive_def, x0),
-    IHI__FIELD(ihi_captive_def, y0),
-    IHI__FIELD(ihi_captive_def, psi0),
-    IHI__FIELD(ihi_captive_def, dt),
+    IHI__FIELD_IN(ihi_captive_def, amplitude, -1e4, 1e4),
+    IHI__FIELD_IN(ihi_captive_def, yaw_amplitude, -IHI__PI, IHI__PI),
+    IHI__FIELD_IN(ihi_captive_def, period, 0.0, 1e9),
+    IHI__FIELD_IN(ihi_captive_def, radius, -1e7, 1e7),
+    IHI__FIELD_IN(ihi_captive_def, x0, -1e8, 1e8),
+    IHI__FIELD_IN(ihi_captive_def, y0, -1e8, 1e8),
+    IHI__FIELD_IN(ihi_captive_def, psi0, -1e6, 1e6),
+    IHI__FIELD_IN(ihi_captive_def, dt, 0.0, 60.0),
     IHI__FIELD(ihi_captive_def, duration),
     IHI__FIELD(ihi_captive_def, window_start),
 };
@@ -39,7 +39,7 @@ static int32_t check(const ihi_captive_def *d, char *m, size_t c)
         return ihi__fail(m, c, IHI_ERR_STRUCT_SIZE, "captive def struct_size: call ihi_captive_def_init()");
     if (d->kind < IHI_CAPTIVE_STRAIGHT || d->kind > IHI_CAPTIVE_POSES)
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "captive kind %d is not known", (int)d->kind);
-    TRY(ihi__check_fields_finite(m, c, d, captive_fields, IHI__COUNT(captive_fields)));
+    TRY(ihi__check_fields(m, c, d, captive_fields, IHI__COUNT(captive_fields)));
     int32_t st;
     if ((st = ihi__check_positive(m, c, "dt", d->dt)) || (st = ihi__check_positive(m, c, "duration", d->duration)) ||
         (st = ihi__check_range(m, c, "window_start", d->window_start, 0.0, d->duration, 0, 1)) ||

@@ -53,13 +53,22 @@ int32_t ihi__check_finite(char *msg, size_t cap, const char *what, double v)
     return IHI_OK;
 }
 
-int32_t ihi__check_fields_finite(char *msg, size_t cap, const void *def,
-                                 const ihi__field *fields, size_t n)
+int32_t ihi__check_fields(char *msg, size_t cap, const void *def, const ihi__field *fields,
+                          size_t n)
 {
-    for (size_t k = 0; k < n; k++) {
+    for (size_t k = 0; k < n; k++) { /* a NaN anywhere is reported as such first */
         double v;
         memcpy(&v, (const char *)def + fields[k].offset, sizeof v);
         TRY(ihi__check_finite(msg, cap, fields[k].name, v));
+    }
+    for (size_t k = 0; k < n; k++) {
+        double v;
+        memcpy(&v, (const char *)def + fields[k].offset, sizeof v);
+        if (v < fields[k].lo || v > fields[k].hi)
+            return ihi__fail(msg, cap, IHI_ERR_OUT_OF_RANGE,
+                             "%s %g is beyond any ship or ice sheet: the plausible range is "
+                             "[%g, %g]",
+                             fields[k].name, v, fields[k].lo, fields[k].hi);
     }
     return IHI_OK;
 }

@@ -5,6 +5,7 @@
 
 #include <stdarg.h>
 #include <stdatomic.h>
+#include <float.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -33,17 +34,22 @@ IHI__HIDDEN int32_t ihi__check_nonneg(char *msg, size_t cap, const char *what, d
 IHI__HIDDEN int32_t ihi__check_range(char *msg, size_t cap, const char *what, double v, double lo,
                                      double hi, int lo_open, int hi_open);
 
-/* Every double field of a def, by name and offset: whatever a def's kind or
- * model makes of a field, a NaN or an infinity in it is an error
- * (IHI_ERR_NOT_FINITE naming the field), never "use the default". */
+/* Every double field of a def, by name and offset, with its plausible range:
+ * whatever a def's kind or model makes of a field, a NaN or an infinity in
+ * it is an error (IHI_ERR_NOT_FINITE naming the field), never "use the
+ * default", and so is a value beyond the range (IHI_ERR_OUT_OF_RANGE), which
+ * bounds the absurd (1e300 m); each def's own checks then apply its finer
+ * rules. */
 typedef struct ihi__field {
     const char *name;
     size_t offset;
+    double lo, hi;
 } ihi__field;
-#define IHI__FIELD(type, member) {#member, offsetof(type, member)}
+#define IHI__FIELD(type, member) {#member, offsetof(type, member), -DBL_MAX, DBL_MAX}
+#define IHI__FIELD_IN(type, member, lo, hi) {#member, offsetof(type, member), lo, hi}
 #define IHI__COUNT(a) (sizeof(a) / sizeof((a)[0]))
-IHI__HIDDEN int32_t ihi__check_fields_finite(char *msg, size_t cap, const void *def,
-                                             const ihi__field *fields, size_t n);
+IHI__HIDDEN int32_t ihi__check_fields(char *msg, size_t cap, const void *def,
+                                      const ihi__field *fields, size_t n);
 
 /* Return the status of a fallible call unless it is IHI_OK. */
 #define TRY(expr)            \

@@ -21,11 +21,43 @@ void ihi_hull_def_init(ihi_hull_def *def)
     def->bow.transom_breadth_ratio = 0.6;
 }
 
+static const ihi__field hull_fields[] = {
+    IHI__FIELD_IN(ihi_hull_def, lpp, 0.0, 1e3),
+    IHI__FIELD_IN(ihi_hull_def, lwl, 0.0, 1.5e3),
+    IHI__FIELD_IN(ihi_hull_def, beam, 0.0, 300.0),
+    IHI__FIELD_IN(ihi_hull_def, draft_fore, 0.0, 100.0),
+    IHI__FIELD_IN(ihi_hull_def, draft_aft, 0.0, 100.0),
+    IHI__FIELD_IN(ihi_hull_def, depth, 0.0, 200.0),
+    IHI__FIELD_IN(ihi_hull_def, displacement_volume, 0.0, 1e7),
+    IHI__FIELD(ihi_hull_def, cb),
+    IHI__FIELD(ihi_hull_def, cm),
+    IHI__FIELD(ihi_hull_def, cwp),
+    IHI__FIELD(ihi_hull_def, lcb),
+    IHI__FIELD_IN(ihi_hull_def, xg, -1e3, 1e3),
+    IHI__FIELD_IN(ihi_hull_def, kzz, 0.0, 1e3),
+    IHI__FIELD_IN(ihi_hull_def, wetted_surface, 0.0, 1e6),
+    IHI__FIELD_IN(ihi_hull_def, bulb_area, 0.0, 1e3),
+    IHI__FIELD_IN(ihi_hull_def, bulb_centre_height, 0.0, 100.0),
+    IHI__FIELD_IN(ihi_hull_def, transom_area, 0.0, 1e4),
+    IHI__FIELD(ihi_hull_def, stern_coefficient),
+    IHI__FIELD(ihi_hull_def, half_entrance_angle),
+    IHI__FIELD_IN(ihi_hull_def, water_density, 900.0, 1100.0),
+    IHI__FIELD(ihi_hull_def, bow.stem_angle),
+    IHI__FIELD(ihi_hull_def, bow.entrance_angle),
+    IHI__FIELD(ihi_hull_def, bow.side_slope),
+    IHI__FIELD_IN(ihi_hull_def, bow.parallel_midbody_length, 0.0, 1e3),
+    IHI__FIELD_IN(ihi_hull_def, bow.stern_length, 0.0, 1e3),
+    IHI__FIELD(ihi_hull_def, bow.stern_angle),
+    IHI__FIELD(ihi_hull_def, bow.transom_breadth_ratio),
+    IHI__FIELD_IN(ihi_hull_def, node_spacing, 0.0, 100.0),
+};
+
 /* Validate scalar fields; fills the derived particulars that need no geometry. */
 static int32_t validate(const ihi_hull_def *d, ihi_hull_particulars *p, char *m, size_t c)
 {
     memset(p, 0, sizeof *p);
     p->struct_size = (uint32_t)sizeof *p;
+    TRY(ihi__check_fields(m, c, d, hull_fields, IHI__COUNT(hull_fields)));
     TRY(ihi__check_positive(m, c, "lpp", d->lpp));
     TRY(ihi__check_nonneg(m, c, "lwl", d->lwl));
     TRY(ihi__check_positive(m, c, "beam", d->beam));

@@ -53,18 +53,18 @@ static int32_t check_angle(const ihi_ship *s, char *m, size_t c, const char *wha
 static const ihi__field run_fields[] = {
     IHI__FIELD(ihi_run_def, dt),
     IHI__FIELD(ihi_run_def, max_time),
-    IHI__FIELD(ihi_run_def, approach_time),
-    IHI__FIELD(ihi_run_def, rudder_angle),
-    IHI__FIELD(ihi_run_def, heading_change),
-    IHI__FIELD(ihi_run_def, spiral_hold_time),
-    IHI__FIELD(ihi_run_def, pullout_hold_time),
-    IHI__FIELD(ihi_run_def, heading_order),
-    IHI__FIELD(ihi_run_def, kp),
-    IHI__FIELD(ihi_run_def, ki),
-    IHI__FIELD(ihi_run_def, kd),
-    IHI__FIELD(ihi_run_def, lookahead),
-    IHI__FIELD(ihi_run_def, acceptance_radius),
-    IHI__FIELD(ihi_run_def, steady_window),
+    IHI__FIELD_IN(ihi_run_def, approach_time, 0.0, 1e9),
+    IHI__FIELD_IN(ihi_run_def, rudder_angle, -IHI__PI, IHI__PI),
+    IHI__FIELD_IN(ihi_run_def, heading_change, -1e12, 1e12),
+    IHI__FIELD_IN(ihi_run_def, spiral_hold_time, 0.0, 1e9),
+    IHI__FIELD_IN(ihi_run_def, pullout_hold_time, 0.0, 1e9),
+    IHI__FIELD_IN(ihi_run_def, heading_order, -1e6, 1e6),
+    IHI__FIELD_IN(ihi_run_def, kp, -1e6, 1e6),
+    IHI__FIELD_IN(ihi_run_def, ki, -1e6, 1e6),
+    IHI__FIELD_IN(ihi_run_def, kd, -1e6, 1e6),
+    IHI__FIELD_IN(ihi_run_def, lookahead, 0.0, 1e6),
+    IHI__FIELD_IN(ihi_run_def, acceptance_radius, 0.0, 1e6),
+    IHI__FIELD_IN(ihi_run_def, steady_window, 0.0, 1e9),
 };
 
 int32_t ihi_run_def_check(const ihi_ship *s, const ihi_run_def *d, char *m, size_t c)
@@ -80,7 +80,7 @@ int32_t ihi_run_def_check(const ihi_ship *s, const ihi_run_def *d, char *m, size
     if (d->kind < IHI_MANOEUVRE_STRAIGHT || d->kind > IHI_MANOEUVRE_STEADY)
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "manoeuvre kind %d is not known",
                          (int)d->kind);
-    TRY(ihi__check_fields_finite(m, c, d, run_fields, IHI__COUNT(run_fields)));
+    TRY(ihi__check_fields(m, c, d, run_fields, IHI__COUNT(run_fields)));
     TRY(ihi__check_positive(m, c, "dt", d->dt));
     if (d->dt > s->max_dt)
         return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "dt %g s exceeds the ship's max_dt %g s",

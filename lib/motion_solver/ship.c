@@ -102,7 +102,7 @@ _Static_assert(offsetof(ihi_forces, ice_clearing) + 2 * sizeof(double) - offseto
                "ihi_forces: hull .. ice_clearing must be contiguous doubles");
 
 static const ihi__field ship_fields[] = {
-    IHI__FIELD(ihi_ship_def, hydro.u_ref),
+    IHI__FIELD_IN(ihi_ship_def, hydro.u_ref, 0.0, 50.0),
     IHI__FIELD(ihi_ship_def, hydro.mx),
     IHI__FIELD(ihi_ship_def, hydro.my),
     IHI__FIELD(ihi_ship_def, hydro.jz),
@@ -126,40 +126,40 @@ static const ihi__field ship_fields[] = {
     IHI__FIELD(ihi_ship_def, hydro.nrrr),
     IHI__FIELD(ihi_ship_def, hydro.nvav),
     IHI__FIELD(ihi_ship_def, hydro.nrar),
-    IHI__FIELD(ihi_ship_def, resistance.r0_prime),
-    IHI__FIELD(ihi_ship_def, resistance.appendage_area),
+    IHI__FIELD_IN(ihi_ship_def, resistance.r0_prime, -1.0, 1.0),
+    IHI__FIELD_IN(ihi_ship_def, resistance.appendage_area, 0.0, 1e5),
     IHI__FIELD(ihi_ship_def, resistance.appendage_k2),
     IHI__FIELD(ihi_ship_def, resistance.correlation_allowance),
     IHI__FIELD(ihi_ship_def, resistance.kinematic_viscosity),
     IHI__FIELD(ihi_ship_def, propeller.diameter),
     IHI__FIELD(ihi_ship_def, propeller.x_prime),
-    IHI__FIELD(ihi_ship_def, propeller.y),
-    IHI__FIELD(ihi_ship_def, propeller.kt[0]),
-    IHI__FIELD(ihi_ship_def, propeller.kt[1]),
-    IHI__FIELD(ihi_ship_def, propeller.kt[2]),
-    IHI__FIELD(ihi_ship_def, propeller.kq[0]),
-    IHI__FIELD(ihi_ship_def, propeller.kq[1]),
-    IHI__FIELD(ihi_ship_def, propeller.kq[2]),
+    IHI__FIELD_IN(ihi_ship_def, propeller.y, -1e3, 1e3),
+    IHI__FIELD_IN(ihi_ship_def, propeller.kt[0], -10.0, 10.0),
+    IHI__FIELD_IN(ihi_ship_def, propeller.kt[1], -10.0, 10.0),
+    IHI__FIELD_IN(ihi_ship_def, propeller.kt[2], -10.0, 10.0),
+    IHI__FIELD_IN(ihi_ship_def, propeller.kq[0], -10.0, 10.0),
+    IHI__FIELD_IN(ihi_ship_def, propeller.kq[1], -10.0, 10.0),
+    IHI__FIELD_IN(ihi_ship_def, propeller.kq[2], -10.0, 10.0),
     IHI__FIELD(ihi_ship_def, propeller.pitch_ratio),
     IHI__FIELD(ihi_ship_def, propeller.area_ratio),
-    IHI__FIELD(ihi_ship_def, propeller.ittc78_dcd),
-    IHI__FIELD(ihi_ship_def, propeller.ittc78_cz_d),
+    IHI__FIELD_IN(ihi_ship_def, propeller.ittc78_dcd, -0.1, 0.1),
+    IHI__FIELD_IN(ihi_ship_def, propeller.ittc78_cz_d, 0.0, 10.0),
     IHI__FIELD(ihi_ship_def, propeller.wake),
     IHI__FIELD(ihi_ship_def, propeller.thrust_deduction),
-    IHI__FIELD(ihi_ship_def, propeller.wake_c1),
-    IHI__FIELD(ihi_ship_def, propeller.wake_c2_pos),
-    IHI__FIELD(ihi_ship_def, propeller.wake_c2_neg),
+    IHI__FIELD_IN(ihi_ship_def, propeller.wake_c1, 0.0, 100.0),
+    IHI__FIELD_IN(ihi_ship_def, propeller.wake_c2_pos, 0.0, 10.0),
+    IHI__FIELD_IN(ihi_ship_def, propeller.wake_c2_neg, 0.0, 10.0),
     IHI__FIELD(ihi_ship_def, propeller.eta_r),
     IHI__FIELD(ihi_ship_def, propeller.eta_s),
     IHI__FIELD(ihi_ship_def, propeller.astern_kt_ratio),
-    IHI__FIELD(ihi_ship_def, propeller.max_rps),
-    IHI__FIELD(ihi_ship_def, propeller.rps_rate),
-    IHI__FIELD(ihi_ship_def, rudder.area),
-    IHI__FIELD(ihi_ship_def, rudder.span),
-    IHI__FIELD(ihi_ship_def, rudder.aspect_ratio),
-    IHI__FIELD(ihi_ship_def, rudder.f_alpha),
+    IHI__FIELD_IN(ihi_ship_def, propeller.max_rps, 0.0, 1e3),
+    IHI__FIELD_IN(ihi_ship_def, propeller.rps_rate, 0.0, 1e3),
+    IHI__FIELD_IN(ihi_ship_def, rudder.area, 0.0, 1e4),
+    IHI__FIELD_IN(ihi_ship_def, rudder.span, 0.0, 100.0),
+    IHI__FIELD_IN(ihi_ship_def, rudder.aspect_ratio, 0.0, 100.0),
+    IHI__FIELD_IN(ihi_ship_def, rudder.f_alpha, 0.0, 100.0),
     IHI__FIELD(ihi_ship_def, rudder.x_prime),
-    IHI__FIELD(ihi_ship_def, rudder.y),
+    IHI__FIELD_IN(ihi_ship_def, rudder.y, -1e3, 1e3),
     IHI__FIELD(ihi_ship_def, rudder.t_r),
     IHI__FIELD(ihi_ship_def, rudder.a_h),
     IHI__FIELD(ihi_ship_def, rudder.xh_prime),
@@ -169,19 +169,44 @@ static const ihi__field ship_fields[] = {
     IHI__FIELD(ihi_ship_def, rudder.epsilon),
     IHI__FIELD(ihi_ship_def, rudder.kappa),
     IHI__FIELD(ihi_ship_def, rudder.max_angle),
-    IHI__FIELD(ihi_ship_def, rudder.rate),
-    IHI__FIELD(ihi_ship_def, low_speed_floor),
-    IHI__FIELD(ihi_ship_def, max_dt),
-    IHI__FIELD(ihi_ship_def, initial.t),
-    IHI__FIELD(ihi_ship_def, initial.x0),
-    IHI__FIELD(ihi_ship_def, initial.y0),
-    IHI__FIELD(ihi_ship_def, initial.psi),
+    IHI__FIELD_IN(ihi_ship_def, rudder.rate, 0.0, 100.0),
+    IHI__FIELD_IN(ihi_ship_def, low_speed_floor, 0.0, 10.0),
+    IHI__FIELD_IN(ihi_ship_def, max_dt, 0.0, 60.0),
+    IHI__FIELD_IN(ihi_ship_def, initial.t, -1e12, 1e12),
+    IHI__FIELD_IN(ihi_ship_def, initial.x0, -1e8, 1e8),
+    IHI__FIELD_IN(ihi_ship_def, initial.y0, -1e8, 1e8),
+    IHI__FIELD_IN(ihi_ship_def, initial.psi, -1e6, 1e6),
     IHI__FIELD(ihi_ship_def, initial.u),
     IHI__FIELD(ihi_ship_def, initial.v),
     IHI__FIELD(ihi_ship_def, initial.r),
     IHI__FIELD(ihi_ship_def, initial.rudder),
     IHI__FIELD(ihi_ship_def, initial.rps),
 };
+
+/* The hydrodynamic coefficients as primes (converted first when dimensional)
+ * within +-10: MMG primes are of order 1e-3 to 1, so beyond that a value is a
+ * units mistake, not a ship. */
+#define IHI__PRIME_LIMIT 10.0
+static int32_t check_primes(const ihi_ship_def *d, char *m, size_t c)
+{
+    ihi_hydro_def h = d->hydro;
+    const ihi_hull_particulars *p = &d->hull->part;
+    if (h.dimensional)
+        ihi__hydro_to_primes(&h, d->hull->def.water_density, p->lpp, p->draft_mean);
+    for (size_t k = 0; k < IHI__COUNT(ship_fields); k++) {
+        const ihi__field *f = &ship_fields[k];
+        if (strncmp(f->name, "hydro.", 6) != 0 || strcmp(f->name, "hydro.u_ref") == 0)
+            continue;
+        double v;
+        memcpy(&v, (const char *)&h + (f->offset - offsetof(ihi_ship_def, hydro)), sizeof v);
+        if (!(fabs(v) <= IHI__PRIME_LIMIT))
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                             "%s is %g as a non-dimensional prime, beyond +-%g (a units "
+                             "mistake?)",
+                             f->name, v, IHI__PRIME_LIMIT);
+    }
+    return IHI_OK;
+}
 
 static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
 {
@@ -193,13 +218,14 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
                          (unsigned)d->struct_size, (unsigned)sizeof *d);
     if (!d->hull)
         return ihi__fail(m, c, IHI_ERR_NULL, "def.hull is NULL");
-    TRY(ihi__check_fields_finite(m, c, d, ship_fields, IHI__COUNT(ship_fields)));
+    TRY(ihi__check_fields(m, c, d, ship_fields, IHI__COUNT(ship_fields)));
     const ihi_hydro_def *h = &d->hydro;
     if (h->dimensional != 0 && h->dimensional != 1)
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "hydro.dimensional must be 0 or 1, got %d",
                          (int)h->dimensional);
     if (h->dimensional)
         TRY(ihi__check_positive(m, c, "hydro.u_ref", h->u_ref));
+    TRY(check_primes(d, m, c));
     if (h->mx < 0.0 || h->my < 0.0 || h->jz < 0.0)
         return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
                          "hydro added masses must be >= 0 (mx %g, my %g, jz %g)", h->mx, h->my,

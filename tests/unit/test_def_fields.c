@@ -1,8 +1,10 @@
-/* Every floating-point field of every def, NaN and +-Inf in turn: the def's
- * check (or, for the captive def, the run) must return IHI_ERR_NOT_FINITE and
- * name the field in its message, whatever the def's kind or model makes of
- * that field, and must allocate nothing it does not free. A NaN never means
- * "use the default".
+/* Every floating-point field of every def, poisoned in turn with NaN, +-Inf
+ * and +-1e300: the def's check (or, for the captive def, the run) must return
+ * IHI_ERR_NOT_FINITE for the non-finite values and IHI_ERR_OUT_OF_RANGE or
+ * IHI_ERR_INCONSISTENT for the absurd ones, name the field in its message,
+ * whatever the def's kind or model makes of that field, and allocate nothing
+ * it does not free. A NaN never means "use the default", and no field takes
+ * a value beyond any ship, basin or ice sheet.
  *
  * The rows are one per field; the CTest `def_fields_cover_header` checks
  * that every double member of these defs (nested structs and arrays
@@ -216,7 +218,10 @@ static void leaf_of(const char *name, char *leaf, size_t cap)
 
 typedef int32_t (*check_fn)(void *def, char *msg, size_t cap, void *ctx);
 
-static const double bad_values[3] = {NAN, INFINITY, -INFINITY};
+/* The poisons: non-finite values must give IHI_ERR_NOT_FINITE, absurd finite
+ * ones (beyond any ship, basin or ice sheet) IHI_ERR_OUT_OF_RANGE or
+ * IHI_ERR_INCONSISTENT. */
+static const double bad_values[5] = {NAN, INFINITY, -INFINITY, 1e300, -1e300};
 
 /* Poison each field of a copy of def in turn and check the outcome. */
 static void sweep(const char *what, const void *def, size_t size, const field_row *rows,
@@ -230,16 +235,21 @@ static void sweep(const char *what, const void *def, size_t size, const field_ro
     if (st != IHI_OK)
         fail_msg("%s: the base def fails: %s", what, base_msg);
     for (size_t k = 0; k < n; k++) {
-        for (int b = 0; b < 3; b++) {
+        for (int b = 0; b < 5; b++) {
             memcpy(copy, def, size);
             memcpy((char *)copy + rows[k].offset, &bad_values[b], sizeof(double));
             char msg[512] = "";
             st = check(copy, msg, sizeof msg, ctx);
             char leaf[64];
             leaf_of(rows[k].name, leaf, sizeof leaf);
-            if (st != IHI_ERR_NOT_FINITE) {
-                print_error("%s.%s = %g: status %s (%s), expected IHI_ERR_NOT_FINITE\n", what,
-                            rows[k].name, bad_values[b], ihi_status_name(st), msg);
+            int finite = isfinite(bad_values[b]);
+            int ok = finite ? (st == IHI_ERR_OUT_OF_RANGE || st == IHI_ERR_INCONSISTENT)
+                            : st == IHI_ERR_NOT_FINITE;
+            if (!ok) {
+                print_error("%s.%s = %g: status %s (%s), expected %s\n", what, rows[k].name,
+                            bad_values[b], ihi_status_name(st), msg,
+                            finite ? "IHI_ERR_OUT_OF_RANGE or IHI_ERR_INCONSISTENT"
+                                   : "IHI_ERR_NOT_FINITE");
                 failures++;
             } else if (!strstr(msg, leaf)) {
                 print_error("%s.%s = %g: the message \"%s\" does not name %s\n", what,
@@ -251,7 +261,7 @@ static void sweep(const char *what, const void *def, size_t size, const field_ro
     free(copy);
     if (failures) /* every failing field is listed above */
         fail_msg("%s: %d of %d poisoned fields not reported as they must be", what, failures,
-                 (int)(3 * n));
+                 (int)(5 * n));
 }
 
 static int32_t check_hull(void *def, char *msg, size_t cap, void *ctx)
