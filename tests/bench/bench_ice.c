@@ -3,8 +3,11 @@
  * circle in the same ice, RK4 at dt = 0.01 s. Reports the wall time, the
  * real-time factor (on process CPU time), ns per waterline panel evaluated, the peak memory (RSS),
  * the per-step cost in the first and last tenth of each run, and the channel
- * memory per km. Prints figures; never fails on a slow machine. Last line: JSON.
- *   usage: bench_ice [simulated_seconds]   (default 3600) */
+ * memory per km. Each case runs `repeats` times and the figures are those of
+ * the fastest run (the least disturbed by other work on the machine); every
+ * run is printed. Prints figures; never fails on a slow machine. Last line:
+ * JSON.
+ *   usage: bench_ice [simulated_seconds [repeats]]   (default 3600 3) */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -101,15 +104,37 @@ static int run(const char *what, int turning, double duration, result *out)
     return 0;
 }
 
+/* Best of `repeats` runs (the least disturbed by other work on the machine);
+ * every run's real-time factor is printed. */
+static int best_of(const char *what, int turning, double duration, int repeats, result *best)
+{
+    double rtf[16];
+    for (int k = 0; k < repeats; k++) {
+        result r;
+        if (run(what, turning, duration, &r))
+            return 1;
+        rtf[k] = r.rtf;
+        if (k == 0 || r.wall < best->wall)
+            *best = r;
+    }
+    printf("%s: best of %d runs, real-time factors", what, repeats);
+    for (int k = 0; k < repeats; k++)
+        printf(" %.0f", rtf[k]);
+    printf("\n");
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     double duration = argc > 1 ? atof(argv[1]) : 3600.0;
-    if (!(duration > 0.0))
+    int repeats = argc > 2 ? atoi(argv[2]) : 3;
+    if (!(duration > 0.0) || repeats < 1 || repeats > 16)
         return 2;
     result a, b;
     printf("USCGC Healy preset, 1.0 m level ice (sigma_f 500 kPa, sigma_c 1.28 MPa), full power, "
            "RK4, dt 0.01 s, one ice commit per step\n");
-    if (run("straight", 0, duration, &a) || run("turning 35 deg", 1, duration, &b))
+    if (best_of("straight", 0, duration, repeats, &a) ||
+        best_of("turning 35 deg", 1, duration, repeats, &b))
         return 1;
     double rss = peak_rss_mib();
     double km = a.km + b.km;
