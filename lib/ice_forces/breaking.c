@@ -181,6 +181,9 @@ static int commits_miss(const ihi_ice_field *f, uint32_t since, const double b[4
 /* Lipschitz factor of the bilinear interpolant of a 1-Lipschitz grid function
  * (its gradient is below sqrt(2)); 2 quanta cover the rounding of the values. */
 #define LIP 1.5
+/* margins are divided by LIP by multiplying (a division on the lookups' critical path); the
+ * product is within an ulp of the quotient, far inside the two quanta of slack */
+#define INV_LIP (1.0 / LIP)
 
 /* Every third point is looked up; a point between is decided by a looked-up
  * neighbour whose |psi| exceeds LIP times their distance (plus the rounding
@@ -308,7 +311,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 double px = s->x0 + w[i].x * c - w[i].y * sn;
                 double py = s->y0 + w[i].x * sn + w[i].y * c;
                 double psi = ihi__channel_psi(&f->ch, px, py, &lk);
-                cache->k[i] = psi < -qslack ? base_k + (-psi - qslack) / LIP : -INFINITY;
+                cache->k[i] = psi < -qslack ? base_k + (-psi - qslack) * INV_LIP : -INFINITY;
                 kmin = mind(kmin, cache->k[i] + Sr * (cache->br[blk] - cache->r[i]));
                 if (psi > 0.0) {
                     /* only the panels in contact are read further on a cached evaluation */
@@ -356,8 +359,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     for (int32_t z = 0; z < nz; z++) {
         ihi__zone *zn = &Z[z];
         double hsum = 0.0, area = 0.0;
-        for (int32_t k = 0; k < zn->count; k++) {
-            int32_t i = (zn->first + k) % n;
+        /* the zone's panels, first .. first + count - 1 round the waterline (no % per panel) */
+        for (int32_t k = 0, i = zn->first; k < zn->count; k++, i = i + 1 == n ? 0 : i + 1) {
             ihi__node_tmp *t = &T[i];
             double h = ihi__ice_thickness(f, t->px, t->py);
             if (!(h > 0.0))
@@ -373,13 +376,12 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             hsum += h * w[i].length;
         }
         double zlen = 0.0;
-        for (int32_t k = 0; k < zn->count; k++)
-            zlen += w[(zn->first + k) % n].length;
+        for (int32_t k = 0, i = zn->first; k < zn->count; k++, i = i + 1 == n ? 0 : i + 1)
+            zlen += w[i].length;
         zn->h = hsum / zlen;
         zn->area = area;
         double cx = 0.0, cy = 0.0, vn = 0.0, fv = 0.0, sf_sum = 0.0;
-        for (int32_t k = 0; k < zn->count; k++) {
-            int32_t i = (zn->first + k) % n;
+        for (int32_t k = 0, i = zn->first; k < zn->count; k++, i = i + 1 == n ? 0 : i + 1) {
             ihi__node_tmp *t = &T[i];
             double sf = ihi__ice_strength_factor(f, t->px, t->py);
             if (!(sf > 0.0))
@@ -524,10 +526,10 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                     double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
                     double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c;
                     double psi = ihi__channel_psi(&f->ch, ex, ey, &lk);
-                    cache->kc[j] = psi < -qslack ? base_k + (-psi - qslack) / LIP : -INFINITY;
-                    cache->ki[j] = psi > qslack ? base_k + (psi - qslack) / LIP : -INFINITY;
+                    cache->kc[j] = psi < -qslack ? base_k + (-psi - qslack) * INV_LIP : -INFINITY;
+                    cache->ki[j] = psi > qslack ? base_k + (psi - qslack) * INV_LIP : -INFINITY;
                     cache->ix[j] = ex, cache->iy[j] = ey;
-                    cache->ir[j] = psi > qslack ? (psi - qslack) / LIP : 0.0;
+                    cache->ir[j] = psi > qslack ? (psi - qslack) * INV_LIP : 0.0;
                     cache->qg[j] = now;
                     if (!(psi > qslack)) {
                         covered += psi > 0.0 || FL[i];

@@ -465,8 +465,7 @@ int32_t ihi__ice_collect(ihi_ice_field *f, const ihi_hull *hull, const ihi_state
             continue;
         }
         /* no break: clear the ice crushed through its whole thickness beyond d_sat = h/tan(phi) */
-        for (int32_t k = 0; k < zn->count; k++) {
-            int32_t i = (zn->first + k) % n;
+        for (int32_t k = 0, i = zn->first; k < zn->count; k++, i = i + 1 == n ? 0 : i + 1) {
             const ihi__node_tmp *t = &f->tmp[i];
             double keep = t->h / hull->trig[3 * i + 2]; /* tan of the slope */
             if (!(t->d > keep + 0.05 * f->ch.c))

@@ -48,7 +48,8 @@ void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *
         t += d->ittc78_dcd * 0.3 * d->pitch_ratio * d->ittc78_cz_d;
         q -= d->ittc78_dcd * 0.25 * d->ittc78_cz_d;
     }
-    *kt = t;
+    if (kt)
+        *kt = t;
     *kq = q;
 }
 
@@ -97,6 +98,13 @@ void ihi__prop_eval(const ihi__prop *p, double n, double va, ihi__prop_out *o)
 
 static double g_of(const ihi__prop *p, double n, double va, int power)
 {
+    if (power && n > 0.0) { /* the torque alone, by the expressions of ihi__prop_eval */
+        double D = p->d.diameter, D4 = D * D * D * D;
+        double j = va > 0.0 ? va / (n * D) : 0.0, kq;
+        ihi__prop_kt_kq(p, j, va, n, NULL, &kq);
+        double torque = p->rho * n * n * D4 * D * kq;
+        return 2.0 * IHI__PI * n * torque / p->eta_r;
+    }
     ihi__prop_out o;
     ihi__prop_eval(p, n, va, &o);
     return power ? 2.0 * IHI__PI * n * o.torque / p->eta_r : o.thrust;

@@ -28,7 +28,7 @@ typedef struct ihi__prop {
 /* Prepare the collapsed B-series cubics (call after filling d). */
 IHI__HIDDEN void ihi__prop_prepare(ihi__prop *p);
 
-/* Open-water K_T, K_Q at J >= 0 including corrections; va, n for the
+/* Open-water K_T (kt may be NULL), K_Q at J >= 0 including corrections; va, n for the
  * Reynolds number. */
 IHI__HIDDEN void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *kt,
                                  double *kq);
