@@ -242,7 +242,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     /* odometers: how far the hull can have moved since any earlier evaluation of this call */
     double St = 0.0, Sr = 0.0, qslack = 2.0 * f->ch.q;
     if (cache) {
-        if (!cache->valid || cache->dc != Dc) { /* a new call: every panel is looked up */
+        if (!cache->valid || cache->dc != Dc) { /* a new field (or params): all looked up */
             cache->blen = ihi__ice_buoyancy_length(hull);
             cache->ccos2 = ihi__ice_clearing_cos2(f, hull);
             cache->st = cache->sr = 0.0;
@@ -564,12 +564,12 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         hb = ihi__ice_thickness(f, bx, by);
         if (!(hb > 0.0))
             return IHI_ERR_CALLBACK;
+        double blen = cache ? cache->blen : ihi__ice_buoyancy_length(hull);
+        double ccos2 = cache ? cache->ccos2 : ihi__ice_clearing_cos2(f, hull);
         if (pr->buoyancy)
-            ihi__ice_buoyancy(f, hull, s, hb, out->coverage,
-                              cache ? cache->blen : ihi__ice_buoyancy_length(hull), out->buoyancy);
+            ihi__ice_buoyancy(f, hull, s, hb, out->coverage, blen, out->buoyancy);
         if (pr->clearing)
-            ihi__ice_clearing(f, hull, s, hb, out->coverage,
-                              cache ? cache->ccos2 : ihi__ice_clearing_cos2(f, hull), out->clearing);
+            ihi__ice_clearing(f, hull, s, hb, out->coverage, ccos2, out->clearing);
     }
     for (int k = 0; k < 3; k++)
         out->total[k] = out->breaking[k] + out->buoyancy[k] + out->clearing[k];
