@@ -43,23 +43,15 @@ static int32_t check(const ihi_captive_def *d, char *m, size_t c)
     int32_t st;
     if ((st = ihi__check_positive(m, c, "dt", d->dt)) || (st = ihi__check_positive(m, c, "duration", d->duration)) ||
         (st = ihi__check_range(m, c, "window_start", d->window_start, 0.0, d->duration, 0, 1)) ||
-        (st = ihi__check_finite(m, c, "x0", d->x0)) || (st = ihi__check_finite(m, c, "y0", d->y0)) ||
-        (st = ihi__check_finite(m, c, "psi0", d->psi0)) ||
-        (st = ihi__check_range(m, c, "speed", d->speed, -50.0, 50.0, 0, 0)) ||
-        (st = ihi__check_finite(m, c, "amplitude", d->amplitude)) ||
-        (st = ihi__check_finite(m, c, "yaw_amplitude", d->yaw_amplitude)))
+        (st = ihi__check_range(m, c, "speed", d->speed, -50.0, 50.0, 0, 0)))
         return st;
     if (d->duration / d->dt > 1e9)
         return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "duration / dt exceeds 1e9 steps");
     if (d->kind >= IHI_CAPTIVE_PURE_SWAY && d->kind <= IHI_CAPTIVE_PMM)
         if ((st = ihi__check_positive(m, c, "period", d->period)))
             return st;
-    if (d->kind == IHI_CAPTIVE_ROTATING_ARM) {
-        if ((st = ihi__check_finite(m, c, "radius", d->radius)))
-            return st;
-        if (!(fabs(d->radius) > 0.0))
-            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "radius must not be 0");
-    }
+    if (d->kind == IHI_CAPTIVE_ROTATING_ARM && !(fabs(d->radius) > 0.0))
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "radius must not be 0");
     if (d->kind >= IHI_CAPTIVE_VELOCITIES) {
         if (!d->series_t || !d->series_a || !d->series_b || !d->series_c)
             return ihi__fail(m, c, IHI_ERR_NULL, "the time series arrays are required");

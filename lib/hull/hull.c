@@ -69,7 +69,6 @@ static int32_t validate(const ihi_hull_def *d, ihi_hull_particulars *p, char *m,
     TRY(ihi__check_range(m, c, "cm", d->cm, 0.0, 1.0, 0, 0));
     TRY(ihi__check_range(m, c, "cwp", d->cwp, 0.0, 1.0, 0, 0));
     TRY(ihi__check_range(m, c, "lcb", d->lcb, -10.0, 10.0, 1, 1));
-    TRY(ihi__check_finite(m, c, "xg", d->xg));
     TRY(ihi__check_nonneg(m, c, "kzz", d->kzz));
     TRY(ihi__check_nonneg(m, c, "wetted_surface", d->wetted_surface));
     TRY(ihi__check_nonneg(m, c, "bulb_area", d->bulb_area));

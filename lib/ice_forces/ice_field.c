@@ -106,14 +106,8 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
     TRY(ihi__check_range(m, c, "friction", d->friction, 0.0, 1.0, 0, 1));
     if (d->extent != IHI_ICE_EVERYWHERE && d->extent != IHI_ICE_HALF_PLANE)
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "extent %d is not known", (int)d->extent);
-    if (d->extent == IHI_ICE_HALF_PLANE) {
-        TRY(ihi__check_finite(m, c, "edge_x", d->edge_x));
-        TRY(ihi__check_finite(m, c, "edge_y", d->edge_y));
-        TRY(ihi__check_finite(m, c, "edge_nx", d->edge_nx));
-        TRY(ihi__check_finite(m, c, "edge_ny", d->edge_ny));
-        if (!(hypot(d->edge_nx, d->edge_ny) > 0.0))
-            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "edge normal must not be zero");
-    }
+    if (d->extent == IHI_ICE_HALF_PLANE && !(hypot(d->edge_nx, d->edge_ny) > 0.0))
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "edge normal must not be zero");
     if (d->channel_points != 0) {
         if (d->channel_points < 2)
             return ihi__fail(m, c, IHI_ERR_TOO_FEW, "channel_points must be 0 or >= 2");
@@ -130,8 +124,6 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
             return ihi__fail(m, c, IHI_ERR_TOO_FEW, "grid_nx and grid_ny must be >= 2");
         if ((int64_t)d->grid_nx * d->grid_ny > 100000000)
             return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "thickness grid larger than 1e8 points");
-        TRY(ihi__check_finite(m, c, "grid_x0", d->grid_x0));
-        TRY(ihi__check_finite(m, c, "grid_y0", d->grid_y0));
         TRY(ihi__check_positive(m, c, "grid_dx", d->grid_dx));
         TRY(ihi__check_positive(m, c, "grid_dy", d->grid_dy));
         for (int64_t k = 0; k < (int64_t)d->grid_nx * d->grid_ny; k++)

@@ -153,9 +153,7 @@ int32_t ihi_run_def_check(const ihi_ship *s, const ihi_run_def *d, char *m, size
         TRY(ihi__check_nonneg(m, c, "kp", d->kp));
         TRY(ihi__check_nonneg(m, c, "ki", d->ki));
         TRY(ihi__check_nonneg(m, c, "kd", d->kd));
-        if (d->kind == IHI_MANOEUVRE_HEADING) {
-            TRY(ihi__check_finite(m, c, "heading_order", d->heading_order));
-        } else {
+        if (d->kind != IHI_MANOEUVRE_HEADING) {
             if (!d->waypoints_x || !d->waypoints_y)
                 return ihi__fail(m, c, IHI_ERR_NULL, "waypoints are required");
             if (d->waypoint_count < 2)

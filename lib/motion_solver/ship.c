@@ -263,7 +263,6 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
                              "propeller.diameter %g exceeds twice draft_aft %g", p->diameter,
                              d->hull->part.draft_aft);
         TRY(ihi__check_range(m, c, "propeller.x_prime", p->x_prime, -0.6, 0.6, 0, 0));
-        TRY(ihi__check_finite(m, c, "propeller.y", p->y));
         TRY(ihi__check_positive(m, c, "propeller.max_rps", p->max_rps));
         TRY(ihi__check_nonneg(m, c, "propeller.rps_rate", p->rps_rate));
         TRY(ihi__check_range(m, c, "propeller.wake", p->wake, 0.0, 1.0, 0, 1));
@@ -273,7 +272,6 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
         TRY(ihi__check_range(m, c, "propeller.eta_s", p->eta_s, 0.0, 1.0, 1, 0));
         TRY(ihi__check_range(m, c, "propeller.astern_kt_ratio", p->astern_kt_ratio, 0.0, 1.0, 0,
                              0));
-        TRY(ihi__check_finite(m, c, "propeller.ittc78_dcd", p->ittc78_dcd));
         TRY(ihi__check_nonneg(m, c, "propeller.ittc78_cz_d", p->ittc78_cz_d));
         if (p->wake_model < IHI_WAKE_CONSTANT || p->wake_model > IHI_WAKE_HOLTROP)
             return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "propeller.wake_model %d is not known",
@@ -284,11 +282,7 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
             TRY(ihi__check_positive(m, c, "propeller.wake_c2_neg", p->wake_c2_neg));
         }
         switch (p->model) {
-        case IHI_PROPELLER_QUADRATIC:
-            for (int i = 0; i < 3; i++) {
-                TRY(ihi__check_finite(m, c, "propeller.kt", p->kt[i]));
-                TRY(ihi__check_finite(m, c, "propeller.kq", p->kq[i]));
-            }
+        case IHI_PROPELLER_QUADRATIC: /* kt, kq: the field pass checked them */
             break;
         case IHI_PROPELLER_TABLE:
             TRY(check_table(m, c, "propeller", p->table_j, p->table_kt, p->table_kq,
@@ -324,7 +318,6 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
         TRY(ihi__check_nonneg(m, c, "rudder.f_alpha", u->f_alpha));
         TRY(ihi__check_range(m, c, "rudder.x_prime", u->x_prime, -0.6, 0.6, 0, 0));
         TRY(ihi__check_range(m, c, "rudder.xh_prime", u->xh_prime, -0.6, 0.6, 0, 0));
-        TRY(ihi__check_finite(m, c, "rudder.y", u->y));
         TRY(ihi__check_range(m, c, "rudder.t_r", u->t_r, 0.0, 1.0, 0, 1));
         TRY(ihi__check_range(m, c, "rudder.a_h", u->a_h, 0.0, 2.0, 0, 0));
         TRY(ihi__check_range(m, c, "rudder.gamma_neg", u->gamma_neg, 0.0, 2.0, 0, 0));
