@@ -564,12 +564,14 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         hb = ihi__ice_thickness(f, bx, by);
         if (!(hb > 0.0))
             return IHI_ERR_CALLBACK;
-        double blen = cache ? cache->blen : ihi__ice_buoyancy_length(hull);
-        double ccos2 = cache ? cache->ccos2 : ihi__ice_clearing_cos2(f, hull);
-        if (pr->buoyancy)
+        if (pr->buoyancy) {
+            double blen = cache ? cache->blen : ihi__ice_buoyancy_length(hull);
             ihi__ice_buoyancy(f, hull, s, hb, out->coverage, blen, out->buoyancy);
-        if (pr->clearing)
+        }
+        if (pr->clearing) {
+            double ccos2 = cache ? cache->ccos2 : ihi__ice_clearing_cos2(f, hull);
             ihi__ice_clearing(f, hull, s, hb, out->coverage, ccos2, out->clearing);
+        }
     }
     for (int k = 0; k < 3; k++)
         out->total[k] = out->breaking[k] + out->buoyancy[k] + out->clearing[k];
