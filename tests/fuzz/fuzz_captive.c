@@ -32,13 +32,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     src s = {data, size, 0};
-    int32_t np = ihi_preset_count();
-    const char *name = ihi_preset_name(take_byte(&s) % (np > 0 ? np : 1));
-    if (!name)
-        return 0;
     ihi_hull_def hd;
-    if (ihi_preset_hull_def(name, &hd) != IHI_OK)
-        abort();
+    if (!take_preset_hull_def(&s, &hd))
+        return 0;
     ihi_hull *hull = NULL;
     if (ihi_hull_create(&hd, &hull) != IHI_OK)
         abort(); /* a preset always builds */

@@ -39,4 +39,14 @@ static inline void must_be_finite(const double *v, size_t n)
             abort();
 }
 
+/* The hull def of the preset the next byte picks; NULL when there is none. */
+static inline const char *take_preset_hull_def(src *s, ihi_hull_def *hd)
+{
+    int32_t np = ihi_preset_count();
+    const char *name = ihi_preset_name(take_byte(s) % (np > 0 ? np : 1));
+    if (name && ihi_preset_hull_def(name, hd) != IHI_OK)
+        abort(); /* a listed preset always has a def */
+    return name;
+}
+
 #endif

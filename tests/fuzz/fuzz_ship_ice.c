@@ -24,14 +24,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     src s = {data, size, 0};
-    int32_t np = ihi_preset_count();
-    const char *name = ihi_preset_name(take_byte(&s) % (np > 0 ? np : 1));
+    ihi_hull_def hd;
+    const char *name = take_preset_hull_def(&s, &hd);
     if (!name)
         return 0;
-
-    ihi_hull_def hd;
-    if (ihi_preset_hull_def(name, &hd) != IHI_OK)
-        abort();
     uint8_t flags = take_byte(&s);
     if (flags & 1)
         hd.lpp *= 1.0 + take_double(&s, 0.5);
