@@ -54,7 +54,10 @@ typedef struct ihi_ice_params {
     double clearing_max_stem_angle; ///< stem angle used in V / cos(phi) is at most this, rad; default 70 deg [D]
 } ihi_ice_params;
 
-/// Optional spatial variation of thickness and strength.
+/// Optional spatial variation of thickness and strength. It must be a function
+/// of the position alone (the same value for the same point every time): the
+/// library calls it at points of its choosing and may reuse a value it found
+/// for a point while the field is unchanged.
 typedef double (*ihi_ice_variation_fn)(double x0, double y0, void *user_data);
 
 typedef struct ihi_ice_field_def {

@@ -157,12 +157,12 @@ void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
 static inline double mind(double a, double b) { return a < b ? a : b; }
 static inline double maxd(double a, double b) { return a > b ? a : b; }
 
-/* Whether every commit after the one numbered since (and up to the field's
- * last) lowered the distance only farther than R from the box b (x0, y0, x1,
+/* Whether every change of the field after version since (and up to its
+ * version now) lowered the distance only farther than R from the box b (x0, y0, x1,
  * y1). */
 static int commits_miss(const ihi_ice_field *f, uint32_t since, const double b[4], double R)
 {
-    uint32_t now = (uint32_t)f->commits;
+    uint32_t now = f->version;
     if (now - since > IHI__COMMIT_LOG)
         return 0; /* older than the log */
     for (uint32_t g = since + 1; g != now + 1; g++) {
@@ -238,6 +238,17 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     out->struct_size = size;
     out->node_count = n;
     double Dc = pr->coverage_distance > 0.0 ? pr->coverage_distance : 0.25 * hull->part.beam;
+    const double pose[6] = {s->x0, s->y0, s->psi, s->u, s->v, s->r};
+    if (cache && failure == IHI__EVAL_STAGE && cache->valid && cache->memo_ok &&
+        cache->memo_version == f->version && memcmp(pose, cache->memo_pose, sizeof pose) == 0) {
+        /* the last commit's evaluation, at this very pose and field (bit for bit) */
+        *out = cache->memo;
+        out->struct_size = size;
+        *nzones = cache->memo.zones;
+        return IHI_OK;
+    }
+    if (cache)
+        cache->memo_ok = 0;
 
     /* odometers: how far the hull can have moved since any earlier evaluation of this call */
     double St = 0.0, Sr = 0.0, qslack = 2.0 * f->ch.q;
@@ -432,7 +443,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         double pf_min = pf_pi * ihi__sq(pr->min_opening_angle / IHI__PI);
         /* theta decides only between the smallest and the largest capacity: a zone below the
          * smallest cannot fail, one above the largest fails whatever the angle */
-        if (failure == 2 || (failure && zn->fv >= pf_min && zn->fv < pf_pi)) {
+        if (failure == IHI__EVAL_QUERY || (failure && zn->fv >= pf_min && zn->fv < pf_pi)) {
             double gx, gy;
             double pc = ihi__channel_psi_grad(&f->ch, zn->cx, zn->cy, &gx, &gy, &lk);
             double gl = hypot(gx, gy);
@@ -463,7 +474,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
 
     /* 4. ice around the hull: coverage of the forward- and side-facing panels */
     int32_t looked = 0, covered = 0;
-    int around = (pr->buoyancy || pr->clearing) && failure != 1; /* a commit needs none of it */
+    int around = (pr->buoyancy || pr->clearing) && failure != IHI__EVAL_COMMIT; /* not needed */
     if (around && !cache) {
         for (int32_t i = 0; i < n; i++) {
             if (!is_sample(w, i))
@@ -481,7 +492,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     } else if (around) {
         looked = cache->ns;
         const int32_t *sp = cache->sp;
-        const uint32_t now = (uint32_t)f->commits;
+        const uint32_t now = f->version;
         for (int32_t j0 = 0, blk = 0; j0 < cache->ns; j0 += IHI__BLOCK, blk++) {
             int32_t nq = j0 + IHI__BLOCK < cache->ns ? IHI__BLOCK : cache->ns - j0;
             unsigned inm = cache->inm[blk];
@@ -582,5 +593,14 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     for (int k = 0; k < 3; k++)
         if (!isfinite(out->total[k]) || !isfinite(out->breaking[k]))
             return IHI_ERR_STEP_FAILED;
+    if (cache && failure == IHI__EVAL_COMMIT_MEMO) {
+        /* what a stage evaluation here gives: the same, with no zone failing (a stage does not
+         * decide failure) */
+        cache->memo = *out;
+        cache->memo.failing_zones = 0;
+        cache->memo_version = f->version;
+        memcpy(cache->memo_pose, pose, sizeof pose);
+        cache->memo_ok = 1;
+    }
     return IHI_OK;
 }

@@ -428,7 +428,7 @@ int32_t ihi__ice_collect(ihi_ice_field *f, const ihi_hull *hull, const ihi_state
                          ihi__panel_cache *cache, ihi_ice_commit_result *res)
 {
     ihi_ice_forces fr = {.struct_size = sizeof fr};
-    TRY(ihi__ice_query(f, hull, s, cache, 1, &fr));
+    TRY(ihi__ice_query(f, hull, s, cache, cache ? IHI__EVAL_COMMIT_MEMO : IHI__EVAL_COMMIT, &fr));
     const ihi_ice_params *p = &f->def.params;
     int32_t n = hull->n_nodes;
     const ihi_waterline_node *w = hull->nodes;
@@ -490,14 +490,17 @@ static double shape_sd(const ihi__shape *s, ihi__sd_fn *fn, const void **obj, do
     return s->r;
 }
 
-/* Count a commit and log where it can have lowered the distance: the boxes of
- * its shapes grown by the band (a union's reach) and two cells (the stencil of
- * an interpolation), merged into at most IHI__COMMIT_BOXES boxes. */
+/* Count a commit and, unless it is empty, log where it can have lowered the
+ * distance: the boxes of its shapes grown by the band (a union's reach) and
+ * two cells (the stencil of an interpolation), merged into at most
+ * IHI__COMMIT_BOXES boxes. An empty commit changes nothing, so it takes no
+ * version and no log entry (the caches' margins survive it). */
 static void log_commit(ihi_ice_field *f)
 {
-    uint32_t g = (uint32_t)f->commits + 1u;
-    f->commits = (int32_t)(g & 0x7fffffffu);
-    g = (uint32_t)f->commits;
+    f->commits = (int32_t)(((uint32_t)f->commits + 1u) & 0x7fffffffu);
+    if (f->nshapes == 0)
+        return;
+    uint32_t g = ++f->version;
     int32_t *nb = &f->log[g % IHI__COMMIT_LOG].n;
     double(*box)[4] = f->log[g % IHI__COMMIT_LOG].box;
     double grow = f->ch.W + 2.0 * f->ch.c;

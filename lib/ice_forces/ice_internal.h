@@ -44,8 +44,10 @@ struct ihi_ice_field {
     uint64_t rng;
     uint64_t uid;           /* identity for the panel caches (see instance_id) */
     int32_t breaks, commits;
-    /* where the last IHI__COMMIT_LOG commits lowered the distance: commit g's boxes are in
-     * log[g % IHI__COMMIT_LOG], grown by the band and two cells */
+    /* the count of commits that changed the geometry (an empty commit, one that found no
+     * breaks, leaves it), and where the last IHI__COMMIT_LOG of them lowered the distance:
+     * change g's boxes are in log[g % IHI__COMMIT_LOG], grown by the band and two cells */
+    uint32_t version;
     struct {
         int32_t n;
         double box[IHI__COMMIT_BOXES][4]; /* x0, y0, x1, y1 */
@@ -106,7 +108,7 @@ typedef struct ihi__panel_cache {
     int32_t *sp;          /* the panel of each sample */
     double *rc, *kc, *ki; /* samples: distance from midship, open-water and in-ice deadlines */
     double *ix, *iy, *ir; /* the disc an in-ice sample can reach before its deadline */
-    uint32_t *qg;         /* the field's commit count when the sample was looked up */
+    uint32_t *qg;         /* the field's version when the sample was looked up */
     /* per block of samples: the largest r, the smallest deadline of their states (in ice or
      * in open water; -inf when one is neither), which are in ice (a bit each), the box of
      * the discs those can reach, and the commit count that box was last checked against */
@@ -115,6 +117,13 @@ typedef struct ihi__panel_cache {
     int32_t *nin;         /* ... how many are in ice */
     uint8_t *skip;        /* ... skipped in this evaluation (scratch) */
     int32_t *sj;          /* per panel: its sample, or -1 */
+    /* the forces of the last commit's evaluation, at its pose and field version: the next
+     * step's first stage is at that pose, and when the commit broke nothing the field is the
+     * same, so the stage takes them instead of evaluating again */
+    int32_t memo_ok;
+    uint32_t memo_version;
+    double memo_pose[6];
+    ihi_ice_forces memo;
 } ihi__panel_cache;
 
 #define IHI__BLOCK 8
@@ -131,7 +140,11 @@ IHI__HIDDEN void ihi__panel_cache_bind(ihi__panel_cache *c, const ihi_ice_field 
  * the hull (coverage, buoyancy and clearing are reported as 0: a commit does
  * not use them); 2 (a query) also measures theta for every zone, for the
  * reported capacity. The breaking forces do not depend on it, so the RK
- * stages pass 0. */
+ * stages pass 0. 3 (a ship's commit, with a cache) is 1 with the ice around
+ * the hull, and keeps the forces in the cache's memo: a stage (0) at the same
+ * pose and field version takes them from there, with the scratch left as it
+ * is (a stage reads only the forces). */
+enum { IHI__EVAL_STAGE = 0, IHI__EVAL_COMMIT = 1, IHI__EVAL_QUERY = 2, IHI__EVAL_COMMIT_MEMO = 3 };
 IHI__HIDDEN int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *h,
                                       const ihi_state *s, ihi__panel_cache *cache, int failure,
                                       ihi_ice_forces *out, int32_t *nzones);

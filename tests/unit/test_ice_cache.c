@@ -6,6 +6,9 @@
  * read again). The coverage samples' in-ice deadlines survive only commits
  * whose logged boxes miss them; a commit log overrun forgets them all.
  *
+ * A stage at a ship's accepted state takes the forces its commit found there,
+ * only while the field and the pose are unchanged.
+ *
  * The opening-angle sample count, which decides most samples from their
  * neighbours, against looking every sample up. */
 #include "ice_forces/ice_internal.h"
@@ -110,6 +113,58 @@ static void log_overrun_forgets_the_deadlines(void **state)
     assert_true(after.cells_visited > again.cells_visited);
 }
 
+/* A stage evaluation takes the last commit's forces only at its pose, bit for
+ * bit, and only while the field is unchanged: an empty commit leaves the
+ * field's version, a break changes it. Taken or not, the forces are those of
+ * a fresh evaluation. */
+static void commit_memo_serves_only_its_pose_and_field(void **state)
+{
+    fixture *fx = *state;
+    ihi_ice_field *f = fx->field;
+    int32_t nz;
+    fx->cache.valid = 0;
+    fx->st.x0 = 10.0; /* the stem 4 m into the ice */
+    ASSERT_OK(ihi__ice_scratch(f, fx->hull->n_nodes));
+    ihi_ice_forces c = {.struct_size = sizeof c};
+    ASSERT_OK(ihi__ice_evaluate(f, fx->hull, &fx->st, &fx->cache, IHI__EVAL_COMMIT_MEMO, &c, &nz));
+    assert_true(fx->cache.memo_ok);
+    assert_true(c.contact_nodes > 0 && c.coverage > 0.0);
+    ihi_ice_forces a = both(fx); /* served by the memo */
+    assert_true(fx->cache.memo_ok);
+    assert_int_equal(a.cells_visited, c.cells_visited);
+    assert_int_equal(a.failing_zones, 0);
+
+    /* an empty commit (the hull far out in open water) keeps the version and the memo */
+    uint32_t v0 = f->version;
+    int32_t commits0 = f->commits;
+    ihi_state far = fx->st;
+    far.x0 -= 2000.0;
+    ihi_ice_commit_result res = {.struct_size = sizeof res};
+    ASSERT_OK(ihi__ice_commit(f, fx->hull, &far, &res));
+    assert_int_equal(res.breaks + res.crush_clears, 0);
+    assert_int_equal(f->commits, commits0 + 1);
+    assert_int_equal(f->version, v0);
+    both(fx);
+    assert_true(fx->cache.memo_ok);
+
+    /* one ulp off in x0: evaluated afresh */
+    ASSERT_OK(ihi__ice_evaluate(f, fx->hull, &fx->st, &fx->cache, IHI__EVAL_COMMIT_MEMO, &c, &nz));
+    ihi_state st0 = fx->st;
+    fx->st.x0 = nextafter(fx->st.x0, 1.0);
+    both(fx);
+    assert_false(fx->cache.memo_ok);
+    fx->st = st0;
+
+    /* a break at a panel in contact: a new version, the memo not taken, the forces changed */
+    ASSERT_OK(ihi__ice_evaluate(f, fx->hull, &fx->st, &fx->cache, IHI__EVAL_COMMIT_MEMO, &c, &nz));
+    int32_t i = f->clist[0];
+    ASSERT_OK(ihi__ice_remove_disc(f, f->tmp[i].px, f->tmp[i].py, 1.0));
+    assert_int_equal(f->version, v0 + 1);
+    ihi_ice_forces b = both(fx);
+    assert_false(fx->cache.memo_ok);
+    assert_true(memcmp(b.total, c.total, sizeof b.total) != 0);
+}
+
 /* Random breaks around the hull while it creeps ahead: every evaluation
  * matches a fresh one. */
 static void random_commits_never_change_a_result(void **state)
@@ -160,8 +215,8 @@ static void logged_boxes_hold_every_changed_value(void **state)
             for (int32_t i = 0; i < ni; i++)
                 before[j * ni + i] = ihi__channel_psi(&f->ch, (i0 + i) * c, (j0 + j) * c, NULL);
         ASSERT_OK(ihi__ice_remove_disc(f, cx, cy, r));
-        const int32_t nb = f->log[(uint32_t)f->commits % IHI__COMMIT_LOG].n;
-        const double(*box)[4] = f->log[(uint32_t)f->commits % IHI__COMMIT_LOG].box;
+        const int32_t nb = f->log[f->version % IHI__COMMIT_LOG].n;
+        const double(*box)[4] = f->log[f->version % IHI__COMMIT_LOG].box;
         assert_true(nb >= 1);
         for (int32_t j = 0; j < nj; j++)
             for (int32_t i = 0; i < ni; i++) {
@@ -244,6 +299,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(commit_at_a_sample_is_seen, setup, teardown),
         cmocka_unit_test_setup_teardown(distant_commit_reads_nothing_again, setup, teardown),
         cmocka_unit_test_setup_teardown(log_overrun_forgets_the_deadlines, setup, teardown),
+        cmocka_unit_test_setup_teardown(commit_memo_serves_only_its_pose_and_field, setup,
+                                        teardown),
         cmocka_unit_test_setup_teardown(random_commits_never_change_a_result, setup, teardown),
         cmocka_unit_test_setup_teardown(logged_boxes_hold_every_changed_value, setup, teardown),
         cmocka_unit_test_setup_teardown(opening_angle_samples_exact, setup, teardown),
