@@ -187,8 +187,10 @@ static int commits_miss(const ihi_ice_field *f, uint32_t since, const double b[4
 
 /* Every third point is looked up; a point between is decided by a looked-up
  * neighbour whose |psi| exceeds LIP times their distance (plus the rounding
- * slack), which the Lipschitz bound makes exact, and looked up otherwise. */
-int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double y, double rho, ihi__lookup *lk)
+ * slack), which the Lipschitz bound makes exact, and looked up otherwise, after
+ * every point so decided and only while the outcome of count >= need is open. */
+int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double y, double rho, int need,
+                            ihi__lookup *lk)
 {
     const double qslack = 2.0 * f->ch.q;
     enum { N = IHI__THETA_SAMPLES, STRIDE = 3 };
@@ -203,20 +205,37 @@ int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double y, double r
     /* chords to the looked-up points one and two steps away */
     const double d1 = LIP * 2.0 * rho * sin(IHI__PI / N) + qslack;
     const double d2 = LIP * 2.0 * rho * sin(2.0 * IHI__PI / N) + qslack;
+    int open[N - N / STRIDE], nopen = 0;
     for (int m = 0; m < N / STRIDE; m++) {
         double lo = pv[m], hi = pv[(m + 1) % (N / STRIDE)];
         for (int o = 1; o < STRIDE; o++) {
-            int k = m * STRIDE + o;
             double near = o == 1 ? lo : hi, far = o == 1 ? hi : lo; /* one and two steps away */
             if (near > d1 || far > d2)
                 in++;
-            else if (!(near < -d1 || far < -d2) &&
-                     ihi__channel_psi(&f->ch, x + rho * theta_dir[k][0],
-                                      y + rho * theta_dir[k][1], lk) > 0.0)
-                in++;
+            else if (!(near < -d1 || far < -d2))
+                open[nopen++] = m * STRIDE + o;
         }
     }
+    for (int u = 0; u < nopen; u++) {
+        if (need <= N && (in >= need || in + (nopen - u) < need))
+            break; /* settled */
+        int k = open[u];
+        in += ihi__channel_psi(&f->ch, x + rho * theta_dir[k][0], y + rho * theta_dir[k][1],
+                               lk) > 0.0;
+    }
     return in;
+}
+
+/* The bending capacity for an opening angle of count samples in ice, by the
+ * expressions of the evaluation (it must give the same bits). */
+static double capacity_of(int count, double pf_pi, double min_angle)
+{
+    double theta = 2.0 * IHI__PI * count / IHI__THETA_SAMPLES;
+    if (theta > IHI__PI)
+        theta = IHI__PI; /* a concave (re-entrant) edge fails like a straight one */
+    if (theta < min_angle)
+        theta = min_angle;
+    return pf_pi * ihi__sq(theta / IHI__PI);
 }
 
 int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
@@ -438,6 +457,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
          * nearest edge point, then theta = 2 pi x the fraction of a small circle around it that
          * lies in ice (pi for a straight edge, the wedge angle at a horn between two cusps) */
         double theta = IHI__PI;
+        int decided = -1; /* whether the zone fails, when the count decided it */
         double sfz = area > 0.0 ? sf_sum / area : 1.0;
         double pf_pi = pr->bending_coefficient * d->flexural_strength * sfz * zn->h * zn->h;
         double pf_min = pf_pi * ihi__sq(pr->min_opening_angle / IHI__PI);
@@ -454,7 +474,22 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             int32_t ia = zn->first, ib = (zn->first + zn->count - 1) % n;
             double chx = T[ib].px - T[ia].px, chy = T[ib].py - T[ia].py;
             double rho = maxd(3.0 * f->ch.c, 0.5 * sqrt(chx * chx + chy * chy));
-            int in = ihi__ice_samples_in_ice(f, ex, ey, rho, &lk);
+            /* a commit needs only whether the zone fails: whether the count is at most the
+             * largest that still fails, need - 1 (the capacity grows with the count) */
+            int need = IHI__THETA_SAMPLES + 1; /* a query: the count itself */
+            if (failure != IHI__EVAL_QUERY) {
+                double zf = zn->fv, amin = pr->min_opening_angle;
+                int k = (int)(0.5 * IHI__THETA_SAMPLES * sqrt(zf / pf_pi)); /* a first guess */
+                k = k < 0 ? 0 : (k > IHI__THETA_SAMPLES ? IHI__THETA_SAMPLES : k);
+                while (k < IHI__THETA_SAMPLES && zf >= capacity_of(k + 1, pf_pi, amin))
+                    k++;
+                while (k >= 0 && !(zf >= capacity_of(k, pf_pi, amin)))
+                    k--;
+                need = zf > 0.0 ? k + 1 : 0;
+            }
+            int in = ihi__ice_samples_in_ice(f, ex, ey, rho, need, &lk);
+            if (failure != IHI__EVAL_QUERY)
+                decided = in < need; /* the count itself may be partial */
             theta = 2.0 * IHI__PI * in / IHI__THETA_SAMPLES;
             if (theta > IHI__PI)
                 theta = IHI__PI; /* a concave (re-entrant) edge fails like a straight one */
@@ -463,7 +498,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             theta = pr->min_opening_angle;
         zn->theta = theta;
         zn->pf = pf_pi * ihi__sq(theta / IHI__PI);
-        zn->failing = failure && zn->fv >= zn->pf && zn->fv > 0.0;
+        zn->failing = decided >= 0 ? decided : failure && zn->fv >= zn->pf && zn->fv > 0.0;
         out->vertical_force += fv;
         if (zn->failing)
             out->failing_zones++;

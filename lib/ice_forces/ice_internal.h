@@ -166,10 +166,12 @@ IHI__HIDDEN int32_t ihi__ice_apply(ihi_ice_field *f);
 IHI__HIDDEN void ihi__ice_discard(ihi_ice_field *f);
 /* Samples of the circle that measures the edge opening angle, and how many of
  * them, at 2 pi (k + 0.5) / IHI__THETA_SAMPLES on the circle (x, y, rho),
- * lie in ice (psi > 0): the count of looking each one up. */
+ * lie in ice (psi > 0): the count of looking each one up when need exceeds
+ * IHI__THETA_SAMPLES; otherwise counted only until count >= need is settled,
+ * so that the result is >= need exactly when the full count is. */
 #define IHI__THETA_SAMPLES 24
 IHI__HIDDEN int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double y, double rho,
-                                        ihi__lookup *lk);
+                                        int need, ihi__lookup *lk);
 
 /* Break a disc out of the ice as one commit (the shapes pending are applied
  * with it). */

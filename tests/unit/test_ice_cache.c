@@ -265,14 +265,62 @@ static void opening_angle_samples_exact(void **state)
             want += ihi__channel_psi(&f->ch, cx + rho * cos(a), cy + rho * sin(a), NULL) > 0.0;
         }
         ihi__lookup lk = {0};
-        int got = ihi__ice_samples_in_ice(f, cx, cy, rho, &lk);
+        int got = ihi__ice_samples_in_ice(f, cx, cy, rho, IHI__THETA_SAMPLES + 1, &lk);
         if (got != want)
             fail_msg("circle (%g, %g, %g): %d samples in ice, looking each up gives %d", cx, cy,
                      rho, got, want);
         partial += want > 0 && want < IHI__THETA_SAMPLES;
         assert_true(lk.work <= 4 * IHI__THETA_SAMPLES);
+        /* counted only until count >= need is settled: the same outcome for every need */
+        for (int need = 0; need <= IHI__THETA_SAMPLES + 1; need++) {
+            int part = ihi__ice_samples_in_ice(f, cx, cy, rho, need, NULL);
+            if ((part >= need) != (want >= need) || part > want)
+                fail_msg("circle (%g, %g, %g), need %d: %d counted, %d in all", cx, cy, rho,
+                         need, part, want);
+        }
     }
     assert_true(partial > 500); /* most circles cross an edge */
+}
+
+/* A commit counts the opening angle's samples only until the zone's failure is
+ * settled; it must fail the zones that a query, counting every sample, fails. */
+static void commit_fails_the_zones_a_query_fails(void **state)
+{
+    fixture *fx = *state;
+    ihi_ice_field *f = fx->field;
+    ASSERT_OK(ihi__ice_scratch(f, fx->hull->n_nodes));
+    uint64_t x = 0x9e3779b97f4a7c15ULL;
+    int32_t zones = 0, failing = 0;
+    for (int k = 0; k < 400; k++) {
+        double u[3];
+        for (int m = 0; m < 3; m++) {
+            x ^= x >> 12, x ^= x << 25, x ^= x >> 27;
+            u[m] = (double)((x * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
+        }
+        if (k % 20 == 0) /* a scalloped edge ahead of the bow */
+            ASSERT_OK(ihi__ice_remove_disc(f, 75.0 + 10.0 * u[0], -12.0 + 24.0 * u[1],
+                                           0.5 + 2.0 * u[2]));
+        ihi_state st = fx->st;
+        st.x0 = 8.0 * u[0], st.y0 = -3.0 + 6.0 * u[1], st.psi = 0.3 * (u[2] - 0.5);
+        ihi_ice_forces q = {.struct_size = sizeof q}, c = {.struct_size = sizeof c};
+        int32_t nq, nc;
+        ASSERT_OK(ihi__ice_evaluate(f, fx->hull, &st, NULL, IHI__EVAL_QUERY, &q, &nq));
+        int32_t fail_q[64] = {0};
+        assert_true(nq <= 64);
+        for (int32_t z = 0; z < nq; z++)
+            fail_q[z] = f->zones[z].failing;
+        ASSERT_OK(ihi__ice_evaluate(f, fx->hull, &st, NULL, IHI__EVAL_COMMIT, &c, &nc));
+        assert_int_equal(nc, nq);
+        for (int32_t z = 0; z < nc; z++) {
+            if (f->zones[z].failing != fail_q[z])
+                fail_msg("pose %d zone %d: the commit says %d, the query %d", k, (int)z,
+                         (int)f->zones[z].failing, (int)fail_q[z]);
+            failing += fail_q[z];
+        }
+        zones += nc;
+    }
+    print_message("%d zones, %d failing\n", (int)zones, (int)failing);
+    assert_true(failing > 20 && failing < zones - 20); /* both outcomes, often */
 }
 
 static void opening_angle_edge_and_corner(void **state)
@@ -285,11 +333,12 @@ static void opening_angle_edge_and_corner(void **state)
     ASSERT_OK(ihi_ice_field_create(&fd, &f));
     double rho = 4.0 * f->ch.c;
     /* a point on the straight edge: half the circle */
-    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 1.7, rho, NULL), IHI__THETA_SAMPLES / 2);
+    const int all = IHI__THETA_SAMPLES + 1; /* count every sample */
+    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 1.7, rho, all, NULL), IHI__THETA_SAMPLES / 2);
     /* break out everything below y = 0.1: a right-angled corner of ice at (0.3, 0.1) */
     for (double bx = -40.0; bx <= 40.0; bx += 1.0)
         ASSERT_OK(ihi__ice_remove_disc(f, bx, -39.9, 40.0));
-    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 0.1, rho, NULL), IHI__THETA_SAMPLES / 4);
+    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 0.1, rho, all, NULL), IHI__THETA_SAMPLES / 4);
     ihi_ice_field_destroy(f);
 }
 
@@ -304,6 +353,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(random_commits_never_change_a_result, setup, teardown),
         cmocka_unit_test_setup_teardown(logged_boxes_hold_every_changed_value, setup, teardown),
         cmocka_unit_test_setup_teardown(opening_angle_samples_exact, setup, teardown),
+        cmocka_unit_test_setup_teardown(commit_fails_the_zones_a_query_fails, setup, teardown),
         cmocka_unit_test(opening_angle_edge_and_corner),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
