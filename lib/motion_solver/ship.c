@@ -652,19 +652,25 @@ static kinematics kinematics_of(const ihi_ship *s, const ihi_state *st)
 /* The propeller's rps (solved for in the power and thrust modes), wake
  * fraction and advance speed at a state. */
 static double prop_rps(const ihi_ship *s, const ihi_state *st, const kinematics *k, double *w,
-                       double *va)
+                       double *va, ihi__rps_memo *memo)
 {
     *w = ihi__prop_wake(&s->prop, k->beta_fwd, k->r_prime);
     *va = st->u * (1.0 - *w);
-    if (s->prop_mode == IHI_PROPULSION_POWER)
-        return ihi__prop_rps_for_power(&s->prop, *va, s->prop_value); /* per propeller */
-    if (s->prop_mode == IHI_PROPULSION_THRUST)
-        return ihi__prop_rps_for_thrust(&s->prop, *va, s->prop_value);
-    return st->rps;
+    if (s->prop_mode != IHI_PROPULSION_POWER && s->prop_mode != IHI_PROPULSION_THRUST)
+        return st->rps;
+    if (memo && memo->ok && memo->mode == s->prop_mode && memcmp(&memo->va, va, sizeof *va) == 0 &&
+        memcmp(&memo->value, &s->prop_value, sizeof s->prop_value) == 0)
+        return memo->n; /* the same solve, bit for bit */
+    double n = s->prop_mode == IHI_PROPULSION_POWER
+                   ? ihi__prop_rps_for_power(&s->prop, *va, s->prop_value) /* per propeller */
+                   : ihi__prop_rps_for_thrust(&s->prop, *va, s->prop_value);
+    if (memo)
+        *memo = (ihi__rps_memo){1, s->prop_mode, *va, s->prop_value, n};
+    return n;
 }
 
 int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_cache *cache,
-                       const ihi_state *st, ihi_forces *f)
+                       ihi__rps_memo *memo, const ihi_state *st, ihi_forces *f)
 {
     uint32_t size = f->struct_size;
     memset(f, 0, sizeof *f);
@@ -684,7 +690,7 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
     ihi__prop_out po = {0};
     double n = 0.0, w = 0.0, va = u;
     if (pd->count > 0) {
-        n = prop_rps(s, st, &km, &w, &va);
+        n = prop_rps(s, st, &km, &w, &va, memo);
         ihi__prop_eval(&s->prop, n, va, &po);
         f->propeller[0] = pd->count * (1.0 - s->prop.t) * po.thrust;
     }
@@ -788,7 +794,7 @@ int32_t ihi_ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice
         if (st)
             return st;
     }
-    return ihi__ship_eval(s, ice, NULL, state ? state : &s->st, out);
+    return ihi__ship_eval(s, ice, NULL, NULL, state ? state : &s->st, out);
 }
 
 int32_t ihi_ship_query_forces(const ihi_ship *s, const ihi_state *state, ihi_forces *out)
@@ -830,7 +836,8 @@ static int32_t deriv(double t, const double *y, double *dy, void *ctx)
     ihi_state st;
     stage_state(c, t, y, &st);
     ihi_forces f = {.struct_size = sizeof f};
-    int32_t rc = ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &st, &f);
+    int32_t rc =
+        ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &c->s->rps_memo, &st, &f);
     if (rc)
         return rc;
     double cp = cos(st.psi), sp = sin(st.psi);
@@ -878,7 +885,7 @@ static int32_t advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_sta
     if (s->def.propeller.count > 0 && s->prop_mode != IHI_PROPULSION_RPS) {
         kinematics km = kinematics_of(s, nst); /* n depends on the inflow only */
         double w, va;
-        nst->rps = prop_rps(s, nst, &km, &w, &va);
+        nst->rps = prop_rps(s, nst, &km, &w, &va, &s->rps_memo);
     }
     return IHI_OK;
 }
@@ -1003,11 +1010,11 @@ int32_t ihi_ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps)
     double lo = 0.0, hi = s->def.propeller.max_rps;
     ihi_forces f = {.struct_size = sizeof f};
     st.rps = hi;
-    if (ihi__ship_eval(&tmp, NULL, NULL, &st, &f) != IHI_OK || f.total[0] < 0.0)
+    if (ihi__ship_eval(&tmp, NULL, NULL, NULL, &st, &f) != IHI_OK || f.total[0] < 0.0)
         return IHI_ERR_NO_CONVERGENCE;
     for (int it = 0; it < 200 && hi - lo > 1e-13 * s->def.propeller.max_rps; it++) {
         st.rps = 0.5 * (lo + hi);
-        if (ihi__ship_eval(&tmp, NULL, NULL, &st, &f) != IHI_OK)
+        if (ihi__ship_eval(&tmp, NULL, NULL, NULL, &st, &f) != IHI_OK)
             return IHI_ERR_NO_CONVERGENCE;
         if (f.total[0] < 0.0)
             lo = st.rps;

@@ -11,6 +11,14 @@
 #include "propulsion/propulsion.h"
 #include "resistance/resistance.h"
 
+/* The propeller's rps last solved for (power or thrust mode) and its inputs:
+ * a step's first stage is at the state its previous step ended at, so it
+ * solves for the same advance speed and order again. */
+typedef struct ihi__rps_memo {
+    int32_t ok, mode;
+    double va, value, n;
+} ihi__rps_memo;
+
 struct ihi_ship {
     ihi_allocator alloc;
     ihi_hull *hull;
@@ -30,13 +38,16 @@ struct ihi_ship {
     double ext[3];
     int32_t busy;            /* inside a user callback */
     ihi__panel_cache cache;  /* open-water margins of the panels (ice only) */
+    ihi__rps_memo rps_memo;  /* the last rps solved for while stepping */
     char err[IHI__MSG_CAP];
 };
 
 /* Forces and accelerations at a full state (actuators included), in an ice
- * field or open water (ice NULL). */
+ * field or open water (ice NULL). The panel cache and the rps memo are the
+ * stepping ship's own (NULL for a query, which must not write the ship). */
 IHI__HIDDEN int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice,
-                                   ihi__panel_cache *cache, const ihi_state *st, ihi_forces *f);
+                                   ihi__panel_cache *cache, ihi__rps_memo *memo,
+                                   const ihi_state *st, ihi_forces *f);
 
 /* One step (in the field when ice is not NULL); the panel cache carries over
  * from the ship's previous steps in the same field. */
