@@ -35,6 +35,7 @@ ihi_api_test(test_bad_input)
 ihi_api_test(test_degenerate)
 ihi_api_test(test_def_fields)
 ihi_internal_test(test_ice_cache)
+ihi_internal_test(test_core_internal)
 add_test(NAME bad_input_covers_header
          COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/ihi
                  -DTABLE=${CMAKE_CURRENT_SOURCE_DIR}/unit/test_bad_input.c

@@ -66,4 +66,17 @@ static inline double ihi__clampd(double x, double lo, double hi)
 }
 static inline double ihi__deg(double d) { return d * (IHI__PI / 180.0); }
 
+/* Whether the n values (a multiple of 4) are all finite, without a branch per value: x - x is
+ * 0 for a finite x and NaN for a NaN or an infinity, and a NaN survives the sums. (Not valid
+ * under -ffinite-math-only, which the build never sets.) */
+static inline int ihi__all_finite4(const double *v, size_t n)
+{
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    for (size_t i = 0; i + 4 <= n; i += 4) {
+        a0 += v[i] - v[i], a1 += v[i + 1] - v[i + 1];
+        a2 += v[i + 2] - v[i + 2], a3 += v[i + 3] - v[i + 3];
+    }
+    return a0 + a1 + a2 + a3 == 0.0;
+}
+
 #endif

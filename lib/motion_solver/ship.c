@@ -773,12 +773,11 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
             f->effective_power * (1.0 - w) / ((1.0 - s->prop.t) * eta0 * s->prop.eta_r * pd->eta_s);
     }
     f->rudder_angle = st->rudder;
-    const double *all = f->hull;
-    size_t nvals = (size_t)((&f->ice_clearing[2] - all) + 1);
-    for (size_t i = 0; i < nvals; i++)
-        if (!isfinite(all[i]))
-            return IHI_ERR_STEP_FAILED;
-    return IHI_OK;
+    /* every double from hull[0] to ice_clearing[2] */
+    enum { NVALS = (offsetof(ihi_forces, ice_clearing) - offsetof(ihi_forces, hull)) /
+                       sizeof(double) + 3 };
+    _Static_assert(NVALS % 4 == 0, "the check takes the values four at a time");
+    return ihi__all_finite4(f->hull, NVALS) ? IHI_OK : IHI_ERR_STEP_FAILED;
 }
 
 int32_t ihi_ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,
