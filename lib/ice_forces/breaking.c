@@ -388,7 +388,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     double F[3] = {0.0, 0.0, 0.0};
     for (int32_t z = 0; z < nz; z++) {
         ihi__zone *zn = &Z[z];
-        double hsum = 0.0, area = 0.0;
+        double hsum = 0.0, area = 0.0, zlen = 0.0;
         /* the zone's panels, first .. first + count - 1 round the waterline (no % per panel) */
         for (int32_t k = 0, i = zn->first; k < zn->count; k++, i = i + 1 == n ? 0 : i + 1) {
             ihi__node_tmp *t = &T[i];
@@ -404,10 +404,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             t->area = lc * w[i].length;
             area += t->area;
             hsum += h * w[i].length;
-        }
-        double zlen = 0.0;
-        for (int32_t k = 0, i = zn->first; k < zn->count; k++, i = i + 1 == n ? 0 : i + 1)
             zlen += w[i].length;
+        }
         zn->h = hsum / zlen;
         zn->area = area;
         double cx = 0.0, cy = 0.0, vn = 0.0, fv = 0.0, sf_sum = 0.0;
@@ -529,12 +527,10 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         const int32_t *sp = cache->sp;
         const uint32_t now = f->version;
         for (int32_t j0 = 0, blk = 0; j0 < cache->ns; j0 += IHI__BLOCK, blk++) {
-            int32_t nq = j0 + IHI__BLOCK < cache->ns ? IHI__BLOCK : cache->ns - j0;
-            unsigned inm = cache->inm[blk];
             uint32_t qgb = cache->qgb[blk];
-            cache->skip[blk] = 0;
+            unsigned inm = cache->inm[blk];
             if (St + Sr * cache->brc[blk] < cache->kbs[blk] &&
-                (!inm || qgb == now || commits_miss(f, qgb, cache->bbs + 4 * blk, 0.0))) {
+                (qgb == now || !inm || commits_miss(f, qgb, cache->bbs + 4 * blk, 0.0))) {
                 /* every sample still where it was: inside ice, or in open water where only a
                  * panel in ice itself counts (added below from the contact list) */
                 covered += cache->nin[blk];
@@ -542,6 +538,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 cache->skip[blk] = 1;
                 continue;
             }
+            cache->skip[blk] = 0;
+            int32_t nq = j0 + IHI__BLOCK < cache->ns ? IHI__BLOCK : cache->ns - j0;
             double kmin = INFINITY, bb[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
             unsigned inm_was = inm;
             int32_t nin = 0;
