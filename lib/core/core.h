@@ -66,6 +66,19 @@ static inline double ihi__clampd(double x, double lo, double hi)
 }
 static inline double ihi__deg(double d) { return d * (IHI__PI / 180.0); }
 
+/* The index of the lowest set bit of x != 0. */
+static inline int ihi__ctz64(uint64_t x)
+{
+#if defined(__GNUC__)
+    return __builtin_ctzll(x);
+#else
+    int k = 0;
+    while (!(x & 1u))
+        x >>= 1, k++;
+    return k;
+#endif
+}
+
 /* Whether the n values (a multiple of 4) are all finite, without a branch per value: x - x is
  * 0 for a finite x and NaN for a NaN or an infinity, and a NaN survives the sums. (Not valid
  * under -ffinite-math-only, which the build never sets.) */

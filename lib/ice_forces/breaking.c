@@ -327,31 +327,39 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 FL[i] = 1, CL[ncontact++] = i;
         }
     } else {
-        for (int32_t b0 = 0, blk = 0; b0 < n; b0 += IHI__BLOCK, blk++) {
-            if (St + Sr * cache->br[blk] < cache->kb[blk])
-                continue; /* the whole block is provably still in open water */
-            int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n;
-            double kmin = INFINITY;
-            for (int32_t i = b0; i < b1; i++) {
-                double base_k = St + Sr * cache->r[i];
-                if (base_k < cache->k[i]) { /* provably still in open water */
+        /* the blocks due, 64 at a time as bits (no branch per block), then each in order */
+        for (int32_t g0 = 0; g0 < cache->nb; g0 += 64) {
+            int32_t g1 = g0 + 64 < cache->nb ? g0 + 64 : cache->nb;
+            uint64_t due = 0;
+            for (int32_t blk = g0; blk < g1; blk++) /* else provably still in open water */
+                due |= (uint64_t)!(St + Sr * cache->br[blk] < cache->kb[blk]) << (blk - g0);
+            for (; due; due &= due - 1) {
+                int32_t blk = g0 + ihi__ctz64(due), b0 = blk * IHI__BLOCK;
+                int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n;
+                unsigned pdue = 0; /* the panels due, as bits; the others provably still in
+                                    * open water */
+                for (int32_t i = b0; i < b1; i++)
+                    pdue |= (unsigned)!(St + Sr * cache->r[i] < cache->k[i]) << (i - b0);
+                for (; pdue; pdue &= pdue - 1) {
+                    int32_t i = b0 + ihi__ctz64(pdue);
+                    double base_k = St + Sr * cache->r[i];
+                    double px = s->x0 + w[i].x * c - w[i].y * sn;
+                    double py = s->y0 + w[i].x * sn + w[i].y * c;
+                    double psi = ihi__channel_psi(&f->ch, px, py, &lk);
+                    cache->k[i] = psi < -qslack ? base_k + (-psi - qslack) * INV_LIP : -INFINITY;
+                    if (psi > 0.0) {
+                        /* only the panels in contact are read further on a cached evaluation */
+                        ihi__node_tmp *t = &T[i];
+                        t->area = t->fcr = t->fv = t->vn = t->h = 0.0;
+                        t->px = px, t->py = py, t->d = psi;
+                        FL[i] = 1, CL[ncontact++] = i;
+                    }
+                }
+                double kmin = INFINITY;
+                for (int32_t i = b0; i < b1; i++)
                     kmin = mind(kmin, cache->k[i] + Sr * (cache->br[blk] - cache->r[i]));
-                    continue;
-                }
-                double px = s->x0 + w[i].x * c - w[i].y * sn;
-                double py = s->y0 + w[i].x * sn + w[i].y * c;
-                double psi = ihi__channel_psi(&f->ch, px, py, &lk);
-                cache->k[i] = psi < -qslack ? base_k + (-psi - qslack) * INV_LIP : -INFINITY;
-                kmin = mind(kmin, cache->k[i] + Sr * (cache->br[blk] - cache->r[i]));
-                if (psi > 0.0) {
-                    /* only the panels in contact are read further on a cached evaluation */
-                    ihi__node_tmp *t = &T[i];
-                    t->area = t->fcr = t->fv = t->vn = t->h = 0.0;
-                    t->px = px, t->py = py, t->d = psi;
-                    FL[i] = 1, CL[ncontact++] = i;
-                }
+                cache->kb[blk] = kmin;
             }
-            cache->kb[blk] = kmin;
         }
     }
     /* 2. contact zones: cyclic runs of panels in ice, in the order of a walk that starts after
@@ -526,73 +534,86 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         looked = cache->ns;
         const int32_t *sp = cache->sp;
         const uint32_t now = f->version;
-        for (int32_t j0 = 0, blk = 0; j0 < cache->ns; j0 += IHI__BLOCK, blk++) {
-            uint32_t qgb = cache->qgb[blk];
-            unsigned inm = cache->inm[blk];
-            if (St + Sr * cache->brc[blk] < cache->kbs[blk] &&
-                (qgb == now || !inm || commits_miss(f, qgb, cache->bbs + 4 * blk, 0.0))) {
-                /* every sample still where it was: inside ice, or in open water where only a
-                 * panel in ice itself counts (added below from the contact list) */
-                covered += cache->nin[blk];
-                cache->qgb[blk] = now;
-                cache->skip[blk] = 1;
-                continue;
-            }
-            cache->skip[blk] = 0;
-            int32_t nq = j0 + IHI__BLOCK < cache->ns ? IHI__BLOCK : cache->ns - j0;
-            double kmin = INFINITY, bb[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
-            unsigned inm_was = inm;
-            int32_t nin = 0;
-            inm = 0;
-            for (int32_t q = 0; q < nq; q++) {
-                int32_t j = j0 + q, i = sp[j];
-                double base_k = St + Sr * cache->rc[j];
-                double rs = Sr * (cache->brc[blk] - cache->rc[j]); /* see the panel blocks */
-                /* the commits checked since its lookup: for the block's box, if it was in ice
-                 * then and the box was checked later (the box holds its disc) */
-                uint32_t since = cache->qg[j];
-                if ((inm_was >> q & 1u) && now - qgb < now - since)
-                    since = qgb;
-                int in_ice = base_k < cache->ki[j] &&
-                             (since == now ||
-                              commits_miss(f, since,
-                                           (const double[4]){cache->ix[j], cache->iy[j],
-                                                             cache->ix[j], cache->iy[j]},
-                                           cache->ir[j]));
-                if (in_ice) {
-                    cache->qg[j] = now;
-                } else if (FL[i] || base_k < cache->kc[j]) {
-                    /* in ice itself, or the sample still in open water */
-                    covered += FL[i];
-                    kmin = mind(kmin, base_k < cache->kc[j] ? cache->kc[j] + rs : -INFINITY);
-                    continue;
+        for (int32_t g0 = 0; g0 < cache->nsb; g0 += 64) {
+            int32_t g1 = g0 + 64 < cache->nsb ? g0 + 64 : cache->nsb;
+            /* the blocks whose deadline holds, as bits (no branch per block) */
+            uint64_t hold = 0, enter = 0;
+            for (int32_t blk = g0; blk < g1; blk++)
+                hold |= (uint64_t)(St + Sr * cache->brc[blk] < cache->kbs[blk]) << (blk - g0);
+            enter = ~hold & (g1 - g0 == 64 ? ~0ULL : (1ULL << (g1 - g0)) - 1);
+            for (; hold; hold &= hold - 1) {
+                int32_t blk = g0 + ihi__ctz64(hold);
+                uint32_t qgb = cache->qgb[blk];
+                if (qgb == now || !cache->inm[blk] ||
+                    commits_miss(f, qgb, cache->bbs + 4 * blk, 0.0)) {
+                    /* every sample still where it was: inside ice, or in open water where only
+                     * a panel in ice itself counts (added below from the contact list) */
+                    covered += cache->nin[blk];
+                    cache->qgb[blk] = now;
+                    cache->skip[blk] = 1;
                 } else {
-                    double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
-                    double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c;
-                    double psi = ihi__channel_psi(&f->ch, ex, ey, &lk);
-                    cache->kc[j] = psi < -qslack ? base_k + (-psi - qslack) * INV_LIP : -INFINITY;
-                    cache->ki[j] = psi > qslack ? base_k + (psi - qslack) * INV_LIP : -INFINITY;
-                    cache->ix[j] = ex, cache->iy[j] = ey;
-                    cache->ir[j] = psi > qslack ? (psi - qslack) * INV_LIP : 0.0;
-                    cache->qg[j] = now;
-                    if (!(psi > qslack)) {
-                        covered += psi > 0.0 || FL[i];
-                        kmin = mind(kmin, cache->kc[j] + rs);
-                        continue;
-                    }
+                    enter |= 1ULL << (blk - g0);
                 }
-                covered++; /* inside ice */
-                inm |= 1u << q, nin++;
-                kmin = mind(kmin, cache->ki[j] + rs);
-                double R = cache->ir[j];
-                bb[0] = mind(bb[0], cache->ix[j] - R), bb[1] = mind(bb[1], cache->iy[j] - R);
-                bb[2] = maxd(bb[2], cache->ix[j] + R), bb[3] = maxd(bb[3], cache->iy[j] + R);
             }
-            cache->kbs[blk] = kmin;
-            cache->inm[blk] = inm;
-            cache->nin[blk] = nin;
-            cache->qgb[blk] = now;
-            memcpy(cache->bbs + 4 * blk, bb, sizeof bb);
+            for (; enter; enter &= enter - 1) {
+                int32_t blk = g0 + ihi__ctz64(enter), j0 = blk * IHI__BLOCK;
+                cache->skip[blk] = 0;
+                int32_t nq = j0 + IHI__BLOCK < cache->ns ? IHI__BLOCK : cache->ns - j0;
+                double kmin = INFINITY, bb[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+                unsigned inm_was = cache->inm[blk], inm = 0;
+                uint32_t qgb = cache->qgb[blk];
+                int32_t nin = 0;
+                for (int32_t q = 0; q < nq; q++) {
+                    int32_t j = j0 + q, i = sp[j];
+                    double base_k = St + Sr * cache->rc[j];
+                    double rs = Sr * (cache->brc[blk] - cache->rc[j]); /* see the panel blocks */
+                    /* the commits checked since its lookup: for the block's box, if it was in ice
+                     * then and the box was checked later (the box holds its disc) */
+                    uint32_t since = cache->qg[j];
+                    if ((inm_was >> q & 1u) && now - qgb < now - since)
+                        since = qgb;
+                    int in_ice = base_k < cache->ki[j] &&
+                                 (since == now ||
+                                  commits_miss(f, since,
+                                               (const double[4]){cache->ix[j], cache->iy[j],
+                                                                 cache->ix[j], cache->iy[j]},
+                                               cache->ir[j]));
+                    if (in_ice) {
+                        cache->qg[j] = now;
+                    } else if (FL[i] || base_k < cache->kc[j]) {
+                        /* in ice itself, or the sample still in open water */
+                        covered += FL[i];
+                        kmin = mind(kmin, base_k < cache->kc[j] ? cache->kc[j] + rs : -INFINITY);
+                        continue;
+                    } else {
+                        double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
+                        double ex = s->x0 + qx * c - qy * sn, ey = s->y0 + qx * sn + qy * c;
+                        double psi = ihi__channel_psi(&f->ch, ex, ey, &lk);
+                        double mo = (-psi - qslack) * INV_LIP, mi = (psi - qslack) * INV_LIP;
+                        cache->kc[j] = psi < -qslack ? base_k + mo : -INFINITY;
+                        cache->ki[j] = psi > qslack ? base_k + mi : -INFINITY;
+                        cache->ix[j] = ex, cache->iy[j] = ey;
+                        cache->ir[j] = psi > qslack ? mi : 0.0;
+                        cache->qg[j] = now;
+                        if (!(psi > qslack)) {
+                            covered += psi > 0.0 || FL[i];
+                            kmin = mind(kmin, cache->kc[j] + rs);
+                            continue;
+                        }
+                    }
+                    covered++; /* inside ice */
+                    inm |= 1u << q, nin++;
+                    kmin = mind(kmin, cache->ki[j] + rs);
+                    double R = cache->ir[j];
+                    bb[0] = mind(bb[0], cache->ix[j] - R), bb[1] = mind(bb[1], cache->iy[j] - R);
+                    bb[2] = maxd(bb[2], cache->ix[j] + R), bb[3] = maxd(bb[3], cache->iy[j] + R);
+                }
+                cache->kbs[blk] = kmin;
+                cache->inm[blk] = inm;
+                cache->nin[blk] = nin;
+                cache->qgb[blk] = now;
+                memcpy(cache->bbs + 4 * blk, bb, sizeof bb);
+            }
         }
         for (int32_t k = 0; k < ncontact; k++) { /* panels in ice in the skipped blocks */
             int32_t j = cache->sj[CL[k]];
