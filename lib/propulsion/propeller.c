@@ -53,10 +53,46 @@ void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *
     *kq = q;
 }
 
+/* K_T (torque 0) or K_Q (torque 1) at J, without the Reynolds correction (no speed). */
+static double coefficient(const ihi__prop *p, double j, int torque)
+{
+    double kt, kq;
+    ihi__prop_kt_kq(p, j, 0.0, 0.0, &kt, &kq);
+    return torque ? kq : kt;
+}
+
+/* The smallest J in (0, 5] where the coefficient is below -1e-12 (so that it is
+ * negative there whatever the rounding of J), or +inf: a scan, then bisection. */
+static double zero_crossing(const ihi__prop *p, int torque)
+{
+    const double below = -1e-12, step = 0.005;
+    if (!(coefficient(p, 0.0, torque) > below))
+        return INFINITY; /* negative at the bollard: no forward crossing to find */
+    for (double a = 0.0; a < 5.0; a += step) {
+        double b = a + step;
+        if (coefficient(p, b, torque) < below) {
+            for (int it = 0; it < 80 && b - a > 1e-15; it++) {
+                double m = 0.5 * (a + b);
+                if (coefficient(p, m, torque) < below)
+                    b = m;
+                else
+                    a = m;
+            }
+            return b;
+        }
+    }
+    return INFINITY;
+}
+
 void ihi__prop_prepare(ihi__prop *p)
 {
     if (p->d.model == IHI_PROPELLER_BSERIES)
         ihi__bseries_cubic(p->d.pitch_ratio, p->d.area_ratio, p->d.blades, p->ktc, p->kqc);
+    p->j0t = p->j0q = INFINITY;
+    if (p->d.count > 0) {
+        p->j0t = zero_crossing(p, 0);
+        p->j0q = zero_crossing(p, 1);
+    }
 }
 
 double ihi__prop_wake(const ihi__prop *p, double beta, double r_prime)
@@ -110,6 +146,55 @@ static double g_of(const ihi__prop *p, double n, double va, int power)
     return power ? 2.0 * IHI__PI * n * o.torque / p->eta_r : o.thrust;
 }
 
+/* The delivered power per propeller at n > 0 and its slope dP/dn, for the
+ * B-series cubic K_Q(J) without the Reynolds correction: P = c n^3 K_Q(J),
+ * J = va / (n D), so dP/dn = c n^2 (3 K_Q - J K_Q'(J)). */
+static void power_and_slope(const ihi__prop *p, double n, double va, double *g, double *dg)
+{
+    double D = p->d.diameter, D4 = D * D * D * D;
+    double j = va > 0.0 ? va / (n * D) : 0.0, kq;
+    ihi__prop_kt_kq(p, j, va, n, NULL, &kq);
+    const double *q = p->kqc;
+    double dkq = q[1] + j * (2.0 * q[2] + j * 3.0 * q[3]);
+    double c = 2.0 * IHI__PI * p->rho * D4 * D / p->eta_r;
+    *g = c * n * n * n * kq;
+    *dg = c * n * n * (3.0 * kq - j * dkq);
+}
+
+/* Newton's method on the power, kept inside the bracket [lo, hi] (bisection
+ * when a step leaves it), from the point where the power would be reached if
+ * K_Q held its value at nmax (P ~ n^3): three evaluations, as a rule. */
+static double solve_power_newton(const ihi__prop *p, double va, double target, double pmax,
+                                 double lo)
+{
+    double hi = p->d.max_rps;
+    double n = hi * cbrt(target / pmax);
+    for (int it = 0; it < 100; it++) {
+        if (!(n > lo && n < hi))
+            n = 0.5 * (lo + hi);
+        double g, dg;
+        power_and_slope(p, n, va, &g, &dg);
+        g -= target;
+        if (fabs(g) <= 1e-12 * target || hi - lo <= 1e-13 * p->d.max_rps)
+            return n;
+        if (g < 0.0)
+            lo = n;
+        else
+            hi = n;
+        if (!(dg > 0.0)) {
+            n = 0.5 * (lo + hi);
+            continue;
+        }
+        double step = g / dg;
+        n -= step;
+        /* converging quadratically: after a step this small the error is far below the
+         * 1e-12 of the test above, so this step is the last */
+        if (fabs(step) <= 1e-8 * n && n > lo && n < hi)
+            return n;
+    }
+    return n;
+}
+
 /* Solve g(n) = target for n in [0, nmax] (g increasing from g(0) <= 0): the
  * secant method kept inside a shrinking bracket (Illinois false position), a
  * few evaluations instead of a bisection's forty. Returns nmax when
@@ -120,7 +205,25 @@ static double solve_rps(const ihi__prop *p, double va, double target, int power)
     double ghi = g_of(p, nmax, va, power) - target;
     if (ghi <= 0.0)
         return nmax;
-    double lo = 0.0, hi = nmax, glo = -target; /* g(0) = 0 */
+    /* Ahead, below the revolutions where J reaches zero thrust or torque the propeller
+     * windmills, and the fitted coefficients are outside their range (a cubic may even turn
+     * positive again as J grows without bound): the bracket starts at that point, where g is
+     * below the target (g(0) = 0 astern and at rest). */
+    double j0 = power ? p->j0q : p->j0t;
+    double lo = va > 0.0 && isfinite(j0) ? va / (j0 * p->d.diameter) : 0.0, glo = -target;
+    if (!(lo < nmax))
+        return nmax;
+    if (lo > 0.0 && p->d.reynolds_correction) {
+        /* the correction moves the crossing a little: step down until g is below again */
+        glo = g_of(p, lo, va, power) - target;
+        for (int k = 0; k < 60 && !(glo < 0.0); k++)
+            lo *= 0.95, glo = g_of(p, lo, va, power) - target;
+        if (!(glo < 0.0))
+            lo = 0.0, glo = -target;
+    }
+    if (power && p->d.model == IHI_PROPELLER_BSERIES && !p->d.reynolds_correction)
+        return solve_power_newton(p, va, target, ghi + target, lo);
+    double hi = nmax;
     int side = 0;
     double n = hi;
     for (int it = 0; it < 100; it++) {

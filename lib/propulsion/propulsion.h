@@ -23,9 +23,12 @@ typedef struct ihi__prop {
     double w0, t, eta_r; /* effective (Holtrop estimates filled in) */
     double kt0, kq0;     /* open-water K_T, K_Q at J = 0 */
     double ktc[4], kqc[4]; /* B-series collapsed to cubics in J */
+    double j0t, j0q;       /* the smallest J where K_T, K_Q fall below zero (just past the
+                            * crossing; +inf if they never do for J <= 5), corrections off */
 } ihi__prop;
 
-/* Prepare the collapsed B-series cubics (call after filling d). */
+/* Prepare the collapsed B-series cubics and the zero-thrust and zero-torque
+ * advance ratios (call after filling d). */
 IHI__HIDDEN void ihi__prop_prepare(ihi__prop *p);
 
 /* Open-water K_T (kt may be NULL), K_Q at J >= 0 including corrections; va, n for the

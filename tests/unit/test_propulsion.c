@@ -147,6 +147,56 @@ static void quadrants_finite(void **state)
     ihi_hull_destroy(h);
 }
 
+/* The power and thrust orders are met to 1e-11 at every speed, ahead, at rest
+ * and astern, from a ten-thousandth of what the machine can give to just below
+ * it: by Newton's method for the power with the B-series cubics, by false
+ * position otherwise. A small order at speed once found a spurious root where
+ * J is far beyond zero torque and the cubic turns positive again. */
+static void power_order_met_across_speeds(void **state)
+{
+    (void)state;
+    ihi_hull *h = kv_hull();
+    for (int reynolds = 0; reynolds <= 1; reynolds++) {
+        ihi_ship_def sd;
+        kv_def(h, &sd);
+        sd.propeller.model = IHI_PROPELLER_BSERIES;
+        sd.propeller.pitch_ratio = 1.0, sd.propeller.area_ratio = 0.7, sd.propeller.blades = 4;
+        sd.propeller.reynolds_correction = reynolds;
+        ihi_ship *s = kv_ship_from(&sd);
+        const double us[] = {-2.0, 0.0, 0.5, 3.0, 8.0, 12.0};
+        const double frac[] = {1e-4, 0.01, 0.3, 0.9, 0.999};
+        int32_t checked = 0;
+        for (size_t a = 0; a < sizeof us / sizeof us[0]; a++) {
+            ihi_state st = {.u = us[a]};
+            ihi_forces f = {.struct_size = sizeof f};
+            ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, 1e15));
+            ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+            double pmax = f.delivered_power, nmax = f.rps; /* at the rpm limit */
+            for (size_t b = 0; b < sizeof frac / sizeof frac[0]; b++) {
+                ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, frac[b] * pmax));
+                ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+                ASSERT_REL(f.delivered_power, frac[b] * pmax, 1e-11);
+                assert_true(f.rps > 0.0 && f.rps < nmax);
+                checked++;
+            }
+            /* and a thrust order, likewise, where the machine can push at all */
+            ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_THRUST, 1e15));
+            ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+            double tmax = f.thrust;
+            for (size_t b = 0; tmax > 0.0 && b < sizeof frac / sizeof frac[0]; b++) {
+                ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_THRUST, frac[b] * tmax));
+                ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+                ASSERT_REL(f.thrust, frac[b] * tmax, 1e-11);
+                assert_true(f.rps > 0.0 && f.rps < nmax);
+                checked++;
+            }
+        }
+        assert_true(checked >= 50); /* at the top speed the thrust at the rpm limit is < 0 */
+        ihi_ship_destroy(s);
+    }
+    ihi_hull_destroy(h);
+}
+
 static void power_and_thrust_modes(void **state)
 {
     (void)state;
@@ -211,6 +261,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(bseries_spot),          cmocka_unit_test(reynolds_correction),
         cmocka_unit_test(quadrants_finite),      cmocka_unit_test(power_and_thrust_modes),
+        cmocka_unit_test(power_order_met_across_speeds),
         cmocka_unit_test(quadratic_kt_and_wake),
         cmocka_unit_test(collapsed_cubic_equals_polynomial),
         cmocka_unit_test(ittc78_and_seed_eq6),
