@@ -187,37 +187,71 @@ static int commits_miss(const ihi_ice_field *f, uint32_t since, const double b[4
 
 /* Every third point is looked up; a point between is decided by a looked-up
  * neighbour whose |psi| exceeds LIP times their distance (plus the rounding
- * slack), which the Lipschitz bound makes exact, and looked up otherwise, after
- * every point so decided and only while the outcome of count >= need is open. */
-int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double y, double rho, int need,
-                            ihi__lookup *lk)
+ * slack), which the Lipschitz bound makes exact, and looked up otherwise. To
+ * settle count >= need early, the points are taken from the side (ux, uy)
+ * where the ice lies (the zero vector: any order) and counted as they are
+ * decided: first the looked-up points, each with the points between that its
+ * value decides to be in ice, then, once all are looked up, the points the
+ * bounds leave open, and only while the outcome is open. */
+int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double y, double rho, double ux,
+                            double uy, int need, ihi__lookup *lk)
 {
     const double qslack = 2.0 * f->ch.q;
-    enum { N = IHI__THETA_SAMPLES, STRIDE = 3 };
+    enum { N = IHI__THETA_SAMPLES, STRIDE = 3, M = N / STRIDE };
     _Static_assert(N % STRIDE == 0, "the coarse points divide the circle");
-    double pv[N / STRIDE];
-    int in = 0;
-    for (int m = 0; m < N / STRIDE; m++) {
-        int k = m * STRIDE;
-        pv[m] = ihi__channel_psi(&f->ch, x + rho * theta_dir[k][0], y + rho * theta_dir[k][1], lk);
-        in += pv[m] > 0.0;
-    }
     /* chords to the looked-up points one and two steps away */
     const double d1 = LIP * 2.0 * rho * sin(IHI__PI / N) + qslack;
     const double d2 = LIP * 2.0 * rho * sin(2.0 * IHI__PI / N) + qslack;
-    int open[N - N / STRIDE], nopen = 0;
-    for (int m = 0; m < N / STRIDE; m++) {
-        double lo = pv[m], hi = pv[(m + 1) % (N / STRIDE)];
+    const int settle = need <= N; /* else the exact count */
+    double pv[M];
+    unsigned known = 0, counted = 0; /* coarse points looked up; points between counted in */
+    int in = 0;
+    /* the coarse point nearest the ice side first, then alternately either side of it */
+    int m0 = 0;
+    double best = -INFINITY;
+    for (int m = 0; m < M; m++) {
+        double dot = theta_dir[m * STRIDE][0] * ux + theta_dir[m * STRIDE][1] * uy;
+        if (dot > best)
+            best = dot, m0 = m;
+    }
+    for (int step = 0; step < M; step++) {
+        int off = (step + 1) / 2, m = (m0 + (step % 2 ? off : M - off)) % M;
+        int k = m * STRIDE;
+        pv[m] = ihi__channel_psi(&f->ch, x + rho * theta_dir[k][0], y + rho * theta_dir[k][1], lk);
+        known |= 1u << m;
+        in += pv[m] > 0.0;
+        /* the four points between m and its neighbours: one and two steps from m */
+        for (int side = 0; side < 2; side++) {
+            int mo = side ? (m + M - 1) % M : (m + 1) % M; /* the other end of the gap */
+            for (int o = 1; o < STRIDE; o++) {
+                int g = side ? mo * STRIDE + (STRIDE - o) : m * STRIDE + o; /* o steps from m */
+                int idx = g - g / STRIDE - 1;                             /* its index, 0..15 */
+                if (counted >> idx & 1u)
+                    continue;
+                double dm = o == 1 ? d1 : d2, dother = o == 1 ? d2 : d1;
+                if (pv[m] > dm || ((known >> mo & 1u) && pv[mo] > dother))
+                    counted |= 1u << idx, in++;
+            }
+        }
+        if (settle && in >= need)
+            return in; /* settled: count >= need */
+    }
+    int open[N - M], nopen = 0;
+    for (int m = 0; m < M; m++) {
+        double lo = pv[m], hi = pv[(m + 1) % M];
         for (int o = 1; o < STRIDE; o++) {
+            int g = m * STRIDE + o, idx = g - g / STRIDE - 1;
+            if (counted >> idx & 1u)
+                continue;
             double near = o == 1 ? lo : hi, far = o == 1 ? hi : lo; /* one and two steps away */
             if (near > d1 || far > d2)
                 in++;
             else if (!(near < -d1 || far < -d2))
-                open[nopen++] = m * STRIDE + o;
+                open[nopen++] = g;
         }
     }
     for (int u = 0; u < nopen; u++) {
-        if (need <= N && (in >= need || in + (nopen - u) < need))
+        if (settle && (in >= need || in + (nopen - u) < need))
             break; /* settled */
         int k = open[u];
         in += ihi__channel_psi(&f->ch, x + rho * theta_dir[k][0], y + rho * theta_dir[k][1],
@@ -493,7 +527,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                     k--;
                 need = zf > 0.0 ? k + 1 : 0;
             }
-            int in = ihi__ice_samples_in_ice(f, ex, ey, rho, need, &lk);
+            double ux = gl > 0.0 ? gx / gl : 0.0, uy = gl > 0.0 ? gy / gl : 0.0;
+            int in = ihi__ice_samples_in_ice(f, ex, ey, rho, ux, uy, need, &lk);
             if (failure != IHI__EVAL_QUERY)
                 decided = in < need; /* the count itself may be partial */
             theta = 2.0 * IHI__PI * in / IHI__THETA_SAMPLES;

@@ -168,10 +168,12 @@ IHI__HIDDEN void ihi__ice_discard(ihi_ice_field *f);
  * them, at 2 pi (k + 0.5) / IHI__THETA_SAMPLES on the circle (x, y, rho),
  * lie in ice (psi > 0): the count of looking each one up when need exceeds
  * IHI__THETA_SAMPLES; otherwise counted only until count >= need is settled,
- * so that the result is >= need exactly when the full count is. */
+ * so that the result is >= need exactly when the full count is. (ux, uy) is
+ * the direction in which the ice lies (any, or zero: only the work depends on
+ * it). */
 #define IHI__THETA_SAMPLES 24
 IHI__HIDDEN int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double y, double rho,
-                                        int need, ihi__lookup *lk);
+                                        double ux, double uy, int need, ihi__lookup *lk);
 
 /* Break a disc out of the ice as one commit (the shapes pending are applied
  * with it). */

@@ -265,18 +265,34 @@ static void opening_angle_samples_exact(void **state)
             want += ihi__channel_psi(&f->ch, cx + rho * cos(a), cy + rho * sin(a), NULL) > 0.0;
         }
         ihi__lookup lk = {0};
-        int got = ihi__ice_samples_in_ice(f, cx, cy, rho, IHI__THETA_SAMPLES + 1, &lk);
+        int got = ihi__ice_samples_in_ice(f, cx, cy, rho, 0.0, 0.0, IHI__THETA_SAMPLES + 1, &lk);
         if (got != want)
             fail_msg("circle (%g, %g, %g): %d samples in ice, looking each up gives %d", cx, cy,
                      rho, got, want);
         partial += want > 0 && want < IHI__THETA_SAMPLES;
         assert_true(lk.work <= 4 * IHI__THETA_SAMPLES);
-        /* counted only until count >= need is settled: the same outcome for every need */
-        for (int need = 0; need <= IHI__THETA_SAMPLES + 1; need++) {
-            int part = ihi__ice_samples_in_ice(f, cx, cy, rho, need, NULL);
-            if ((part >= need) != (want >= need) || part > want)
-                fail_msg("circle (%g, %g, %g), need %d: %d counted, %d in all", cx, cy, rho,
-                         need, part, want);
+        /* counted only until count >= need is settled: the same outcome for every need, from
+         * whichever side the count starts (none, the ice side, or another) */
+        double gx, gy;
+        (void)ihi__channel_psi_grad(&f->ch, cx, cy, &gx, &gy, NULL);
+        double gl = hypot(gx, gy), a = TWO_PI * u[2];
+        const double dirs[4][2] = {{0.0, 0.0},
+                                   {gl > 0.0 ? gx / gl : 1.0, gl > 0.0 ? gy / gl : 0.0},
+                                   {gl > 0.0 ? -gx / gl : -1.0, gl > 0.0 ? -gy / gl : 0.0},
+                                   {cos(a), sin(a)}};
+        for (int d = 0; d < 4; d++) {
+            int all = ihi__ice_samples_in_ice(f, cx, cy, rho, dirs[d][0], dirs[d][1],
+                                              IHI__THETA_SAMPLES + 1, NULL);
+            if (all != want)
+                fail_msg("circle (%g, %g, %g), side %d: %d in all, looking up gives %d", cx, cy,
+                         rho, d, all, want);
+            for (int need = 0; need <= IHI__THETA_SAMPLES + 1; need++) {
+                int part =
+                    ihi__ice_samples_in_ice(f, cx, cy, rho, dirs[d][0], dirs[d][1], need, NULL);
+                if ((part >= need) != (want >= need) || part > want)
+                    fail_msg("circle (%g, %g, %g), side %d, need %d: %d counted, %d in all", cx,
+                             cy, rho, d, need, part, want);
+            }
         }
     }
     assert_true(partial > 500); /* most circles cross an edge */
@@ -334,11 +350,13 @@ static void opening_angle_edge_and_corner(void **state)
     double rho = 4.0 * f->ch.c;
     /* a point on the straight edge: half the circle */
     const int all = IHI__THETA_SAMPLES + 1; /* count every sample */
-    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 1.7, rho, all, NULL), IHI__THETA_SAMPLES / 2);
+    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 1.7, rho, 1.0, 0.0, all, NULL),
+                     IHI__THETA_SAMPLES / 2);
     /* break out everything below y = 0.1: a right-angled corner of ice at (0.3, 0.1) */
     for (double bx = -40.0; bx <= 40.0; bx += 1.0)
         ASSERT_OK(ihi__ice_remove_disc(f, bx, -39.9, 40.0));
-    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 0.1, rho, all, NULL), IHI__THETA_SAMPLES / 4);
+    assert_int_equal(ihi__ice_samples_in_ice(f, 0.3, 0.1, rho, 0.0, 1.0, all, NULL),
+                     IHI__THETA_SAMPLES / 4);
     ihi_ice_field_destroy(f);
 }
 
