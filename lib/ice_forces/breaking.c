@@ -284,7 +284,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     const ihi_waterline_node *w = hull->nodes;
     ihi__node_tmp *T = f->tmp;
     ihi__zone *Z = f->zones;
-    double c = cos(s->psi), sn = sin(s->psi);
+    double c, sn;
+    ihi__cache_sincos(cache, s->psi, &c, &sn);
     ihi__lookup lk = {0};
     uint32_t size = out->struct_size;
     memset(out, 0, sizeof *out);

@@ -432,7 +432,8 @@ int32_t ihi__ice_collect(ihi_ice_field *f, const ihi_hull *hull, const ihi_state
     const ihi_ice_params *p = &f->def.params;
     int32_t n = hull->n_nodes;
     const ihi_waterline_node *w = hull->nodes;
-    double c = cos(s->psi), sn = sin(s->psi);
+    double c, sn;
+    ihi__cache_sincos(cache, s->psi, &c, &sn);
     if (shapes_room(f, n + fr.zones))
         return ihi__fail(f->err, sizeof f->err, IHI_ERR_NOMEM,
                          "commit: out of memory; the field is unchanged");

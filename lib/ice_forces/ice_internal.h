@@ -2,6 +2,9 @@
 #ifndef IHI_ICE_INTERNAL_H
 #define IHI_ICE_INTERNAL_H
 
+#include <math.h>
+#include <string.h>
+
 #include "channel_geometry/channel.h"
 #include "core/core.h"
 #include "hull/hull_internal.h"
@@ -117,6 +120,10 @@ typedef struct ihi__panel_cache {
     int32_t *nin;         /* ... how many are in ice */
     uint8_t *skip;        /* ... skipped in this evaluation (scratch) */
     int32_t *sj;          /* per panel: its sample, or -1 */
+    /* cos and sin of the last heading asked for (a stage's derivative, its ice forces and a
+     * commit's shapes all want them at the same heading) */
+    int32_t trig_ok;
+    double trig_psi, trig_c, trig_s;
     /* the forces of the last commit's evaluation, at its pose and field version: the next
      * step's first stage is at that pose, and when the commit broke nothing the field is the
      * same, so the stage takes them instead of evaluating again */
@@ -133,6 +140,18 @@ IHI__HIDDEN int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocat
 IHI__HIDDEN void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a);
 /* Keep the margins if they were measured in this field, else restart them. */
 IHI__HIDDEN void ihi__panel_cache_bind(ihi__panel_cache *c, const ihi_ice_field *f);
+/* cos and sin of psi, the very values cos() and sin() give, kept for the next call at the same
+ * heading (cache may be NULL). */
+static inline void ihi__cache_sincos(ihi__panel_cache *cache, double psi, double *c, double *s)
+{
+    if (cache && cache->trig_ok && memcmp(&cache->trig_psi, &psi, sizeof psi) == 0) {
+        *c = cache->trig_c, *s = cache->trig_s;
+        return;
+    }
+    *c = cos(psi), *s = sin(psi);
+    if (cache)
+        cache->trig_ok = 1, cache->trig_psi = psi, cache->trig_c = *c, cache->trig_s = *s;
+}
 
 /* Evaluate the ice forces; fills the field's scratch (nodes and zones). */
 /* failure = 1 (a commit) decides which zones fail in bending, measuring theta

@@ -839,7 +839,8 @@ static int32_t deriv(double t, const double *y, double *dy, void *ctx)
         ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &c->s->rps_memo, &st, &f);
     if (rc)
         return rc;
-    double cp = cos(st.psi), sp = sin(st.psi);
+    double cp, sp;
+    ihi__cache_sincos(&c->s->cache, st.psi, &cp, &sp); /* shared with the ice forces' */
     dy[0] = st.u * cp - st.v * sp;
     dy[1] = st.u * sp + st.v * cp;
     dy[2] = st.r;
