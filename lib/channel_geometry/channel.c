@@ -399,15 +399,45 @@ int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, do
             int b0 = (int)(j0 > tb ? j0 - tb : 0);
             int b1 = (int)(j1 < tb + IHI__TILE - 1 ? j1 - tb : IHI__TILE - 1);
             int lowered = 0;
-            for (int b = b0; b <= b1; b++) {
-                double y = (double)(tb + b) * ch->c;
-                for (int a = a0; a <= a1; a++) {
-                    int16_t *v = &t->v[b * IHI__TILE + a];
-                    double s = sd((double)(ta + a) * ch->c, y, shape);
-                    if (s < W) {
-                        long qv = qround(ihi__clampd(s, -W, W) / ch->q);
-                        if (qv < *v)
-                            *v = (int16_t)qv, lowered = 1;
+            if (sd == ihi__sd_disc) {
+                /* a disc, inline (the expression of ihi__sd_disc), and per row only the columns
+                 * within R + W of its centre, a cell more for rounding: the others are not
+                 * lowered (s >= W) */
+                const ihi__disc *d = shape;
+                double reach = d->r + W;
+                for (int b = b0; b <= b1; b++) {
+                    double y = (double)(tb + b) * ch->c, dy = y - d->cy;
+                    double h2 = reach * reach - dy * dy;
+                    if (h2 < 0.0 && dy * dy > ihi__sq(reach + ch->c))
+                        continue;
+                    double hw = sqrt(h2 > 0.0 ? h2 : 0.0) + ch->c;
+                    double lo = (d->cx - hw) * ch->inv_c - (double)ta;
+                    double hi = (d->cx + hw) * ch->inv_c - (double)ta;
+                    int ra0 = lo > a0 ? (int)lo : a0, ra1 = hi < a1 ? (int)hi + 1 : a1;
+                    if (ra1 > a1)
+                        ra1 = a1;
+                    for (int a = ra0; a <= ra1; a++) {
+                        int16_t *v = &t->v[b * IHI__TILE + a];
+                        double dx = (double)(ta + a) * ch->c - d->cx;
+                        double s = sqrt(dx * dx + dy * dy) - d->r;
+                        if (s < W) {
+                            long qv = qround(ihi__clampd(s, -W, W) / ch->q);
+                            if (qv < *v)
+                                *v = (int16_t)qv, lowered = 1;
+                        }
+                    }
+                }
+            } else {
+                for (int b = b0; b <= b1; b++) {
+                    double y = (double)(tb + b) * ch->c;
+                    for (int a = a0; a <= a1; a++) {
+                        int16_t *v = &t->v[b * IHI__TILE + a];
+                        double s = sd((double)(ta + a) * ch->c, y, shape);
+                        if (s < W) {
+                            long qv = qround(ihi__clampd(s, -W, W) / ch->q);
+                            if (qv < *v)
+                                *v = (int16_t)qv, lowered = 1;
+                        }
                     }
                 }
             }

@@ -339,6 +339,48 @@ static void commit_fails_the_zones_a_query_fails(void **state)
     assert_true(failing > 20 && failing < zones - 20); /* both outcomes, often */
 }
 
+/* The same distance as ihi__sd_disc through another pointer: the union's
+ * generic path. */
+static double disc_generic(double x, double y, const void *s) { return ihi__sd_disc(x, y, s); }
+
+/* The union's inline disc path, which visits only the columns within reach of
+ * the disc, lowers exactly the values the generic path lowers. */
+static void disc_union_paths_agree(void **state)
+{
+    (void)state;
+    ihi__channel a, b;
+    const double cell = 0.37, band = 8.0 * cell;
+    ASSERT_OK(ihi__channel_init(&a, NULL, cell, band));
+    ASSERT_OK(ihi__channel_init(&b, NULL, cell, band));
+    uint64_t x = 0x2f1d3c4b5a697887ULL;
+    for (int k = 0; k < 300; k++) {
+        double u[3];
+        for (int m = 0; m < 3; m++) {
+            x ^= x >> 12, x ^= x << 25, x ^= x >> 27;
+            u[m] = (double)((x * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
+        }
+        /* discs of a tenth of a cell to 20 m across a 60 m square, many off the grid points */
+        ihi__disc d = {-30.0 + 60.0 * u[0], -30.0 + 60.0 * u[1], 0.03 + 10.0 * u[2] * u[2]};
+        double r = d.r;
+        ASSERT_OK(ihi__channel_union(&a, d.cx - r, d.cy - r, d.cx + r, d.cy + r, ihi__sd_disc, &d));
+        ASSERT_OK(ihi__channel_union(&b, d.cx - r, d.cy - r, d.cx + r, d.cy + r, disc_generic, &d));
+    }
+    int32_t lowered = 0;
+    for (double gy = -45.0; gy <= 45.0; gy += cell)
+        for (double gx = -45.0; gx <= 45.0; gx += cell) {
+            double va = ihi__channel_psi(&a, gx, gy, NULL), vb = ihi__channel_psi(&b, gx, gy, NULL);
+            if (memcmp(&va, &vb, sizeof va) != 0)
+                fail_msg("at (%g, %g): %.17g on the disc path, %.17g on the generic", gx, gy, va,
+                         vb);
+            lowered += va < band;
+        }
+    assert_true(lowered > 10000);
+    assert_int_equal(a.stored, b.stored);
+    assert_int_equal(a.collapsed, b.collapsed);
+    ihi__channel_free(&a);
+    ihi__channel_free(&b);
+}
+
 static void opening_angle_edge_and_corner(void **state)
 {
     (void)state;
@@ -373,6 +415,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(opening_angle_samples_exact, setup, teardown),
         cmocka_unit_test_setup_teardown(commit_fails_the_zones_a_query_fails, setup, teardown),
         cmocka_unit_test(opening_angle_edge_and_corner),
+        cmocka_unit_test(disc_union_paths_agree),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
