@@ -103,6 +103,8 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
     c->kbs = cache_array(a, c->nsb, D, &fail), c->brc = cache_array(a, c->nsb, D, &fail);
     c->bbs = cache_array(a, 4 * c->nsb, D, &fail);
     c->inm = cache_array(a, c->nsb, sizeof(uint32_t), &fail);
+    c->unk = cache_array(a, c->nsb, sizeof(uint32_t), &fail);
+    c->flm = cache_array(a, c->nsb, sizeof(uint32_t), &fail);
     c->nin = cache_array(a, c->nsb, sizeof(int32_t), &fail);
     c->skip = cache_array(a, c->nsb, 1, &fail);
     c->sj = cache_array(a, n, sizeof(int32_t), &fail);
@@ -149,6 +151,7 @@ void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
     ihi__free(a, c->kbs, bsb * D), ihi__free(a, c->brc, bsb * D);
     ihi__free(a, c->bbs, 4 * bsb * D);
     ihi__free(a, c->inm, bsb * sizeof(uint32_t)), ihi__free(a, c->qgb, bsb * sizeof(uint32_t));
+    ihi__free(a, c->unk, bsb * sizeof(uint32_t)), ihi__free(a, c->flm, bsb * sizeof(uint32_t));
     ihi__free(a, c->nin, bsb * sizeof(int32_t)), ihi__free(a, c->skip, bsb);
     ihi__free(a, c->sj, bn * sizeof(int32_t));
     memset(c, 0, sizeof *c);
@@ -319,7 +322,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             for (int32_t j = 0; j < cache->ns; j++)
                 cache->kc[j] = cache->ki[j] = -INFINITY;
             for (int32_t b = 0; b < cache->nsb; b++)
-                cache->kbs[b] = -INFINITY, cache->inm[b] = 0, cache->nin[b] = 0;
+                cache->kbs[b] = -INFINITY, cache->inm[b] = cache->unk[b] = 0, cache->nin[b] = 0;
             if (cache->dc != Dc) {
                 for (int32_t j = 0; j < cache->ns; j++) {
                     int32_t i = cache->sp[j];
@@ -570,6 +573,11 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         looked = cache->ns;
         const int32_t *sp = cache->sp;
         const uint32_t now = f->version;
+        for (int32_t k = 0; k < ncontact; k++) { /* the samples whose panel is in ice */
+            int32_t j = cache->sj[CL[k]];
+            if (j >= 0)
+                cache->flm[j / IHI__BLOCK] |= 1u << (j % IHI__BLOCK);
+        }
         for (int32_t g0 = 0; g0 < cache->nsb; g0 += 64) {
             int32_t g1 = g0 + 64 < cache->nsb ? g0 + 64 : cache->nsb;
             /* the blocks whose deadline holds, as bits (no branch per block) */
@@ -580,8 +588,9 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             for (; hold; hold &= hold - 1) {
                 int32_t blk = g0 + ihi__ctz64(hold);
                 uint32_t qgb = cache->qgb[blk];
-                if (qgb == now || !cache->inm[blk] ||
-                    commits_miss(f, qgb, cache->bbs + 4 * blk, 0.0)) {
+                if (!(cache->unk[blk] & ~cache->flm[blk]) &&
+                    (qgb == now || !cache->inm[blk] ||
+                     commits_miss(f, qgb, cache->bbs + 4 * blk, 0.0))) {
                     /* every sample still where it was: inside ice, or in open water where only
                      * a panel in ice itself counts (added below from the contact list) */
                     covered += cache->nin[blk];
@@ -596,7 +605,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 cache->skip[blk] = 0;
                 int32_t nq = j0 + IHI__BLOCK < cache->ns ? IHI__BLOCK : cache->ns - j0;
                 double kmin = INFINITY, bb[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
-                unsigned inm_was = cache->inm[blk], inm = 0;
+                unsigned inm_was = cache->inm[blk], inm = 0, unk = 0;
                 uint32_t qgb = cache->qgb[blk];
                 int32_t nin = 0;
                 for (int32_t q = 0; q < nq; q++) {
@@ -619,7 +628,10 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                     } else if (FL[i] || base_k < cache->kc[j]) {
                         /* in ice itself, or the sample still in open water */
                         covered += FL[i];
-                        kmin = mind(kmin, base_k < cache->kc[j] ? cache->kc[j] + rs : -INFINITY);
+                        if (base_k < cache->kc[j])
+                            kmin = mind(kmin, cache->kc[j] + rs);
+                        else
+                            unk |= 1u << q;
                         continue;
                     } else {
                         double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
@@ -633,7 +645,10 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                         cache->qg[j] = now;
                         if (!(psi > qslack)) {
                             covered += psi > 0.0 || FL[i];
-                            kmin = mind(kmin, cache->kc[j] + rs);
+                            if (psi < -qslack)
+                                kmin = mind(kmin, cache->kc[j] + rs);
+                            else
+                                unk |= 1u << q; /* at the edge: looked up again next time */
                             continue;
                         }
                     }
@@ -646,6 +661,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 }
                 cache->kbs[blk] = kmin;
                 cache->inm[blk] = inm;
+                cache->unk[blk] = unk;
                 cache->nin[blk] = nin;
                 cache->qgb[blk] = now;
                 memcpy(cache->bbs + 4 * blk, bb, sizeof bb);
@@ -653,7 +669,10 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         }
         for (int32_t k = 0; k < ncontact; k++) { /* panels in ice in the skipped blocks */
             int32_t j = cache->sj[CL[k]];
-            if (j >= 0 && cache->skip[j / IHI__BLOCK] &&
+            if (j < 0)
+                continue;
+            cache->flm[j / IHI__BLOCK] = 0;
+            if (cache->skip[j / IHI__BLOCK] &&
                 !(cache->inm[j / IHI__BLOCK] >> (j % IHI__BLOCK) & 1u))
                 covered++;
         }

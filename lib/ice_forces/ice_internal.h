@@ -113,10 +113,13 @@ typedef struct ihi__panel_cache {
     double *ix, *iy, *ir; /* the disc an in-ice sample can reach before its deadline */
     uint32_t *qg;         /* the field's version when the sample was looked up */
     /* per block of samples: the largest r, the smallest deadline of their states (in ice or
-     * in open water; -inf when one is neither), which are in ice (a bit each), the box of
-     * the discs those can reach, and the commit count that box was last checked against */
+     * in open water), which are in ice (a bit each), the box of the discs those can reach,
+     * and the version that box was last checked against */
     double *brc, *kbs, *bbs;
     uint32_t *inm, *qgb;
+    uint32_t *unk;        /* ... which have neither state (a bit each): the block is entered
+                           * unless each of those has its panel in ice (it counts then) */
+    uint32_t *flm;        /* ... which have their panel in ice now (scratch, left zero) */
     int32_t *nin;         /* ... how many are in ice */
     uint8_t *skip;        /* ... skipped in this evaluation (scratch) */
     int32_t *sj;          /* per panel: its sample, or -1 */
