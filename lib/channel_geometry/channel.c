@@ -260,7 +260,8 @@ static int32_t tile_for_write(ihi__channel *ch, int32_t ti, int32_t tj, ihi__til
     }
     for (int b = 0; b < IHI__TILE; b++)
         for (int a = 0; a < IHI__TILE; a++) {
-            double x = ((double)ti * IHI__TILE + a) * ch->c, y = ((double)tj * IHI__TILE + b) * ch->c;
+            double x = ((double)ti * IHI__TILE + a) * ch->c;
+            double y = ((double)tj * IHI__TILE + b) * ch->c;
             v[b * IHI__TILE + a] = (int16_t)qround(base(ch, x, y) / ch->q);
         }
     ihi__tile *t = &ch->slots[s];
