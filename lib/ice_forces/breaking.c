@@ -378,18 +378,25 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                                     * open water */
                 for (int32_t i = b0; i < b1; i++)
                     pdue |= (unsigned)!(St + Sr * cache->r[i] < cache->k[i]) << (i - b0);
+                /* the lookups first, then what depends on their values: the lookups of a
+                 * block's panels due can overlap */
+                double bpx[IHI__BLOCK], bpy[IHI__BLOCK], bpsi[IHI__BLOCK];
+                for (unsigned m = pdue; m; m &= m - 1) {
+                    int q = ihi__ctz64(m), i = b0 + q;
+                    bpx[q] = s->x0 + w[i].x * c - w[i].y * sn;
+                    bpy[q] = s->y0 + w[i].x * sn + w[i].y * c;
+                    bpsi[q] = ihi__channel_psi(&f->ch, bpx[q], bpy[q], &lk);
+                }
                 for (; pdue; pdue &= pdue - 1) {
-                    int32_t i = b0 + ihi__ctz64(pdue);
-                    double base_k = St + Sr * cache->r[i];
-                    double px = s->x0 + w[i].x * c - w[i].y * sn;
-                    double py = s->y0 + w[i].x * sn + w[i].y * c;
-                    double psi = ihi__channel_psi(&f->ch, px, py, &lk);
+                    int q = ihi__ctz64(pdue);
+                    int32_t i = b0 + q;
+                    double base_k = St + Sr * cache->r[i], psi = bpsi[q];
                     cache->k[i] = psi < -qslack ? base_k + (-psi - qslack) * INV_LIP : -INFINITY;
                     if (psi > 0.0) {
                         /* only the panels in contact are read further on a cached evaluation */
                         ihi__node_tmp *t = &T[i];
                         t->area = t->fcr = t->fv = t->vn = t->h = 0.0;
-                        t->px = px, t->py = py, t->d = psi;
+                        t->px = bpx[q], t->py = bpy[q], t->d = psi;
                         FL[i] = 1, CL[ncontact++] = i;
                     }
                 }
