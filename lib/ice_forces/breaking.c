@@ -160,6 +160,21 @@ void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
 static inline double mind(double a, double b) { return a < b ? a : b; }
 static inline double maxd(double a, double b) { return a > b ? a : b; }
 
+/* The low n bits (n <= 64). */
+static inline uint64_t low_bits(int32_t n) { return n >= 64 ? ~0ULL : (1ULL << n) - 1; }
+
+/* Bit i - a for each i in [a, b) (b - a <= 64) that is due, its deadline passed:
+ * !(St + Sr R[i] < K[i]). Set without a branch per item, whose outcome changes at random from
+ * one evaluation to the next. */
+static inline uint64_t deadlines_due(const double *R, const double *K, int32_t a, int32_t b,
+                                     double St, double Sr)
+{
+    uint64_t due = 0;
+    for (int32_t i = a; i < b; i++)
+        due |= (uint64_t)!(St + Sr * R[i] < K[i]) << (i - a);
+    return due;
+}
+
 /* Whether every change of the field after version since (and up to its
  * version now) lowered the distance only farther than R from the box b (x0, y0, x1,
  * y1). */
@@ -365,19 +380,16 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 FL[i] = 1, CL[ncontact++] = i;
         }
     } else {
-        /* the blocks due, 64 at a time as bits (no branch per block), then each in order */
+        /* the blocks due, 64 at a time as bits, then each in order (the others are provably
+         * still in open water) */
         for (int32_t g0 = 0; g0 < cache->nb; g0 += 64) {
             int32_t g1 = g0 + 64 < cache->nb ? g0 + 64 : cache->nb;
-            uint64_t due = 0;
-            for (int32_t blk = g0; blk < g1; blk++) /* else provably still in open water */
-                due |= (uint64_t)!(St + Sr * cache->br[blk] < cache->kb[blk]) << (blk - g0);
+            uint64_t due = deadlines_due(cache->br, cache->kb, g0, g1, St, Sr);
             for (; due; due &= due - 1) {
                 int32_t blk = g0 + ihi__ctz64(due), b0 = blk * IHI__BLOCK;
                 int32_t b1 = b0 + IHI__BLOCK < n ? b0 + IHI__BLOCK : n;
-                unsigned pdue = 0; /* the panels due, as bits; the others provably still in
-                                    * open water */
-                for (int32_t i = b0; i < b1; i++)
-                    pdue |= (unsigned)!(St + Sr * cache->r[i] < cache->k[i]) << (i - b0);
+                /* the panels due, likewise */
+                unsigned pdue = (unsigned)deadlines_due(cache->r, cache->k, b0, b1, St, Sr);
                 /* the lookups first, then what depends on their values: the lookups of a
                  * block's panels due can overlap */
                 double bpx[IHI__BLOCK], bpy[IHI__BLOCK], bpsi[IHI__BLOCK];
@@ -587,11 +599,9 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         }
         for (int32_t g0 = 0; g0 < cache->nsb; g0 += 64) {
             int32_t g1 = g0 + 64 < cache->nsb ? g0 + 64 : cache->nsb;
-            /* the blocks whose deadline holds, as bits (no branch per block) */
-            uint64_t hold = 0, enter = 0;
-            for (int32_t blk = g0; blk < g1; blk++)
-                hold |= (uint64_t)(St + Sr * cache->brc[blk] < cache->kbs[blk]) << (blk - g0);
-            enter = ~hold & (g1 - g0 == 64 ? ~0ULL : (1ULL << (g1 - g0)) - 1);
+            /* the blocks due, entered below, and those whose deadline holds, as bits */
+            uint64_t enter = deadlines_due(cache->brc, cache->kbs, g0, g1, St, Sr);
+            uint64_t hold = ~enter & low_bits(g1 - g0);
             for (; hold; hold &= hold - 1) {
                 int32_t blk = g0 + ihi__ctz64(hold);
                 uint32_t qgb = cache->qgb[blk];
