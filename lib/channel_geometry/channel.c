@@ -367,6 +367,18 @@ int32_t ihi__channel_reserve(ihi__channel *ch, int32_t n)
     return IHI_OK;
 }
 
+/* psi <- min(psi, s) at one stored value; whether it was lowered. */
+static inline int lower_to(const ihi__channel *ch, int16_t *v, double s)
+{
+    if (!(s < ch->W))
+        return 0;
+    long qv = qround(ihi__clampd(s, -ch->W, ch->W) / ch->q);
+    if (!(qv < *v))
+        return 0;
+    *v = (int16_t)qv;
+    return 1;
+}
+
 int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, double y1,
                            ihi__sd_fn sd, const void *shape)
 {
@@ -418,28 +430,17 @@ int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, do
                     if (ra1 > a1)
                         ra1 = a1;
                     for (int a = ra0; a <= ra1; a++) {
-                        int16_t *v = &t->v[b * IHI__TILE + a];
                         double dx = (double)(ta + a) * ch->c - d->cx;
-                        double s = sqrt(dx * dx + dy * dy) - d->r;
-                        if (s < W) {
-                            long qv = qround(ihi__clampd(s, -W, W) / ch->q);
-                            if (qv < *v)
-                                *v = (int16_t)qv, lowered = 1;
-                        }
+                        lowered |= lower_to(ch, &t->v[b * IHI__TILE + a],
+                                            sqrt(dx * dx + dy * dy) - d->r);
                     }
                 }
             } else {
                 for (int b = b0; b <= b1; b++) {
                     double y = (double)(tb + b) * ch->c;
-                    for (int a = a0; a <= a1; a++) {
-                        int16_t *v = &t->v[b * IHI__TILE + a];
-                        double s = sd((double)(ta + a) * ch->c, y, shape);
-                        if (s < W) {
-                            long qv = qround(ihi__clampd(s, -W, W) / ch->q);
-                            if (qv < *v)
-                                *v = (int16_t)qv, lowered = 1;
-                        }
-                    }
+                    for (int a = a0; a <= a1; a++)
+                        lowered |= lower_to(ch, &t->v[b * IHI__TILE + a],
+                                            sd((double)(ta + a) * ch->c, y, shape));
                 }
             }
             /* only a tile that was lowered can have become all open water (one that was all

@@ -37,7 +37,8 @@ struct ihi_ship {
     double prop_value;
     double ext[3];
     int32_t busy;            /* inside a user callback */
-    ihi__panel_cache cache;  /* open-water margins of the panels (ice only) */
+    ihi__panel_cache cache;  /* open-water margins of the panels (ice only), and the last
+                              * heading's cos and sin */
     ihi__rps_memo rps_memo;  /* the last rps solved for while stepping */
     char err[IHI__MSG_CAP];
 };
