@@ -2,11 +2,21 @@
 /// Shared definitions of the libihi public API: export macro, status codes,
 /// version query, allocator hook and the threading contract.
 ///
-/// Threading contract: the library has no global mutable state. Distinct
-/// handles are independent and may be used from different threads at the same
-/// time. One handle must be used by one thread at a time. A hull is immutable
-/// after creation and may be shared (read) by ships on different threads; its
-/// reference count is atomic.
+/// Threading contract: the library has no global mutable state (the one
+/// piece of state outside the handles is each thread's own last message,
+/// ihi_last_error()). Distinct handles are independent and may be used from
+/// different threads at the same time. One ship or ice field is used by one
+/// thread at a time; a call that finds it in use by another thread, or by the
+/// call whose callback it is made from, returns IHI_ERR_BUSY and changes
+/// nothing (the check is atomic, so misuse is reported, never a silent
+/// corruption). A hull is immutable after creation and may be shared (read) by
+/// ships on different threads; its reference count is atomic.
+///
+/// Destroying a handle from one of its own callbacks (an observer, a
+/// thickness_fn, an external force hook) or while another thread runs a call on
+/// it is safe: the handle is freed when the last running call returns, and a
+/// manoeuvre run whose ship or field was destroyed by its observer stops with
+/// IHI_ERR_CALLBACK.
 ///
 /// Units: SI throughout (m, s, kg, N, N m, W, Pa, rad). Angles are radians.
 #ifndef IHI_COMMON_H
@@ -49,7 +59,7 @@ extern "C" {
     X(IHI_ERR_INVALID_KIND, -10, "an enumerated kind or id has an unknown value")          \
     X(IHI_ERR_STEP_FAILED, -11, "the step produced a non-finite state; state unchanged")   \
     X(IHI_ERR_UNSUPPORTED, -12, "the requested combination is not supported")             \
-    X(IHI_ERR_BUSY, -13, "the handle is in use by a running simulation callback")          \
+    X(IHI_ERR_BUSY, -13, "the handle is in use (a running call, its callback, another thread)") \
     X(IHI_ERR_NOT_FOUND, -14, "no item with that name or index")                           \
     X(IHI_ERR_NO_CONVERGENCE, -15, "an iterative solution did not converge")               \
     X(IHI_ERR_CALLBACK, -16, "a user callback returned an error")                          \
@@ -67,6 +77,15 @@ IHI_API const char *ihi_status_string(int32_t status);
 /// The symbolic name of a status code ("IHI_ERR_NULL"), or "IHI_UNKNOWN".
 IHI_API const char *ihi_status_name(int32_t status);
 
+/// The message of the calling thread's last call that returned a status: ""
+/// after a success; after an error, one that starts with the function's name
+/// and says what was wrong (the field, its value and the rule where there is
+/// one). Thread-local: each thread sees its own calls only. Valid until the
+/// thread's next call into the library. Handles keep their own copy
+/// (ihi_ship_last_error(), ihi_ice_field_last_error()), except after an
+/// IHI_ERR_BUSY that another thread's use caused.
+IHI_API const char *ihi_last_error(void);
+
 /// The library's version as (major << 16) | (minor << 8) | patch.
 IHI_API uint32_t ihi_version_number(void);
 
@@ -79,6 +98,11 @@ IHI_API const char *ihi_version_string(void);
 /// freed (0 when ptr is NULL). Returning NULL for new_size > 0 is an
 /// allocation failure, which the library reports as IHI_ERR_NOMEM and
 /// survives. A def whose `realloc_fn` is NULL uses the C library's realloc/free.
+/// Blocks must be aligned to 8 bytes at least (the library stores doubles and
+/// 64-bit integers in them): a block that is not is handed back at once and
+/// the allocation fails with IHI_ERR_NOMEM and a message saying so. The library
+/// resizes a block as a new block, a copy and a free, so a hook is only ever
+/// asked to allocate (ptr NULL) or to free (new_size 0).
 typedef struct ihi_allocator {
     void *(*realloc_fn)(void *ptr, size_t old_size, size_t new_size, void *user_data);
     void *user_data;

@@ -17,14 +17,71 @@
 #define IHI__G 9.81
 #define IHI__MSG_CAP 256
 
-/* Memory through the def's hook (or the C library). ihi__alloc zeroes. */
+/* Memory through the def's hook (or the C library). ihi__alloc zeroes. A hook's blocks must be
+ * aligned to IHI__ALLOC_ALIGN bytes (doubles and 64-bit integers are stored in them); one that
+ * is not is handed back and counts as an allocation failure. */
+#define IHI__ALLOC_ALIGN 8
 IHI__HIDDEN void *ihi__alloc(const ihi_allocator *a, size_t size);
 IHI__HIDDEN void *ihi__realloc(const ihi_allocator *a, void *ptr, size_t old_size, size_t new_size);
 IHI__HIDDEN void ihi__free(const ihi_allocator *a, void *ptr, size_t size);
 
-/* Format a message into a caller buffer (NULL/0 allowed). Returns status. */
+/* Format a message into a caller buffer (NULL/0 allowed), and into the calling thread's
+ * message (ihi_last_error). Returns status. */
 IHI__HIDDEN int32_t ihi__fail(char *msg, size_t cap, int32_t status, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
+
+/* The calling thread's message of its last public call. Every public function that returns
+ * a status brackets its work with ihi__begin() and ihi__end(): a success clears the message
+ * (and the handle's), an error leaves one that names the function (the function's own
+ * message, or the status's description when it wrote none) and copies it to the handle's
+ * buffer `herr` (NULL: none, or the handle is another thread's). */
+IHI__HIDDEN void ihi__begin(void);
+IHI__HIDDEN int32_t ihi__end(const char *fn, char *herr, int32_t status);
+IHI__HIDDEN const char *ihi__thread_msg(void);
+
+/* Handles that user callbacks and other threads can reach (ships, ice fields): a reference
+ * count (the user's reference, and one for each call that runs on the handle, so that a
+ * destroy from inside a callback or from another thread takes effect when the last call
+ * returns) and a use word (0 free, n > 0 readers, -1 one writer), both atomic: a call that
+ * finds the handle in use returns IHI_ERR_BUSY and touches nothing. */
+typedef struct ihi__handle {
+    atomic_int refs;
+    atomic_int use;
+} ihi__handle;
+static inline void ihi__handle_init(ihi__handle *h)
+{
+    atomic_init(&h->refs, 1);
+    atomic_init(&h->use, 0);
+}
+/* 1 when acquired (a writer alone, or one of the readers), 0 when in use */
+IHI__HIDDEN int ihi__acquire(ihi__handle *h, int writer);
+IHI__HIDDEN void ihi__release(ihi__handle *h, int writer);
+/* A writer's hold becomes a reader's (its callback may read the handle) and back; the way back
+ * waits for readers another thread took meanwhile to leave. */
+IHI__HIDDEN void ihi__downgrade(ihi__handle *h);
+IHI__HIDDEN void ihi__upgrade(ihi__handle *h);
+static inline void ihi__retain(ihi__handle *h)
+{
+    atomic_fetch_add_explicit(&h->refs, 1, memory_order_relaxed);
+}
+/* drop a reference: 1 when it was the last (the caller frees the handle) */
+static inline int ihi__unref(ihi__handle *h)
+{
+    return atomic_fetch_sub_explicit(&h->refs, 1, memory_order_acq_rel) == 1;
+}
+/* The handle's message buffer for a call that holds it, or NULL when other readers hold it
+ * too (they would write it at the same time: their message is the thread's alone). */
+static inline char *ihi__own_msg(ihi__handle *h, char *msg)
+{
+    /* (acquire: a reader that left before this load released the writes it made) */
+    int v = atomic_load_explicit(&h->use, memory_order_acquire);
+    return v == -1 || v == 1 ? msg : NULL;
+}
+/* whether only the running calls hold the handle (the user destroyed it meanwhile) */
+static inline int ihi__orphaned(ihi__handle *h, int held)
+{
+    return atomic_load_explicit(&h->refs, memory_order_acquire) <= held;
+}
 
 /* Field checks: each returns IHI_OK or the error status with a message that
  * names `what`, its value and the rule. */
