@@ -179,6 +179,11 @@ static int32_t validate(const ihi_hull_def *d, ihi_hull_particulars *p, char *m,
         if (o->count < 2)
             return ihi__fail(m, c, IHI_ERR_TOO_FEW, "offsets.count must be >= 2, got %d",
                              (int)o->count);
+        if (o->count > IHI__MAX_OFFSETS)
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                             "offsets.count %d exceeds the budget of %d stations (the waterline "
+                             "check is quadratic in it)",
+                             (int)o->count, IHI__MAX_OFFSETS);
         char what[64];
         for (int32_t i = 0; i < o->count; i++) {
             (void)snprintf(what, sizeof what, "offsets.x[%d]", (int)i);
@@ -294,7 +299,23 @@ static int32_t build(const ihi_hull_def *def, const ihi_allocator *a, ihi_hull_p
     return IHI_OK;
 }
 
+static int32_t def_check(const ihi_hull_def *def, char *msg, size_t capacity);
+
 int32_t ihi_hull_def_check(const ihi_hull_def *def, char *msg, size_t capacity)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, def_check(def, msg, capacity));
+}
+
+static int32_t hull_create(const ihi_hull_def *def, ihi_hull **out);
+
+int32_t ihi_hull_create(const ihi_hull_def *def, ihi_hull **out)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, hull_create(def, out));
+}
+
+static int32_t def_check(const ihi_hull_def *def, char *msg, size_t capacity)
 {
     ihi_hull_particulars p;
     ihi_waterline_node *nodes;
@@ -308,13 +329,13 @@ int32_t ihi_hull_def_check(const ihi_hull_def *def, char *msg, size_t capacity)
     return st;
 }
 
-int32_t ihi_hull_create(const ihi_hull_def *def, ihi_hull **out)
+static int32_t hull_create(const ihi_hull_def *def, ihi_hull **out)
 {
     if (!out)
-        return IHI_ERR_NULL;
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
     *out = NULL;
     if (!def)
-        return IHI_ERR_NULL;
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "def is NULL");
     const ihi_allocator *a = def->struct_size == sizeof *def ? &def->allocator : NULL;
     ihi_hull_particulars p;
     ihi_waterline_node *nodes;
@@ -328,7 +349,7 @@ int32_t ihi_hull_create(const ihi_hull_def *def, ihi_hull **out)
         ihi__free(a, h, sizeof *h);
         ihi__free(a, trig, 3 * (size_t)n * sizeof(double));
         ihi__free(a, nodes, (size_t)n * sizeof *nodes);
-        return IHI_ERR_NOMEM;
+        return ihi__fail(NULL, 0, IHI_ERR_NOMEM, "out of memory for the hull");
     }
     for (int32_t i = 0; i < n; i++) {
         trig[3 * i] = cos(nodes[i].slope);
@@ -370,33 +391,51 @@ void ihi_hull_destroy(ihi_hull *hull) { ihi__hull_release(hull); }
 
 int32_t ihi_hull_get_particulars(const ihi_hull *hull, ihi_hull_particulars *out)
 {
+    ihi__begin();
     if (!hull || !out)
-        return IHI_ERR_NULL;
+        return ihi__end(__func__, NULL,
+                        ihi__fail(NULL, 0, IHI_ERR_NULL, "%s is NULL", !hull ? "hull" : "out"));
     if (out->struct_size != sizeof *out)
-        return IHI_ERR_STRUCT_SIZE;
+        return ihi__end(__func__, NULL,
+                        ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                                  "out->struct_size is %u, expected "
+                                  "sizeof(ihi_hull_particulars) = %u",
+                                  (unsigned)out->struct_size, (unsigned)sizeof *out));
     *out = hull->part;
-    return IHI_OK;
+    return ihi__end(__func__, NULL, IHI_OK);
 }
 
 int32_t ihi_hull_waterline_count(const ihi_hull *hull)
 {
+    ihi__begin();
     if (!hull)
-        return IHI_ERR_NULL;
-    return hull->n_nodes;
+        return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "hull is NULL"));
+    return ihi__end(__func__, NULL, hull->n_nodes);
+}
+
+static int32_t get_waterline(const ihi_hull *hull, ihi_waterline_node *nodes, int32_t capacity,
+                             int32_t *count)
+{
+    if (!hull || !count)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "%s is NULL", !hull ? "hull" : "count");
+    if (capacity < 0)
+        return ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE, "capacity must be >= 0, got %d",
+                         (int)capacity);
+    *count = hull->n_nodes;
+    if (capacity < hull->n_nodes)
+        return ihi__fail(NULL, 0, IHI_ERR_BUFFER_TOO_SMALL,
+                         "capacity %d is below the hull's %d panels (*count has the size needed)",
+                         (int)capacity, (int)hull->n_nodes);
+    if (!nodes)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "nodes is NULL with capacity %d",
+                         (int)capacity);
+    memcpy(nodes, hull->nodes, (size_t)hull->n_nodes * sizeof *nodes);
+    return IHI_OK;
 }
 
 int32_t ihi_hull_get_waterline(const ihi_hull *hull, ihi_waterline_node *nodes, int32_t capacity,
                                int32_t *count)
 {
-    if (!hull || !count)
-        return IHI_ERR_NULL;
-    if (capacity < 0)
-        return IHI_ERR_OUT_OF_RANGE;
-    *count = hull->n_nodes;
-    if (capacity < hull->n_nodes)
-        return IHI_ERR_BUFFER_TOO_SMALL;
-    if (!nodes)
-        return IHI_ERR_NULL;
-    memcpy(nodes, hull->nodes, (size_t)hull->n_nodes * sizeof *nodes);
-    return IHI_OK;
+    ihi__begin();
+    return ihi__end(__func__, NULL, get_waterline(hull, nodes, capacity, count));
 }

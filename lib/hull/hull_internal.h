@@ -37,4 +37,6 @@ IHI__HIDDEN ihi_hull *ihi__hull_retain(ihi_hull *h);
 IHI__HIDDEN void ihi__hull_release(ihi_hull *h);
 
 #define IHI__MAX_NODES 200000
+/* the most stations an offsets table may have (docs/api.md, budgets) */
+#define IHI__MAX_OFFSETS 4000
 #endif

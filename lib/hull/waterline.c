@@ -16,6 +16,7 @@ typedef struct vlist {
     int32_t cx, cy, cs; /* each array's own capacity */
     const ihi_allocator *a;
     int failed;
+    int too_many; /* the pieces would give more than IHI__MAX_NODES vertices: none added */
 } vlist;
 
 static int vl_grow(const ihi_allocator *a, double **p, int32_t *cap, int32_t nc)
@@ -65,9 +66,15 @@ static void add_piece(vlist *out, const double *x, const double *y, const double
     double len = 0.0;
     for (int32_t i = 1; i < m; i++)
         len += hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
-    if (len <= 0.0)
+    if (len <= 0.0 || out->too_many)
         return;
-    int32_t k = (int32_t)ceil(len / ds - 1e-9);
+    /* counted in double before any int or allocation: a tiny ds gives too many, said once */
+    double kd = ceil(len / ds - 1e-9);
+    if (!(kd + out->n <= IHI__MAX_NODES)) {
+        out->too_many = 1;
+        return;
+    }
+    int32_t k = (int32_t)kd;
     if (k < 1)
         k = 1;
     double step = len / k, acc = 0.0;
@@ -270,6 +277,13 @@ int32_t ihi__waterline_build(const ihi_hull_def *def, double lwl, double ds,
     }
     if (st)
         goto done;
+    if (half.too_many) {
+        st = ihi__fail(msg, cap, IHI_ERR_OUT_OF_RANGE,
+                       "node_spacing %g m gives more than the limit of %d panels (the waterline "
+                       "is resampled at node_spacing): use a spacing of at least %g m",
+                       ds, IHI__MAX_NODES, 2.0 * lwl / IHI__MAX_NODES);
+        goto done;
+    }
     if (half.failed) {
         st = ihi__fail(msg, cap, IHI_ERR_NOMEM, "waterline: out of memory");
         goto done;

@@ -43,11 +43,17 @@ void ihi__hydro_estimate(const ihi_hull *hull, ihi_hydro_def *h, int only_zero)
 #undef SET
 }
 
-int32_t ihi_estimate_hydro(const ihi_hull *hull, ihi_hydro_def *out)
+static int32_t estimate_hydro_impl(const ihi_hull *hull, ihi_hydro_def *out)
 {
     if (!hull || !out)
         return IHI_ERR_NULL;
     *out = (ihi_hydro_def){0};
     ihi__hydro_estimate(hull, out, 0);
     return IHI_OK;
+}
+
+int32_t ihi_estimate_hydro(const ihi_hull *hull, ihi_hydro_def *out)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, estimate_hydro_impl(hull, out));
 }

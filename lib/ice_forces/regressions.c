@@ -28,7 +28,7 @@ static int32_t finish(const ihi_ice_resistance *r, ihi_ice_resistance *out)
     return IHI_OK;
 }
 
-int32_t ihi_lindqvist_resistance(double L, double B, double T, double phi, double alpha,
+static int32_t lindqvist_resistance_impl(double L, double B, double T, double phi, double alpha,
                                  double h, double sigma_f, double E, double nu, double mu,
                                  double rho_i, double rho_w, double V, ihi_ice_resistance *out)
 {
@@ -64,7 +64,15 @@ int32_t ihi_lindqvist_resistance(double L, double B, double T, double phi, doubl
     return finish(&r, out);
 }
 
-int32_t ihi_riska_resistance(double L, double B, double T, double Lpar, double Lbow, double phi,
+int32_t ihi_lindqvist_resistance(double L, double B, double T, double phi, double alpha,
+                                 double h, double sigma_f, double E, double nu, double mu,
+                                 double rho_i, double rho_w, double V, ihi_ice_resistance *out)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, lindqvist_resistance_impl(L, B, T, phi, alpha, h, sigma_f, E, nu, mu, rho_i, rho_w, V, out));
+}
+
+static int32_t riska_resistance_impl(double L, double B, double T, double Lpar, double Lbow, double phi,
                              double h, double V, ihi_ice_resistance *out)
 {
     if (!out)
@@ -91,4 +99,11 @@ int32_t ihi_riska_resistance(double L, double B, double T, double Lpar, double L
     r.c2 = 1000.0 * C2;
     r.total = r.c1 + r.c2 * V;
     return finish(&r, out);
+}
+
+int32_t ihi_riska_resistance(double L, double B, double T, double Lpar, double Lbow, double phi,
+                             double h, double V, ihi_ice_resistance *out)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, riska_resistance_impl(L, B, T, Lpar, Lbow, phi, h, V, out));
 }

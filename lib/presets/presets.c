@@ -264,32 +264,46 @@ const char *ihi_preset_notes(const char *name)
     return p ? p->notes : NULL;
 }
 
-int32_t ihi_preset_hull_def(const char *name, ihi_hull_def *out)
+static int32_t preset_hull_def_impl(const char *name, ihi_hull_def *out)
 {
     if (!name || !out)
         return IHI_ERR_NULL;
     const preset *p = find(name);
     if (!p)
-        return IHI_ERR_NOT_FOUND;
+        return ihi__fail(NULL, 0, IHI_ERR_NOT_FOUND,
+                         "no preset is named \"%.64s\" (ihi_preset_name lists them)", name);
     ihi_hull_def_init(out);
     p->hull(out);
     return IHI_OK;
 }
 
-int32_t ihi_preset_ship_def(const char *name, const ihi_hull *hull, ihi_ship_def *out)
+int32_t ihi_preset_hull_def(const char *name, ihi_hull_def *out)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, preset_hull_def_impl(name, out));
+}
+
+static int32_t preset_ship_def_impl(const char *name, const ihi_hull *hull, ihi_ship_def *out)
 {
     if (!name || !hull || !out)
         return IHI_ERR_NULL;
     const preset *p = find(name);
     if (!p)
-        return IHI_ERR_NOT_FOUND;
+        return ihi__fail(NULL, 0, IHI_ERR_NOT_FOUND,
+                         "no preset is named \"%.64s\" (ihi_preset_name lists them)", name);
     ihi_ship_def_init(out);
     p->ship(out);
     out->hull = hull;
     return IHI_OK;
 }
 
-int32_t ihi_preset_power(const char *name, double *out)
+int32_t ihi_preset_ship_def(const char *name, const ihi_hull *hull, ihi_ship_def *out)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, preset_ship_def_impl(name, hull, out));
+}
+
+static int32_t preset_power_impl(const char *name, double *out)
 {
     if (!name || !out)
         return IHI_ERR_NULL;
@@ -303,5 +317,15 @@ int32_t ihi_preset_power(const char *name, double *out)
             *out = t[i].b->power_each;
             return IHI_OK;
         }
-    return find(name) ? IHI_ERR_UNSUPPORTED : IHI_ERR_NOT_FOUND;
+    return find(name) ? ihi__fail(NULL, 0, IHI_ERR_UNSUPPORTED,
+                                  "preset \"%.64s\" has no published power", name)
+                      : ihi__fail(NULL, 0, IHI_ERR_NOT_FOUND,
+                                  "no preset is named \"%.64s\" (ihi_preset_name lists them)",
+                                  name);
+}
+
+int32_t ihi_preset_power(const char *name, double *out)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, preset_power_impl(name, out));
 }

@@ -5,7 +5,7 @@
 #include "propulsion/propulsion.h"
 #include "resistance.h"
 
-int32_t ihi_holtrop_resistance(const ihi_hull *hull, int32_t model, const ihi_resistance_def *opts,
+static int32_t holtrop_resistance_impl(const ihi_hull *hull, int32_t model, const ihi_resistance_def *opts,
                                const ihi_propeller_def *propeller, double speed,
                                ihi_holtrop_result *out)
 {
@@ -34,7 +34,15 @@ int32_t ihi_holtrop_resistance(const ihi_hull *hull, int32_t model, const ihi_re
     return IHI_OK;
 }
 
-int32_t ihi_ittc57_cf(double reynolds, double *cf)
+int32_t ihi_holtrop_resistance(const ihi_hull *hull, int32_t model, const ihi_resistance_def *opts,
+                               const ihi_propeller_def *propeller, double speed,
+                               ihi_holtrop_result *out)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, holtrop_resistance_impl(hull, model, opts, propeller, speed, out));
+}
+
+static int32_t ittc57_cf_impl(double reynolds, double *cf)
 {
     if (!cf)
         return IHI_ERR_NULL;
@@ -46,7 +54,13 @@ int32_t ihi_ittc57_cf(double reynolds, double *cf)
     return IHI_OK;
 }
 
-int32_t ihi_bseries(double j, double pitch_ratio, double area_ratio, int32_t blades,
+int32_t ihi_ittc57_cf(double reynolds, double *cf)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, ittc57_cf_impl(reynolds, cf));
+}
+
+static int32_t bseries_impl(double j, double pitch_ratio, double area_ratio, int32_t blades,
                     double reynolds, double *kt, double *kq)
 {
     if (!kt || !kq)
@@ -58,4 +72,11 @@ int32_t ihi_bseries(double j, double pitch_ratio, double area_ratio, int32_t bla
         return IHI_ERR_OUT_OF_RANGE;
     ihi__bseries(j, pitch_ratio, area_ratio, blades, reynolds, kt, kq);
     return IHI_OK;
+}
+
+int32_t ihi_bseries(double j, double pitch_ratio, double area_ratio, int32_t blades,
+                    double reynolds, double *kt, double *kq)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, bseries_impl(j, pitch_ratio, area_ratio, blades, reynolds, kt, kq));
 }
