@@ -9,6 +9,9 @@
 /// the breaks found at a state: the free run calls it once per accepted step.
 /// Threads: a field is used by one thread at a time, queries included (they
 /// work in scratch memory held by the field); distinct fields are independent.
+/// A call that finds the field in use (by another thread, or by the call whose
+/// thickness_fn or strength_fn makes it) returns IHI_ERR_BUSY and changes
+/// nothing; distances, edges and stats may share it with each other.
 #ifndef IHI_ICE_H
 #define IHI_ICE_H
 
@@ -62,7 +65,13 @@ typedef struct ihi_ice_params {
 /// Optional spatial variation of thickness and strength. It must be a function
 /// of the position alone (the same value for the same point every time): the
 /// library calls it at points of its choosing and may reuse a value it found
-/// for a point while the field is unchanged.
+/// for a point while the field is unchanged. A thickness must be in
+/// [0.005, 20] m and a strength factor in (0, k_max], where k_max takes
+/// flexural_strength to 5 MPa or crushing_strength to 50 MPa, whichever comes
+/// first; any other value (NaN included) fails the call with IHI_ERR_CALLBACK
+/// and a message giving the value and the point. It may not call functions on
+/// its own field (IHI_ERR_BUSY); it may destroy it (freed when the call
+/// returns).
 typedef double (*ihi_ice_variation_fn)(double x0, double y0, void *user_data);
 
 typedef struct ihi_ice_field_def {
@@ -91,7 +100,7 @@ typedef struct ihi_ice_field_def {
     double grid_x0, grid_y0;      ///< position of grid[0], m
     double grid_dx, grid_dy;      ///< spacing, m, > 0
     uint64_t seed;                ///< random generator seed (cusp scatter)
-    double cell_size;             ///< channel-geometry grid cell, m, 0 = 0.25 m (or l_c / 20 where smaller: thin and model-scale ice), else [1e-3, 100]
+    double cell_size;             ///< channel-geometry grid cell, m, 0 = 0.25 m (or l_c / 20 where smaller: thin and model-scale ice), else [1e-3, 100]; the grid reaches +-9e8 cells from the origin (2.25e8 m at 0.25 m)
     ihi_ice_params params;
 } ihi_ice_field_def;
 
@@ -181,7 +190,9 @@ IHI_API int32_t ihi_ice_field_distance(const ihi_ice_field *field, double x0, do
 /// The intact-ice boundary inside the box [x_min, x_max] x [y_min, y_max] as
 /// line segments (x1, y1, x2, y2 in xy[4 k..4 k+3]), from the channel grid.
 /// *count receives the number of segments; IHI_ERR_BUFFER_TOO_SMALL if more
-/// than `capacity` (the first `capacity` are written).
+/// than `capacity` (the first `capacity` are written). The box may cover at
+/// most 4e8 grid cells and 4e6 tiles of 16 x 16 cells (IHI_ERR_OUT_OF_RANGE
+/// beyond), and must lie within the grid's reach.
 IHI_API int32_t ihi_ice_field_get_edges(const ihi_ice_field *field, double x_min, double y_min,
                                         double x_max, double y_max, double *xy, int32_t capacity,
                                         int32_t *count);
@@ -258,7 +269,11 @@ typedef struct ihi_captive_result {
 
 IHI_API void ihi_captive_def_init(ihi_captive_def *def, int32_t kind);
 /// Impose the motion on `hull` in `field`, stepping the channel geometry
-/// (one commit per step), and summarise the ice forces.
+/// (one commit per step), and summarise the ice forces. On an error (a
+/// callback's value, the grid's reach, a commit's budget) the commits of the
+/// steps before the failing one stay in the field, out->steps is the index of
+/// the failing step, out->breaks and out->recorded count what was done, and
+/// the statistics are not computed.
 IHI_API int32_t ihi_captive_run(const ihi_hull *hull, ihi_ice_field *field,
                                 const ihi_captive_def *def, ihi_captive_result *out);
 

@@ -42,7 +42,10 @@ enum {
 /// continue, > 0 to stop the run early (status IHI_OK, result.stopped = 1),
 /// < 0 to abort (IHI_ERR_CALLBACK). The running simulation cannot be changed
 /// from here: the ship's setters, steps and runs, and steps and commits in the
-/// run's ice field, return IHI_ERR_BUSY. Queries are allowed.
+/// run's ice field, return IHI_ERR_BUSY. Reads and queries of both are
+/// allowed. Destroying the ship or the field here stops the run with
+/// IHI_ERR_CALLBACK (they are freed when the run returns); changing the
+/// caller's run def changes nothing (the run works on a copy).
 typedef int32_t (*ihi_observer_fn)(const ihi_ship *ship, const ihi_state *state, void *user_data);
 
 typedef struct ihi_run_def {

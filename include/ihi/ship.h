@@ -217,7 +217,9 @@ IHI_API const char *ihi_ship_last_error(const ihi_ship *ship);
 IHI_API int32_t ihi_ship_get_hydro(const ihi_ship *ship, ihi_hydro_def *out);
 
 IHI_API int32_t ihi_ship_get_state(const ihi_ship *ship, ihi_state *out);
-/// Replace the state (all fields validated; the rudder within its limit).
+/// Replace the state (all fields validated; the rudder within its limit; the
+/// clock within +-1e9 s and the position within +-1e8 m of the origin: in ice
+/// the field's grid reaches +-9e8 cells, see ihi_ice_field_def.cell_size).
 IHI_API int32_t ihi_ship_set_state(ihi_ship *ship, const ihi_state *state);
 
 /// Rudder order, rad. |order| > max_angle is IHI_ERR_OUT_OF_RANGE.
@@ -227,7 +229,9 @@ IHI_API int32_t ihi_ship_set_propulsion(ihi_ship *ship, int32_t mode, double val
 /// Constant external force in body axes (added to the hook's), N and N m.
 IHI_API int32_t ihi_ship_set_external_force(ihi_ship *ship, double x, double y, double n);
 
-/// Advance the ship by dt (0 < dt <= max_dt). On failure the state is unchanged.
+/// Advance the ship by dt (0 < dt <= max_dt, and large enough for the clock
+/// to carry: t + dt must advance t by dt to within 0.1 %, else
+/// IHI_ERR_OUT_OF_RANGE). On failure the state is unchanged.
 IHI_API int32_t ihi_ship_step(ihi_ship *ship, double dt);
 
 /// Forces at `state` (NULL: the ship's own state) with the ship's controls,
@@ -245,8 +249,10 @@ IHI_API int32_t ihi_ship_query_forces_in_ice(const ihi_ship *ship, const ihi_ice
 /// evaluates the ice force at that stage's state without changing the field;
 /// after the step is accepted, the breaks found at the accepted state are
 /// committed to the field once. On failure neither the ship nor the field
-/// changes. The field is locked during the step: a callback that tries to
-/// commit to it gets IHI_ERR_BUSY.
+/// changes. The ship and the field are held during the step: a callback
+/// (thickness_fn, strength_fn, external_force) that calls a function on
+/// either gets IHI_ERR_BUSY, and so does another thread; a callback may
+/// destroy them, which takes effect when the step returns.
 IHI_API int32_t ihi_ship_step_in_ice(ihi_ship *ship, ihi_ice_field *field, double dt);
 
 /// Advance several ships by dt in one field. Every ship's stages see the field
@@ -254,7 +260,8 @@ IHI_API int32_t ihi_ship_step_in_ice(ihi_ship *ship, ihi_ice_field *field, doubl
 /// against that same field and then applied together, so the result does not
 /// depend on the order of the ships (with cusp scatter on, the random draws
 /// follow that order). All ships step, or none (the first failure is returned
-/// and nothing changes).
+/// and nothing changes). At most 64 ships; a ship listed twice is
+/// IHI_ERR_INCONSISTENT; a ship or the field in use elsewhere is IHI_ERR_BUSY.
 IHI_API int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *field,
                                double dt);
 

@@ -131,16 +131,41 @@ static void motion(const ihi_captive_def *d, double t, double *u, double *v, dou
 #define IHI__BATCHES 10
 #define IHI__T975_9 2.262 /* Student t, 97.5 % quantile, 9 degrees of freedom */
 
+static int32_t captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_captive_def *d,
+                           ihi_captive_result *out);
+
 int32_t ihi_captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_captive_def *d,
                         ihi_captive_result *out)
 {
+    ihi__begin();
     if (!hull || !f || !d || !out)
-        return IHI_ERR_NULL;
+        return ihi__end(__func__, f ? f->err : NULL,
+                        ihi__fail(NULL, 0, IHI_ERR_NULL, "%s is NULL",
+                                  !hull ? "hull" : !f ? "field" : !d ? "def" : "result"));
+    int32_t st = ihi__field_enter(f, IHI__FIELD_CHANGE, NULL);
+    if (st)
+        return ihi__end(__func__, NULL, st);
+    ihi_hull *h = ihi__hull_retain((ihi_hull *)hull); /* the callbacks may destroy it */
+    st = ihi__end(__func__, f->err, captive_run(h, f, d, out));
+    ihi__hull_release(h);
+    ihi__field_leave(f, IHI__FIELD_CHANGE);
+    return st;
+}
+
+/* (the caller holds the field as its writer) */
+static int32_t captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_captive_def *d,
+                           ihi_captive_result *out)
+{
     if (out->struct_size != sizeof *out)
-        return IHI_ERR_STRUCT_SIZE;
-    int32_t st = check(d, f->err, sizeof f->err);
+        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                         "result->struct_size is %u, expected sizeof(ihi_captive_result) = %u",
+                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    int32_t st = check(d, NULL, 0);
     if (st)
         return st;
+    /* the start pose within the field's grid (the run's extent is the caller's to keep there:
+     * a step beyond it fails with a message) */
+    TRY(ihi__channel_check_reach(&f->ch, d->x0, d->y0));
     memset(out, 0, sizeof *out);
     out->struct_size = (uint32_t)sizeof *out;
     ihi_state s = {0};
@@ -176,8 +201,14 @@ int32_t ihi_captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_captiv
         s.t = t;
         ihi_ice_forces fr = {.struct_size = sizeof fr};
         st = ihi__ice_query(f, hull, &s, NULL, 2, &fr); /* as ihi_ice_field_query */
-        if (st)
-            return st;
+        if (st == IHI_OK)
+            st = ihi__channel_check_reach(&f->ch, s.x0, s.y0);
+        if (st) {
+            /* the steps before stay committed in the field; *out counts them */
+            out->steps = (int32_t)k;
+            return ihi__fail(NULL, 0, st, "step %lld at t = %g s, (%g, %g) m: %s", (long long)k,
+                             t, s.x0, s.y0, ihi__thread_msg());
+        }
         if (d->record && out->recorded < d->record_capacity)
             d->record[out->recorded++] = fr;
         if (t >= d->window_start - 1e-9) {
@@ -195,8 +226,11 @@ int32_t ihi_captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_captiv
         }
         ihi_ice_commit_result cr = {.struct_size = sizeof cr};
         st = ihi__ice_commit(f, hull, &s, &cr);
-        if (st)
-            return st;
+        if (st) {
+            out->steps = (int32_t)k;
+            return ihi__fail(NULL, 0, st, "the commit of step %lld at t = %g s: %s", (long long)k,
+                             t, ihi__thread_msg());
+        }
         out->breaks += cr.breaks;
         out->steps = (int32_t)k;
         if (k == nsteps)

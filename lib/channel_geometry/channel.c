@@ -32,6 +32,16 @@ static inline uint32_t hash2(int32_t i, int32_t j)
     return (uint32_t)k;
 }
 
+int32_t ihi__channel_check_reach(const ihi__channel *ch, double x, double y)
+{
+    if (fabs(x * ch->inv_c) < IHI__REACH_CELLS && fabs(y * ch->inv_c) < IHI__REACH_CELLS)
+        return IHI_OK;
+    return ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE,
+                     "the point (%g, %g) m is beyond the ice field's reach of +-%g m (%g grid "
+                     "cells of %g m)",
+                     x, y, IHI__REACH_CELLS * ch->c, IHI__REACH_CELLS, ch->c);
+}
+
 int32_t ihi__channel_init(ihi__channel *ch, const ihi_allocator *a, double cell, double band)
 {
     memset(ch, 0, sizeof *ch);

@@ -36,6 +36,12 @@ typedef struct ihi__channel {
     int32_t pool_n, pool_cap;
 } ihi__channel;
 
+/* The grid's reach: points with |x|, |y| below this many cells (0.9e9: 2.25e5 km at the
+ * default cell of 0.25 m) are on the grid; the lookups take the base beyond 1e9 cells, and a
+ * union there fails. IHI_OK, or IHI_ERR_OUT_OF_RANGE with a message. */
+#define IHI__REACH_CELLS 9e8
+IHI__HIDDEN int32_t ihi__channel_check_reach(const ihi__channel *ch, double x, double y);
+
 /* A shape for a union: signed distance (< 0 inside) and bounding box. */
 typedef double (*ihi__sd_fn)(double x, double y, const void *shape);
 

@@ -52,7 +52,14 @@ double ihi__ice_thickness(const ihi_ice_field *f, double x, double y)
 {
     if (f->def.thickness_fn) {
         double h = f->def.thickness_fn(x, y, f->def.variation_user_data);
-        return isfinite(h) && h > 0.0 ? h : -1.0; /* the caller reports the bad value */
+        if (isfinite(h) && h >= IHI__ICE_MIN_THICKNESS && h <= IHI__ICE_MAX_THICKNESS)
+            return h;
+        /* the caller returns IHI_ERR_CALLBACK; the field is the caller's to write */
+        (void)ihi__fail(((ihi_ice_field *)f)->err, sizeof f->err, IHI_ERR_CALLBACK,
+                        "thickness_fn returned %g m at (%g, %g) m: it must be finite and in "
+                        "[%g, %g] m",
+                        h, x, y, IHI__ICE_MIN_THICKNESS, IHI__ICE_MAX_THICKNESS);
+        return -1.0;
     }
     if (f->grid_copy)
         return grid_h(f, x, y);
@@ -64,7 +71,17 @@ double ihi__ice_strength_factor(const ihi_ice_field *f, double x, double y)
     if (!f->def.strength_fn)
         return 1.0;
     double k = f->def.strength_fn(x, y, f->def.variation_user_data);
-    return isfinite(k) && k > 0.0 ? k : -1.0;
+    /* the strengths it scales stay within the def's bounds */
+    double kmax = fmin(IHI__ICE_MAX_FLEXURAL / f->def.flexural_strength,
+                       IHI__ICE_MAX_CRUSHING / f->def.crushing_strength);
+    if (isfinite(k) && k > 0.0 && k <= kmax)
+        return k;
+    (void)ihi__fail(((ihi_ice_field *)f)->err, sizeof f->err, IHI_ERR_CALLBACK,
+                    "strength_fn returned %g at (%g, %g) m: it must be finite, > 0 and at most "
+                    "%g (the factor that takes flexural_strength to %g Pa or crushing_strength "
+                    "to %g Pa)",
+                    k, x, y, kmax, IHI__ICE_MAX_FLEXURAL, IHI__ICE_MAX_CRUSHING);
+    return -1.0;
 }
 
 static void *cache_array(const ihi_allocator *a, int32_t n, size_t size, int *fail)

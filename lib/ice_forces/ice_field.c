@@ -127,10 +127,11 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
         if (!d->channel_x || !d->channel_y)
             return ihi__fail(m, c, IHI_ERR_NULL, "channel_x and channel_y are required");
         TRY(ihi__check_positive(m, c, "channel_width", d->channel_width));
-        for (int32_t i = 0; i < d->channel_points; i++) {
-            TRY(ihi__check_finite(m, c, "channel_x[i]", d->channel_x[i]));
-            TRY(ihi__check_finite(m, c, "channel_y[i]", d->channel_y[i]));
-        }
+        for (int32_t i = 0; i < d->channel_points; i++)
+            if (!isfinite(d->channel_x[i]) || !isfinite(d->channel_y[i]))
+                return ihi__fail(m, c, IHI_ERR_NOT_FINITE,
+                                 "channel point %d is (%g, %g): its coordinates must be finite",
+                                 (int)i, d->channel_x[i], d->channel_y[i]);
     }
     if (d->thickness_grid) {
         if (d->grid_nx < 2 || d->grid_ny < 2)
@@ -139,11 +140,22 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
             return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "thickness grid larger than 1e8 points");
         TRY(ihi__check_positive(m, c, "grid_dx", d->grid_dx));
         TRY(ihi__check_positive(m, c, "grid_dy", d->grid_dy));
-        for (int64_t k = 0; k < (int64_t)d->grid_nx * d->grid_ny; k++)
-            if (!(isfinite(d->thickness_grid[k]) && d->thickness_grid[k] > 0.0))
+        for (int64_t k = 0; k < (int64_t)d->grid_nx * d->grid_ny; k++) {
+            double g = d->thickness_grid[k];
+            if (!isfinite(g))
+                return ihi__fail(m, c, IHI_ERR_NOT_FINITE,
+                                 "thickness_grid[%lld] (row %lld, column %lld) must be finite, "
+                                 "got %g",
+                                 (long long)k, (long long)(k / d->grid_nx),
+                                 (long long)(k % d->grid_nx), g);
+            if (!(g >= IHI__ICE_MIN_THICKNESS && g <= IHI__ICE_MAX_THICKNESS))
                 return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
-                                 "thickness_grid[%lld] must be > 0 and finite, got %g",
-                                 (long long)k, d->thickness_grid[k]);
+                                 "thickness_grid[%lld] (row %lld, column %lld) is %g m: a "
+                                 "thickness must be in [%g, %g] m, as def.thickness",
+                                 (long long)k, (long long)(k / d->grid_nx),
+                                 (long long)(k % d->grid_nx), g, IHI__ICE_MIN_THICKNESS,
+                                 IHI__ICE_MAX_THICKNESS);
+        }
     }
     if (d->thickness_grid && d->thickness_fn)
         return ihi__fail(m, c, IHI_ERR_INCONSISTENT, "give thickness_fn or thickness_grid, not both");
@@ -183,27 +195,34 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
 
 int32_t ihi_ice_field_def_check(const ihi_ice_field_def *def, char *msg, size_t capacity)
 {
+    ihi__begin();
     if (msg && capacity)
         msg[0] = '\0';
-    return validate(def, msg, capacity);
+    return ihi__end(__func__, NULL, validate(def, msg, capacity));
 }
+
+static int32_t char_length(double E, double h, double nu, double rho_w, double *out);
 
 int32_t ihi_ice_characteristic_length(double E, double h, double nu, double rho_w, double *out)
 {
+    ihi__begin();
+    return ihi__end(__func__, NULL, char_length(E, h, nu, rho_w, out));
+}
+
+static int32_t char_length(double E, double h, double nu, double rho_w, double *out)
+{
     if (!out)
-        return IHI_ERR_NULL;
-    if (!isfinite(E) || !isfinite(h) || !isfinite(nu) || !isfinite(rho_w))
-        return IHI_ERR_NOT_FINITE;
-    if (!(E > 0.0) || !(h > 0.0) || !(nu >= 0.0 && nu < 0.5) || !(rho_w > 0.0))
-        return IHI_ERR_OUT_OF_RANGE;
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
+    TRY(ihi__check_positive(NULL, 0, "youngs_modulus", E));
+    TRY(ihi__check_positive(NULL, 0, "thickness", h));
+    TRY(ihi__check_range(NULL, 0, "poisson_ratio", nu, 0.0, 0.5, 0, 1));
+    TRY(ihi__check_positive(NULL, 0, "water_density", rho_w));
     *out = ihi__char_length(E, h, nu, rho_w);
     return IHI_OK;
 }
 
-void ihi_ice_field_destroy(ihi_ice_field *f)
+static void field_free(ihi_ice_field *f)
 {
-    if (!f)
-        return;
     ihi_allocator a = f->alloc;
     ihi__channel_free(&f->ch);
     ihi__free(&a, f->channel_copy, f->channel_bytes);
@@ -214,6 +233,47 @@ void ihi_ice_field_destroy(ihi_ice_field *f)
     ihi__free(&a, f->clist, (size_t)f->scratch_cap * sizeof *f->clist);
     ihi__free(&a, f->shapes, (size_t)f->shapes_cap * sizeof *f->shapes);
     ihi__free(&a, f, sizeof *f);
+}
+
+/* The user's reference goes; the field is freed now, or when the last call running on it
+ * (a step whose thickness_fn destroyed it, another thread's) returns. */
+void ihi_ice_field_destroy(ihi_ice_field *f)
+{
+    if (f)
+        ihi__field_put(f);
+}
+
+void ihi__field_put(ihi_ice_field *f)
+{
+    if (ihi__unref(&f->h))
+        field_free(f);
+}
+
+int32_t ihi__field_enter(const ihi_ice_field *cf, int mode, char *herr)
+{
+    ihi_ice_field *f = (ihi_ice_field *)cf; /* references and use are not the field's value */
+    ihi__retain(&f->h);
+    if (ihi__acquire(&f->h, mode != IHI__FIELD_READ)) {
+        if (mode != IHI__FIELD_CHANGE || !atomic_load_explicit(&f->frozen, memory_order_relaxed))
+            return IHI_OK;
+        ihi__release(&f->h, 1);
+        ihi__field_put(f);
+        return ihi__fail(herr, herr ? IHI__MSG_CAP : 0, IHI_ERR_BUSY,
+                         "the ice field is in a running manoeuvre, whose observer made this "
+                         "call: steps and commits wait until the observer returns");
+    }
+    ihi__field_put(f);
+    /* (the field's own message is another call's: only the caller's buffers are written) */
+    return ihi__fail(herr, herr ? IHI__MSG_CAP : 0, IHI_ERR_BUSY,
+                     "the ice field is in use: by a step, query or commit whose callback "
+                     "made this call, by a manoeuvre run's observer, or by another thread");
+}
+
+void ihi__field_leave(const ihi_ice_field *cf, int mode)
+{
+    ihi_ice_field *f = (ihi_ice_field *)cf;
+    ihi__release(&f->h, mode != IHI__FIELD_READ);
+    ihi__field_put(f);
 }
 
 static uint64_t mix64(uint64_t x)
@@ -234,16 +294,64 @@ static uint64_t instance_id(const ihi_ice_field *f)
                                                  (uint64_t)ts.tv_nsec + 0x632be59bd9b4e019ULL);
 }
 
+static int32_t field_create(const ihi_ice_field_def *def, ihi_ice_field **out);
+
 int32_t ihi_ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out)
 {
+    ihi__begin();
+    return ihi__end(__func__, NULL, field_create(def, out));
+}
+
+/* The channel grid's cell of a def, m (docs/validation.md, convergence): a length in metres,
+ * the same at every thickness; only ice with l_c below 20 cells (thin or model-scale ice) gets
+ * l_c / 20 */
+static double def_cell(const ihi_ice_field_def *def)
+{
+    double lc = ihi__char_length(def->youngs_modulus, def->thickness, def->poisson_ratio,
+                                 def->water_density);
+    return def->cell_size > 0.0 ? def->cell_size : fmin(IHI__DEFAULT_CELL, lc / 20.0);
+}
+
+/* What a def costs at create, bounded before any allocation (docs/api.md, "Budgets"): a
+ * pre-broken channel stores a tile of IHI__TILE^2 cells wherever it lies within the band of
+ * its edge and a slot for each tile it covers (memory: the tiles of its capsules' area), and
+ * its unions visit the tiles of each capsule's bounding box (time). */
+static int32_t check_budget(const ihi_ice_field_def *def)
+{
+    double c = def_cell(def), T = IHI__TILE * c, W = 8.0 * c;
+    double area_tiles = 0.0, box_tiles = 0.0;
+    for (int32_t i = 0; i + 1 < def->channel_points; i++) {
+        double dx = fabs(def->channel_x[i + 1] - def->channel_x[i]);
+        double dy = fabs(def->channel_y[i + 1] - def->channel_y[i]);
+        double w = def->channel_width + 2.0 * W + 2.0 * T;
+        area_tiles += (hypot(dx, dy) + w) * w / (T * T);
+        box_tiles += ((dx + w) / T + 1.0) * ((dy + w) / T + 1.0);
+    }
+    if (area_tiles > IHI__CHANNEL_TILE_BUDGET || box_tiles > 50.0 * IHI__CHANNEL_TILE_BUDGET)
+        return ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE,
+                         "the pre-broken channel (channel_width %g m, %d points) covers about "
+                         "%.3g tiles of the channel grid (%.3g tile visits): the budget is %.3g "
+                         "(%.3g visits), about %.0f bytes each; at cell_size %g m a tile is %g m "
+                         "square: narrow or shorten the channel, or use a larger cell_size",
+                         def->channel_width, (int)def->channel_points, area_tiles, box_tiles,
+                         IHI__CHANNEL_TILE_BUDGET, 50.0 * IHI__CHANNEL_TILE_BUDGET,
+                         (double)(2 * sizeof(ihi__tile)), c, T);
+    return IHI_OK;
+}
+
+static int32_t field_create(const ihi_ice_field_def *def, ihi_ice_field **out)
+{
     if (!out)
-        return IHI_ERR_NULL;
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
     *out = NULL;
     TRY(validate(def, NULL, 0));
+    TRY(check_budget(def));
     const ihi_allocator *a = &def->allocator;
     ihi_ice_field *f = ihi__alloc(a, sizeof *f);
     if (!f)
-        return IHI_ERR_NOMEM;
+        return ihi__fail(NULL, 0, IHI_ERR_NOMEM, "out of memory for the field");
+    ihi__handle_init(&f->h);
+    atomic_init(&f->frozen, 0);
     f->alloc = def->allocator;
     f->def = *def;
     f->def.channel_x = f->def.channel_y = NULL;
@@ -253,9 +361,7 @@ int32_t ihi_ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out)
         f->def.edge_nx /= n, f->def.edge_ny /= n;
     f->lc = ihi__char_length(def->youngs_modulus, def->thickness, def->poisson_ratio,
                              def->water_density);
-    /* a length in metres, the same at every thickness (docs/validation.md, convergence); only
-     * ice with l_c below 20 cells (thin or model-scale ice) gets l_c / 20 */
-    double cell = def->cell_size > 0.0 ? def->cell_size : fmin(IHI__DEFAULT_CELL, f->lc / 20.0);
+    double cell = def_cell(def);
     f->def.cell_size = cell;
     f->seed = def->seed ? def->seed : 0x9E3779B97F4A7C15ULL;
     f->uid = instance_id(f);
@@ -296,8 +402,9 @@ int32_t ihi_ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out)
     *out = f;
     return IHI_OK;
 fail:
-    ihi_ice_field_destroy(f);
-    return st;
+    field_free(f);
+    return st == IHI_ERR_NOMEM ? ihi__fail(NULL, 0, st, "out of memory for the channel geometry")
+                               : st;
 }
 
 const char *ihi_ice_field_last_error(const ihi_ice_field *f)
@@ -305,12 +412,37 @@ const char *ihi_ice_field_last_error(const ihi_ice_field *f)
     return f ? f->err : "field is NULL";
 }
 
+/* A public call that reads the field: held as one of its readers, the thread's message and
+ * (when no other reader holds it) the field's set or cleared. */
+#define FIELD_READ_CALL(f, expr)                                                              \
+    do {                                                                                      \
+        ihi__begin();                                                                         \
+        if (!(f))                                                                             \
+            return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "field is NULL")); \
+        ihi_ice_field *w_ = (ihi_ice_field *)(f);                                             \
+        int32_t st_ = ihi__field_enter(w_, IHI__FIELD_READ, NULL);                            \
+        if (st_)                                                                              \
+            return ihi__end(__func__, NULL, st_);                                             \
+        st_ = ihi__end(__func__, ihi__own_msg(&w_->h, w_->err), (expr));                      \
+        ihi__field_leave(w_, IHI__FIELD_READ);                                                \
+        return st_;                                                                           \
+    } while (0)
+
+static int32_t get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out);
+
 int32_t ihi_ice_field_get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out)
 {
-    if (!f || !out)
-        return IHI_ERR_NULL;
+    FIELD_READ_CALL(f, get_stats(f, out));
+}
+
+static int32_t get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out)
+{
+    if (!out)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
     if (out->struct_size != sizeof *out)
-        return IHI_ERR_STRUCT_SIZE;
+        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                         "out->struct_size is %u, expected sizeof(ihi_ice_field_stats) = %u",
+                         (unsigned)out->struct_size, (unsigned)sizeof *out);
     out->bytes = (int64_t)sizeof *f + f->ch.bytes + (int64_t)f->channel_bytes +
                  (int64_t)f->grid_bytes +
                  (int64_t)f->scratch_cap *
@@ -383,26 +515,56 @@ int32_t ihi__ice_query(const ihi_ice_field *cf, const ihi_hull *hull, const ihi_
 {
     ihi_ice_field *f = (ihi_ice_field *)cf; /* scratch only: the geometry is not changed */
     TRY(check_pose(f->err, sizeof f->err, s));
-    TRY(ihi__ice_scratch(f, hull->n_nodes));
+    if (ihi__ice_scratch(f, hull->n_nodes))
+        return ihi__fail(NULL, 0, IHI_ERR_NOMEM, "out of memory for %d panels' scratch",
+                         (int)hull->n_nodes);
     int32_t nz;
+    f->err[0] = '\0';
     int32_t st = ihi__ice_evaluate(f, hull, s, cache, failure, out, &nz);
+    if (st == IHI_ERR_CALLBACK && f->err[0]) /* the callback's value and position, said */
+        return ihi__fail(NULL, 0, st, "%s", f->err);
     if (st)
         return ihi__fail(f->err, sizeof f->err, st,
                          st == IHI_ERR_CALLBACK ? "a thickness or strength function returned a "
-                                                  "value that is not finite and > 0"
-                                                : "the ice forces are not finite");
+                                                  "value out of its range"
+                         : st == IHI_ERR_NOMEM  ? "out of memory"
+                                                : "the ice forces at (%g, %g) m are not finite",
+                         s->x0, s->y0);
     return IHI_OK;
 }
+
+static int32_t field_query(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
+                           ihi_ice_forces *out, ihi_ice_node *nodes, int32_t capacity);
 
 int32_t ihi_ice_field_query(const ihi_ice_field *cf, const ihi_hull *hull, const ihi_state *s,
                             ihi_ice_forces *out, ihi_ice_node *nodes, int32_t capacity)
 {
+    ihi__begin();
     if (!cf || !hull || !s || !out)
-        return IHI_ERR_NULL;
-    ihi_ice_field *f = (ihi_ice_field *)cf;
+        return ihi__end(__func__, cf ? ((ihi_ice_field *)cf)->err : NULL,
+                        ihi__fail(NULL, 0, IHI_ERR_NULL, "%s is NULL",
+                                  !cf     ? "field"
+                                  : !hull ? "hull"
+                                  : !s    ? "state"
+                                          : "out"));
+    ihi_ice_field *f = (ihi_ice_field *)cf; /* scratch only: the geometry is not changed */
+    int32_t st = ihi__field_enter(f, IHI__FIELD_QUERY, NULL);
+    if (st)
+        return ihi__end(__func__, NULL, st);
+    ihi_hull *h = ihi__hull_retain((ihi_hull *)hull); /* its callbacks may destroy it */
+    st = ihi__end(__func__, f->err, field_query(f, h, s, out, nodes, capacity));
+    ihi__hull_release(h);
+    ihi__field_leave(f, IHI__FIELD_QUERY);
+    return st;
+}
+
+static int32_t field_query(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
+                           ihi_ice_forces *out, ihi_ice_node *nodes, int32_t capacity)
+{
     if (out->struct_size != sizeof *out)
         return ihi__fail(f->err, sizeof f->err, IHI_ERR_STRUCT_SIZE,
-                         "ihi_ice_forces.struct_size must be set");
+                         "out->struct_size is %u, expected sizeof(ihi_ice_forces) = %u",
+                         (unsigned)out->struct_size, (unsigned)sizeof *out);
     if (nodes && capacity < hull->n_nodes)
         return ihi__fail(f->err, sizeof f->err, IHI_ERR_BUFFER_TOO_SMALL,
                          "nodes capacity %d is below the hull's %d panels", (int)capacity,
@@ -571,6 +733,33 @@ int32_t ihi__ice_apply(ihi_ice_field *f)
 {
     /* reserve every tile the unions may create before changing anything, so that a commit
      * applies all of its breaks or none */
+    /* ... after checking that it is bounded work on the grid: every shape within the grid's
+     * reach, and the cells the unions visit within the budget (a hull embedded in intact ice
+     * with a millimetre cell would otherwise visit billions per commit) */
+    double cells = 0.0;
+    for (int32_t k = 0; k < f->nshapes; k++) {
+        ihi__sd_fn fn;
+        const void *obj;
+        double cx, cy, r = shape_sd(&f->shapes[k], &fn, &obj, &cx, &cy);
+        double R = r + f->ch.W + 2.0 * IHI__TILE * f->ch.c;
+        if (ihi__channel_check_reach(&f->ch, cx - R, cy - R) ||
+            ihi__channel_check_reach(&f->ch, cx + R, cy + R)) {
+            f->nshapes = 0;
+            return ihi__fail(f->err, sizeof f->err, IHI_ERR_OUT_OF_RANGE,
+                             "commit: a break at (%g, %g) m of radius %g m lies beyond the "
+                             "grid's reach of +-%g m; the field is unchanged",
+                             cx, cy, r, IHI__REACH_CELLS * f->ch.c);
+        }
+        cells += ihi__sq(2.0 * (r + f->ch.W) / f->ch.c + 1.0);
+    }
+    if (cells > IHI__COMMIT_CELL_BUDGET) {
+        f->nshapes = 0;
+        return ihi__fail(f->err, sizeof f->err, IHI_ERR_OUT_OF_RANGE,
+                         "commit: the breaks would update %.3g grid cells of %g m, beyond the "
+                         "budget of %.3g a commit (a hull embedded in intact ice, or a cell far "
+                         "finer than the hull needs); the field is unchanged",
+                         cells, f->ch.c, IHI__COMMIT_CELL_BUDGET);
+    }
     int32_t need = 0;
     for (int32_t k = 0; k < f->nshapes; k++) {
         ihi__sd_fn fn;
@@ -588,7 +777,7 @@ int32_t ihi__ice_apply(ihi_ice_field *f)
         const void *obj;
         double cx, cy, r = shape_sd(&f->shapes[k], &fn, &obj, &cx, &cy);
         st = ihi__channel_union(&f->ch, cx - r, cy - r, cx + r, cy + r, fn, obj);
-        if (st) { /* only a position beyond the grid (1e9 cells out) can get here */
+        if (st) { /* cannot happen: every shape was found within the grid's reach above */
             if (k > 0)
                 log_commit(f); /* the shapes before it were applied */
             f->nshapes = 0;
@@ -611,19 +800,29 @@ int32_t ihi__ice_remove_disc(ihi_ice_field *f, double x, double y, double r)
 int32_t ihi_ice_field_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
                              ihi_ice_commit_result *out)
 {
-    return ihi__ice_commit(f, hull, s, out);
+    ihi__begin();
+    if (!f || !hull || !s)
+        return ihi__end(__func__, f ? f->err : NULL,
+                        ihi__fail(NULL, 0, IHI_ERR_NULL, "%s is NULL",
+                                  !f ? "field" : !hull ? "hull" : "state"));
+    int32_t st = ihi__field_enter(f, IHI__FIELD_CHANGE, NULL);
+    if (st)
+        return ihi__end(__func__, NULL, st);
+    ihi_hull *h = ihi__hull_retain((ihi_hull *)hull);
+    st = ihi__end(__func__, f->err, ihi__ice_commit(f, h, s, out));
+    ihi__hull_release(h);
+    ihi__field_leave(f, IHI__FIELD_CHANGE);
+    return st;
 }
 
+/* (the caller holds the field as its writer) */
 int32_t ihi__ice_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
                         ihi_ice_commit_result *out)
 {
-    if (!f || !hull || !s)
-        return IHI_ERR_NULL;
     if (out && out->struct_size != sizeof *out)
-        return IHI_ERR_STRUCT_SIZE;
-    if (f->locked)
-        return ihi__fail(f->err, sizeof f->err, IHI_ERR_BUSY,
-                         "a ship is stepping in this field: commit after the step");
+        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                         "out->struct_size is %u, expected sizeof(ihi_ice_commit_result) = %u",
+                         (unsigned)out->struct_size, (unsigned)sizeof *out);
     ihi_ice_commit_result res = {.struct_size = sizeof res};
     f->nshapes = 0;
     int32_t st = ihi__ice_collect(f, hull, s, NULL, &res);
@@ -639,28 +838,62 @@ int32_t ihi__ice_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state 
     return IHI_OK;
 }
 
+static int32_t distance(const ihi_ice_field *f, double x, double y, double *out)
+{
+    if (!out)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
+    if (!isfinite(x) || !isfinite(y))
+        return ihi__fail(NULL, 0, IHI_ERR_NOT_FINITE, "the point (%g, %g) must be finite", x, y);
+    TRY(ihi__channel_check_reach(&f->ch, x, y));
+    *out = ihi__channel_psi(&f->ch, x, y, NULL);
+    return IHI_OK;
+}
+
 int32_t ihi_ice_field_distance(const ihi_ice_field *f, double x, double y, double *out)
 {
-    if (!f || !out)
-        return IHI_ERR_NULL;
-    if (!isfinite(x) || !isfinite(y))
-        return IHI_ERR_NOT_FINITE;
-    *out = ihi__channel_psi(&f->ch, x, y, NULL);
+    FIELD_READ_CALL(f, distance(f, x, y, out));
+}
+
+static int32_t get_edges(const ihi_ice_field *f, double x0, double y0, double x1, double y1,
+                         double *xy, int32_t capacity, int32_t *count)
+{
+    if (!count)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "count is NULL");
+    if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
+        return ihi__fail(NULL, 0, IHI_ERR_NOT_FINITE,
+                         "the box [%g, %g] x [%g, %g] must be finite", x0, x1, y0, y1);
+    if (!(x1 > x0) || !(y1 > y0))
+        return ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE,
+                         "the box [%g, %g] x [%g, %g] is empty: x_max > x_min and y_max > y_min "
+                         "are required",
+                         x0, x1, y0, y1);
+    if (capacity < 0)
+        return ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE, "capacity must be >= 0, got %d",
+                         (int)capacity);
+    TRY(ihi__channel_check_reach(&f->ch, x0, y0));
+    TRY(ihi__channel_check_reach(&f->ch, x1, y1));
+    /* the work is one visit per stored tile the box overlaps, and one per cell of a tile with
+     * an edge in it: both bounded before any work (docs/api.md, "Budgets") */
+    double cells = ((x1 - x0) / f->ch.c + 2.0) * ((y1 - y0) / f->ch.c + 2.0);
+    double tiles = ((x1 - x0) / (f->ch.c * IHI__TILE) + 2.0) *
+                   ((y1 - y0) / (f->ch.c * IHI__TILE) + 2.0);
+    if (cells > IHI__EDGE_CELL_BUDGET || tiles > IHI__EDGE_TILE_BUDGET)
+        return ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE,
+                         "the box [%g, %g] x [%g, %g] m covers %.3g grid cells in %.3g tiles: "
+                         "the budget is %.3g cells and %.3g tiles (cell %g m); ask for a smaller "
+                         "box",
+                         x0, x1, y0, y1, cells, tiles, IHI__EDGE_CELL_BUDGET,
+                         IHI__EDGE_TILE_BUDGET, f->ch.c);
+    ihi__channel_edges(&f->ch, x0, y0, x1, y1, xy, xy ? capacity : 0, count);
+    if (*count > capacity)
+        return ihi__fail(NULL, 0, IHI_ERR_BUFFER_TOO_SMALL,
+                         "the box holds %d segments, capacity is %d", (int)*count,
+                         (int)capacity);
     return IHI_OK;
 }
 
 int32_t ihi_ice_field_get_edges(const ihi_ice_field *f, double x0, double y0, double x1,
                                 double y1, double *xy, int32_t capacity, int32_t *count)
 {
-    if (!f || !count)
-        return IHI_ERR_NULL;
-    if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
-        return IHI_ERR_NOT_FINITE;
-    if (!(x1 > x0) || !(y1 > y0) || capacity < 0)
-        return IHI_ERR_OUT_OF_RANGE;
-    if ((x1 - x0) * (y1 - y0) / (f->ch.c * f->ch.c) > 4e8)
-        return ihi__fail(((ihi_ice_field *)f)->err, sizeof f->err, IHI_ERR_OUT_OF_RANGE,
-                         "the box covers more than 4e8 grid cells");
-    ihi__channel_edges(&f->ch, x0, y0, x1, y1, xy, xy ? capacity : 0, count);
-    return *count > capacity ? IHI_ERR_BUFFER_TOO_SMALL : IHI_OK;
+    FIELD_READ_CALL(f, get_edges(f, x0, y0, x1, y1, xy, capacity, count));
 }

@@ -13,6 +13,10 @@
 /* The smallest level-ice thickness accepted anywhere (ice-field defs and the
  * regressions), m. */
 #define IHI__ICE_MIN_THICKNESS 0.005
+/* ... and the largest, m, and the largest strengths, Pa (ihi_ice_field_def) */
+#define IHI__ICE_MAX_THICKNESS 20.0
+#define IHI__ICE_MAX_FLEXURAL 5e6
+#define IHI__ICE_MAX_CRUSHING 50e6
 
 /* Whether a face of slope tan(phi) is steep in ice of thickness h: its full thickness comes into
  * contact within a penetration h / tan(phi) below steep_depth (docs/theory.md 11.2). The one
@@ -34,6 +38,24 @@ static inline int ihi__ice_steep(double h, double tan_phi, double steep_depth)
 
 #define IHI__COMMIT_LOG 16
 #define IHI__COMMIT_BOXES 4
+
+/* Hold a field for a call, with a reference, and let it go: as one of its readers
+ * (IHI__FIELD_READ: distances, edges, stats), as its writer for a query (IHI__FIELD_QUERY: the
+ * scratch), or as its writer for a step or commit (IHI__FIELD_CHANGE), which a running
+ * manoeuvre's observer may not make (the field is frozen meanwhile). IHI_ERR_BUSY when in use
+ * (the message goes to herr, the caller's buffer, when not NULL). */
+enum { IHI__FIELD_READ = 0, IHI__FIELD_QUERY = 1, IHI__FIELD_CHANGE = 2 };
+IHI__HIDDEN int32_t ihi__field_enter(const ihi_ice_field *f, int mode, char *herr);
+IHI__HIDDEN void ihi__field_leave(const ihi_ice_field *f, int mode);
+IHI__HIDDEN void ihi__field_put(ihi_ice_field *f);
+
+/* Budgets, checked before any work (docs/api.md, "Budgets"): the cells and tiles a box of
+ * ihi_ice_field_get_edges may cover, and the tiles a pre-broken channel may touch at create */
+#define IHI__EDGE_CELL_BUDGET 4e8
+#define IHI__EDGE_TILE_BUDGET 4e6
+#define IHI__CHANNEL_TILE_BUDGET 2e6
+/* ... and the grid cells one commit's unions may update */
+#define IHI__COMMIT_CELL_BUDGET 2e7
 
 typedef struct ihi__node_tmp {
     double px, py;      /* earth position */
@@ -75,7 +97,8 @@ struct ihi_ice_field {
         int32_t n;
         double box[IHI__COMMIT_BOXES][4]; /* x0, y0, x1, y1 */
     } log[IHI__COMMIT_LOG];
-    int32_t locked;         /* a ship is stepping in the field */
+    ihi__handle h;          /* references and use (a step, a query or a commit writes) */
+    atomic_int frozen;      /* > 0 while a run's observer runs: no steps or commits */
     /* scratch of one evaluation (the field is used by one thread at a time) */
     ihi__node_tmp *tmp;
     uint8_t *flag;          /* contact flag per panel (scratch) */

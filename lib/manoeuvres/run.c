@@ -6,19 +6,29 @@
 #include "ice_forces/ice_internal.h"
 #include "motion_solver/ship_internal.h"
 
-/* Call the observer with the ship (and the run's ice field) locked: whatever
- * the observer tries to change in the running simulation is IHI_ERR_BUSY. */
-static int32_t call_observer(ihi_ship *s, const ihi_run_def *d)
+/* Call the observer with the ship held by the run as a reader (the observer may read and
+ * query it; its setters, steps and runs are IHI_ERR_BUSY) and the run's ice field frozen (the
+ * observer may query it, read its distances, edges and stats; its steps and commits are
+ * IHI_ERR_BUSY). A ship or field the observer destroyed stops the run: they are freed when it
+ * returns. */
+static int32_t call_observer(ihi_ship *s, const ihi_run_def *d, int *stop)
 {
-    int32_t was_locked = d->ice ? d->ice->locked : 0;
-    s->busy = 1;
     if (d->ice)
-        d->ice->locked = 1;
+        atomic_fetch_add_explicit(&d->ice->frozen, 1, memory_order_relaxed);
+    ihi__downgrade(&s->h);
     int32_t o = d->observer(s, &s->st, d->user_data);
+    ihi__upgrade(&s->h);
     if (d->ice)
-        d->ice->locked = was_locked;
-    s->busy = 0;
-    return o;
+        atomic_fetch_sub_explicit(&d->ice->frozen, 1, memory_order_relaxed);
+    if (ihi__orphaned(&s->h, 1) || (d->ice && ihi__orphaned(&d->ice->h, 1)))
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_CALLBACK,
+                         "the observer destroyed the run's %s at t = %g s: the run stopped",
+                         ihi__orphaned(&s->h, 1) ? "ship" : "ice field", s->st.t);
+    if (o < 0)
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_CALLBACK,
+                         "the observer returned %d at t = %g s", (int)o, s->st.t);
+    *stop = o > 0;
+    return IHI_OK;
 }
 
 void ihi_run_def_init(ihi_run_def *d, int32_t kind)
@@ -67,7 +77,15 @@ static const ihi__field run_fields[] = {
     IHI__FIELD_IN(ihi_run_def, steady_window, 0.0, 1e9),
 };
 
+static int32_t run_def_check(const ihi_ship *s, const ihi_run_def *d, char *m, size_t c);
+
 int32_t ihi_run_def_check(const ihi_ship *s, const ihi_run_def *d, char *m, size_t c)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, run_def_check(s, d, m, c));
+}
+
+static int32_t run_def_check(const ihi_ship *s, const ihi_run_def *d, char *m, size_t c)
 {
     if (m && c)
         m[0] = '\0';
@@ -315,15 +333,41 @@ static void zigzag_update(runner *R, sample cur, double r)
     (void)r;
 }
 
-int32_t ihi_ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
+static int32_t ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res);
+
+int32_t ihi_ship_run(ihi_ship *s, const ihi_run_def *def, ihi_run_result *res)
 {
-    if (!s || !d || !res)
-        return IHI_ERR_NULL;
-    if (s->busy)
-        return ihi__fail(s->err, sizeof s->err, IHI_ERR_BUSY, "the ship is already running");
+    ihi__begin();
+    if (!s || !def || !res)
+        return ihi__end(__func__, s ? s->err : NULL,
+                        ihi__fail(NULL, 0, IHI_ERR_NULL, "%s is NULL",
+                                  !s ? "ship" : !def ? "def" : "result"));
+    int32_t st = ihi__ship_enter(s, 1);
+    if (st)
+        return ihi__end(__func__, NULL, st);
     if (res->struct_size != sizeof *res)
-        return IHI_ERR_STRUCT_SIZE;
-    TRY(ihi_run_def_check(s, d, s->err, sizeof s->err));
+        st = ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                       "result->struct_size is %u, expected sizeof(ihi_run_result) = %u",
+                       (unsigned)res->struct_size, (unsigned)sizeof *res);
+    if (st == IHI_OK)
+        st = run_def_check(s, def, NULL, 0);
+    if (st == IHI_OK) {
+        /* the run works on its own copy: an observer that changes the caller's def (its ice
+         * field, say) changes nothing in the run; the field is referenced for the run */
+        ihi_run_def d = *def;
+        if (d.ice)
+            ihi__retain(&d.ice->h);
+        st = ship_run(s, &d, res);
+        if (d.ice)
+            ihi__field_put(d.ice);
+    }
+    st = ihi__end(__func__, s->err, st);
+    ihi__ship_leave(s, 1);
+    return st;
+}
+
+static int32_t ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
+{
     memset(res, 0, sizeof *res);
     res->struct_size = (uint32_t)sizeof *res;
 
@@ -343,11 +387,9 @@ int32_t ihi_ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
     double win_sum = 0.0, win_t0 = s->st.t, win_prev = -1.0;
     record(&R, 1);
     if (d->observer) {
-        int32_t o = call_observer(s, d);
-        if (o < 0)
-            return ihi__fail(s->err, sizeof s->err, IHI_ERR_CALLBACK, "the observer returned %d",
-                             (int)o);
-        if (o > 0) {
+        int stop = 0;
+        TRY(call_observer(s, d, &stop));
+        if (stop) {
             res->stopped = 1;
             return IHI_OK;
         }
@@ -480,13 +522,11 @@ int32_t ihi_ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
         }
         record(&R, 0);
         if (d->observer) {
-            int32_t o = call_observer(s, d);
-            if (o < 0) {
-                st = ihi__fail(s->err, sizeof s->err, IHI_ERR_CALLBACK,
-                               "the observer returned %d", (int)o);
+            int stop = 0;
+            st = call_observer(s, d, &stop);
+            if (st)
                 break;
-            }
-            if (o > 0) {
+            if (stop) {
                 res->stopped = 1;
                 break;
             }

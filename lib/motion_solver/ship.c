@@ -87,6 +87,16 @@ static int32_t check_state(char *m, size_t c, const ihi_state *s, const ihi_ship
     if (d->propeller.count > 0 && fabs(s->rps) > d->propeller.max_rps)
         return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "state.rps %g exceeds max_rps %g", s->rps,
                          d->propeller.max_rps);
+    if (fabs(s->t) > IHI__MAX_TIME)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                         "state.t %g s is beyond the clock's range of +-%g s (about 31 years: "
+                         "the clock must still resolve a step)",
+                         s->t, IHI__MAX_TIME);
+    if (fabs(s->x0) > IHI__MAX_POSITION || fabs(s->y0) > IHI__MAX_POSITION)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                         "state position (%g, %g) m is beyond +-%g m from the origin (in ice, "
+                         "the field's grid reaches less far: see ihi_ice_field_def.cell_size)",
+                         s->x0, s->y0, IHI__MAX_POSITION);
     if (fabs(s->u) > 100.0 || fabs(s->v) > 100.0 || fabs(s->r) > 10.0)
         return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
                          "state velocities (u %g, v %g m/s, r %g rad/s) are beyond any ship", s->u,
@@ -172,7 +182,7 @@ static const ihi__field ship_fields[] = {
     IHI__FIELD_IN(ihi_ship_def, rudder.rate, 0.0, 100.0),
     IHI__FIELD_IN(ihi_ship_def, low_speed_floor, 0.0, 10.0),
     IHI__FIELD_IN(ihi_ship_def, max_dt, 0.0, 60.0),
-    IHI__FIELD_IN(ihi_ship_def, initial.t, -1e12, 1e12),
+    IHI__FIELD_IN(ihi_ship_def, initial.t, -IHI__MAX_TIME, IHI__MAX_TIME),
     IHI__FIELD_IN(ihi_ship_def, initial.x0, -1e8, 1e8),
     IHI__FIELD_IN(ihi_ship_def, initial.y0, -1e8, 1e8),
     IHI__FIELD_IN(ihi_ship_def, initial.psi, -1e6, 1e6),
@@ -412,7 +422,7 @@ static void prop_bollard(ihi__prop *p)
     ihi__prop_kt_kq(p, 0.0, 0.0, p->d.max_rps, &p->kt0, &p->kq0);
 }
 
-int32_t ihi_ship_def_check(const ihi_ship_def *def, char *msg, size_t capacity)
+static int32_t ship_def_check(const ihi_ship_def *def, char *msg, size_t capacity)
 {
     if (msg && capacity)
         msg[0] = '\0';
@@ -433,18 +443,19 @@ int32_t ihi_ship_def_check(const ihi_ship_def *def, char *msg, size_t capacity)
     return IHI_OK;
 }
 
-int32_t ihi_ship_create(const ihi_ship_def *def, ihi_ship **out)
+static int32_t ship_create(const ihi_ship_def *def, ihi_ship **out)
 {
     if (!out)
-        return IHI_ERR_NULL;
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
     *out = NULL;
-    int32_t st = ihi_ship_def_check(def, NULL, 0);
+    int32_t st = ship_def_check(def, NULL, 0);
     if (st)
         return st;
     const ihi_allocator *a = &def->allocator;
     ihi_ship *s = ihi__alloc(a, sizeof *s);
     if (!s)
-        return IHI_ERR_NOMEM;
+        return ihi__fail(NULL, 0, IHI_ERR_NOMEM, "out of memory for the ship");
+    ihi__handle_init(&s->h);
     s->alloc = def->allocator;
     s->def = *def;
     /* copy the tables into one block */
@@ -457,7 +468,7 @@ int32_t ihi_ship_create(const ihi_ship_def *def, ihi_ship **out)
         s->tables = ihi__alloc(a, nd * sizeof(double));
         if (!s->tables) {
             ihi__free(a, s, sizeof *s);
-            return IHI_ERR_NOMEM;
+            return ihi__fail(NULL, 0, IHI_ERR_NOMEM, "out of memory for the ship's tables");
         }
         s->tables_bytes = nd * sizeof(double);
         double *t = s->tables;
@@ -494,7 +505,7 @@ int32_t ihi_ship_create(const ihi_ship_def *def, ihi_ship **out)
     if (ihi__panel_cache_init(&s->cache, a, def->hull)) {
         ihi__free(a, s->tables, s->tables_bytes);
         ihi__free(a, s, sizeof *s);
-        return IHI_ERR_NOMEM;
+        return ihi__fail(NULL, 0, IHI_ERR_NOMEM, "out of memory for the ship's panel cache");
     }
     s->hull = ihi__hull_retain((ihi_hull *)def->hull);
     s->st = def->initial;
@@ -506,10 +517,8 @@ int32_t ihi_ship_create(const ihi_ship_def *def, ihi_ship **out)
     return IHI_OK;
 }
 
-void ihi_ship_destroy(ihi_ship *s)
+static void ship_free(ihi_ship *s)
 {
-    if (!s)
-        return;
     ihi_allocator a = s->alloc;
     ihi__panel_cache_free(&s->cache, &a);
     ihi__hull_release(s->hull);
@@ -517,46 +526,66 @@ void ihi_ship_destroy(ihi_ship *s)
     ihi__free(&a, s, sizeof *s);
 }
 
+/* The user's reference goes; the ship is freed now or when the last call running on it
+ * returns (a run whose observer destroyed it, another thread's step). */
+void ihi_ship_destroy(ihi_ship *s)
+{
+    if (s)
+        ihi__ship_put(s);
+}
+
+void ihi__ship_put(ihi_ship *s)
+{
+    if (ihi__unref(&s->h))
+        ship_free(s);
+}
+
+int32_t ihi__ship_enter(ihi_ship *s, int writer)
+{
+    ihi__retain(&s->h);
+    if (ihi__acquire(&s->h, writer))
+        return IHI_OK;
+    ihi__ship_put(s);
+    return ihi__fail(NULL, 0, IHI_ERR_BUSY,
+                     "the ship is in use: by a step or run whose callback or observer made this "
+                     "call, or by another thread");
+}
+
+void ihi__ship_leave(ihi_ship *s, int writer)
+{
+    ihi__release(&s->h, writer);
+    ihi__ship_put(s);
+}
+
 const char *ihi_ship_last_error(const ihi_ship *s) { return s ? s->err : "ship is NULL"; }
 
-int32_t ihi_ship_get_hydro(const ihi_ship *s, ihi_hydro_def *out)
+static int32_t ship_get_hydro(const ihi_ship *s, ihi_hydro_def *out)
 {
-    if (!s || !out)
-        return IHI_ERR_NULL;
+    if (!out)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
     *out = s->hydro;
     return IHI_OK;
 }
 
-int32_t ihi_ship_get_state(const ihi_ship *s, ihi_state *out)
+static int32_t ship_get_state(const ihi_ship *s, ihi_state *out)
 {
-    if (!s || !out)
-        return IHI_ERR_NULL;
+    if (!out)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
     *out = s->st;
     return IHI_OK;
 }
 
-#define GUARD(s)                                                                     \
-    do {                                                                             \
-        if (!(s))                                                                    \
-            return IHI_ERR_NULL;                                                     \
-        if ((s)->busy)                                                               \
-            return ihi__fail((s)->err, sizeof (s)->err, IHI_ERR_BUSY,                \
-                             "the ship is being stepped: change it after the step"); \
-    } while (0)
-
-int32_t ihi_ship_set_state(ihi_ship *s, const ihi_state *state)
+static int32_t ship_set_state(ihi_ship *s, const ihi_state *state)
 {
-    GUARD(s);
     if (!state)
-        return IHI_ERR_NULL;
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "state is NULL");
     TRY(check_state(s->err, sizeof s->err, state, &s->def));
     s->st = *state;
     return IHI_OK;
 }
 
-int32_t ihi_ship_set_rudder_order(ihi_ship *s, double order)
+static int32_t ship_set_rudder_order(ihi_ship *s, double order)
 {
-    GUARD(s);
     TRY(ihi__check_finite(s->err, sizeof s->err, "rudder order", order));
     if (s->def.rudder.count == 0)
         return ihi__fail(s->err, sizeof s->err, IHI_ERR_UNSUPPORTED, "the ship has no rudder");
@@ -568,9 +597,8 @@ int32_t ihi_ship_set_rudder_order(ihi_ship *s, double order)
     return IHI_OK;
 }
 
-int32_t ihi_ship_set_propulsion(ihi_ship *s, int32_t mode, double value)
+static int32_t ship_set_propulsion(ihi_ship *s, int32_t mode, double value)
 {
-    GUARD(s);
     TRY(ihi__check_finite(s->err, sizeof s->err, "propulsion value", value));
     if (s->def.propeller.count == 0)
         return ihi__fail(s->err, sizeof s->err, IHI_ERR_UNSUPPORTED, "the ship has no propeller");
@@ -600,9 +628,8 @@ int32_t ihi_ship_set_propulsion(ihi_ship *s, int32_t mode, double value)
     return IHI_OK;
 }
 
-int32_t ihi_ship_set_external_force(ihi_ship *s, double x, double y, double n)
+static int32_t ship_set_external_force(ihi_ship *s, double x, double y, double n)
 {
-    GUARD(s);
     TRY(ihi__check_finite(s->err, sizeof s->err, "external X", x));
     TRY(ihi__check_finite(s->err, sizeof s->err, "external Y", y));
     TRY(ihi__check_finite(s->err, sizeof s->err, "external N", n));
@@ -717,13 +744,17 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
     f->external[0] = s->ext[0], f->external[1] = s->ext[1], f->external[2] = s->ext[2];
     if (s->def.external_force) {
         double ex = 0.0, ey = 0.0, en = 0.0;
-        ((ihi_ship *)s)->busy = 1;
+        /* (the caller holds the ship: what the hook tries to change is IHI_ERR_BUSY) */
         int32_t cb = s->def.external_force(st, &ex, &ey, &en, s->def.external_user_data);
-        ((ihi_ship *)s)->busy = 0;
         if (cb != 0)
-            return IHI_ERR_CALLBACK;
+            return ihi__fail(NULL, 0, IHI_ERR_CALLBACK,
+                             "external_force returned %d at t = %g s, (%g, %g) m", (int)cb,
+                             st->t, st->x0, st->y0);
         if (!isfinite(ex) || !isfinite(ey) || !isfinite(en))
-            return IHI_ERR_CALLBACK;
+            return ihi__fail(NULL, 0, IHI_ERR_CALLBACK,
+                             "external_force gave X %g N, Y %g N, N %g N m at t = %g s: each "
+                             "must be finite",
+                             ex, ey, en, st->t);
         f->external[0] += ex, f->external[1] += ey, f->external[2] += en;
     }
 
@@ -780,25 +811,24 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
     return ihi__all_finite4(f->hull, NVALS) ? IHI_OK : IHI_ERR_STEP_FAILED;
 }
 
-int32_t ihi_ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,
-                                     const ihi_state *state, ihi_forces *out)
+static int32_t ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,
+                                        const ihi_state *state, ihi_forces *out)
 {
-    if (!s || !out)
-        return IHI_ERR_NULL;
+    if (!out)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
     if (out->struct_size != sizeof *out)
-        return IHI_ERR_STRUCT_SIZE;
-    if (state) {
-        char tmp[IHI__MSG_CAP];
-        int32_t st = check_state(tmp, sizeof tmp, state, &s->def);
-        if (st)
-            return st;
-    }
-    return ihi__ship_eval(s, ice, NULL, NULL, state ? state : &s->st, out);
-}
-
-int32_t ihi_ship_query_forces(const ihi_ship *s, const ihi_state *state, ihi_forces *out)
-{
-    return ihi_ship_query_forces_in_ice(s, NULL, state, out);
+        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                         "out->struct_size is %u, expected sizeof(ihi_forces) = %u",
+                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    ihi_state at = state ? *state : s->st; /* a copy: a callback cannot move it */
+    if (state)
+        TRY(check_state(NULL, 0, &at, &s->def));
+    if (!ice)
+        return ihi__ship_eval(s, NULL, NULL, NULL, &at, out);
+    TRY(ihi__field_enter(ice, IHI__FIELD_QUERY, NULL));
+    int32_t st = ihi__ship_eval(s, ice, NULL, NULL, &at, out);
+    ihi__field_leave(ice, IHI__FIELD_QUERY);
+    return st;
 }
 
 /* Actuator motion toward an order at a limited rate, over time tau. */
@@ -858,7 +888,30 @@ static int32_t check_dt(ihi_ship *s, double dt)
                          "dt %g s exceeds max_dt %g s (the integrator's stated stability "
                          "limit for this ship; raise ihi_ship_def.max_dt to override)",
                          dt, s->max_dt);
+    /* the clock must carry the step: t + dt rounds to t once dt is below half an ulp of t, and
+     * loses digits of dt well before */
+    double t = s->st.t, adv = (t + dt) - t;
+    if (!(fabs(adv - dt) <= 1e-3 * dt))
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
+                         "dt %g s is too small for the clock at t = %g s (t + dt advances it by "
+                         "%g s): use a larger dt, or restart the clock nearer 0 with "
+                         "ihi_ship_set_state",
+                         dt, t, adv);
     return IHI_OK;
+}
+
+/* Whether a ship at this state lies within the field's grid (its reach, less the ship's
+ * length). */
+static int32_t check_reach(ihi_ship *s, const ihi_ice_field *ice)
+{
+    double R = ice->ch.c * IHI__REACH_CELLS - 2.0 * s->hull->part.lwl - ice->ch.W;
+    if (fabs(s->st.x0) < R && fabs(s->st.y0) < R)
+        return IHI_OK;
+    return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
+                     "the ship at (%g, %g) m is beyond the ice field's reach of +-%g m (%g grid "
+                     "cells of %g m, less the ship's length): keep within it, or use a larger "
+                     "cell_size",
+                     s->st.x0, s->st.y0, R, IHI__REACH_CELLS, ice->ch.c);
 }
 
 /* Integrate one step into *nst without changing the ship or the field. */
@@ -871,16 +924,18 @@ static int32_t advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_sta
         for (int i = 0; i < 6; i++)
             if (!isfinite(y1[i]))
                 rc = IHI_ERR_STEP_FAILED;
-    if (rc)
+    if (rc) {
+        char why[IHI__MSG_CAP];
+        (void)snprintf(why, sizeof why, "%s", ihi__thread_msg());
+        if (rc == IHI_ERR_CALLBACK || (rc != IHI_ERR_STEP_FAILED && why[0]))
+            return ihi__fail(s->err, sizeof s->err, rc,
+                             "the step from t = %g s failed, the state is unchanged: %s", s->st.t,
+                             why[0] ? why : ihi_status_string(rc));
         return ihi__fail(s->err, sizeof s->err, rc,
-                         rc == IHI_ERR_CALLBACK
-                             ? "a callback failed in the step from t = %g: the external force "
-                               "hook returned an error, or the ice field's thickness_fn or "
-                               "strength_fn gave a value that is not finite and > 0; the state "
-                               "is unchanged"
-                             : "the step from t = %g gave a non-finite state; the state is "
-                               "unchanged",
+                         "the step from t = %g s gave a non-finite state; the state is "
+                         "unchanged",
                          s->st.t);
+    }
     stage_state(&c, s->st.t + dt, y1, nst);
     if (s->def.propeller.count > 0 && s->prop_mode != IHI_PROPULSION_RPS) {
         kinematics km = kinematics_of(s, nst); /* n depends on the inflow only */
@@ -890,18 +945,24 @@ static int32_t advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_sta
     return IHI_OK;
 }
 
+/* (the caller holds the ship as its writer; the field is taken here, for this step) */
 int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
 {
     TRY(check_dt(s, dt));
-    if (ice)
-        ihi__panel_cache_bind(&s->cache, ice);
-    if (ice && ice->locked)
-        return ihi__fail(s->err, sizeof s->err, IHI_ERR_BUSY, "the ice field is in use by a step");
-    if (ice)
-        ice->locked = 1;
+    if (!ice) {
+        ihi_state nst;
+        TRY(advance(s, NULL, dt, &nst));
+        s->st = nst;
+        return IHI_OK;
+    }
+    TRY(ihi__field_enter(ice, IHI__FIELD_CHANGE, s->err));
+    int32_t rc = check_reach(s, ice);
     ihi_state nst;
-    int32_t rc = advance(s, ice, dt, &nst);
-    if (rc == IHI_OK && ice) {
+    if (rc == IHI_OK) {
+        ihi__panel_cache_bind(&s->cache, ice);
+        rc = advance(s, ice, dt, &nst);
+    }
+    if (rc == IHI_OK) {
         /* the breaks found at the accepted state, committed once */
         ihi_ice_commit_result res = {.struct_size = sizeof res};
         ice->nshapes = 0;
@@ -916,53 +977,33 @@ int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
             ice->breaks += res.breaks;
         }
     }
-    if (ice)
-        ice->locked = 0;
+    ihi__field_leave(ice, IHI__FIELD_CHANGE);
     if (rc)
         return rc;
     s->st = nst;
     return IHI_OK;
 }
 
-int32_t ihi_ship_step_in_ice(ihi_ship *s, ihi_ice_field *ice, double dt)
-{
-    GUARD(s);
-    return ihi__ship_step(s, ice, dt);
-}
-
-int32_t ihi_ship_step(ihi_ship *s, double dt)
-{
-    GUARD(s);
-    return ihi__ship_step(s, NULL, dt);
-}
-
 #define IHI__FLEET_MAX 64
 
-int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice, double dt)
+static int32_t fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice, double dt)
 {
-    if (!ships)
-        return IHI_ERR_NULL;
-    if (count < 1 || count > IHI__FLEET_MAX)
-        return IHI_ERR_OUT_OF_RANGE;
     for (int32_t i = 0; i < count; i++) {
         ihi_ship *s = ships[i];
-        GUARD(s);
-        for (int32_t j = 0; j < i; j++)
-            if (ships[j] == s)
-                return ihi__fail(s->err, sizeof s->err, IHI_ERR_INCONSISTENT,
-                                 "the same ship appears twice in the fleet");
-        TRY(check_dt(s, dt));
+        int32_t st = check_dt(s, dt);
+        if (st == IHI_OK && ice)
+            st = check_reach(s, ice);
+        if (st)
+            return ihi__fail(NULL, 0, st, "ships[%d]: %s", (int)i, s->err);
     }
-    if (ice && ice->locked)
-        return IHI_ERR_BUSY;
     ihi_state nst[IHI__FLEET_MAX];
     int32_t rc = IHI_OK;
-    if (ice)
-        ice->locked = 1;
     for (int32_t i = 0; i < count && rc == IHI_OK; i++) {
         if (ice)
             ihi__panel_cache_bind(&ships[i]->cache, ice);
         rc = advance(ships[i], ice, dt, &nst[i]);
+        if (rc)
+            (void)ihi__fail(NULL, 0, rc, "ships[%d]: %s", (int)i, ships[i]->err);
     }
     if (rc == IHI_OK && ice) {
         /* every ship's breaks against the same field, then all applied together */
@@ -977,12 +1018,11 @@ int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice
             rc = ihi__ice_apply(ice);
         if (rc) {
             ice->nshapes = 0;
+            (void)ihi__fail(NULL, 0, rc, "the ice commit failed: %s", ice->err);
         } else {
             ice->breaks += breaks;
         }
     }
-    if (ice)
-        ice->locked = 0;
     if (rc)
         return rc;
     for (int32_t i = 0; i < count; i++)
@@ -990,13 +1030,59 @@ int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice
     return IHI_OK;
 }
 
-int32_t ihi_ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps)
+int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice, double dt)
 {
-    if (!s || !rps)
-        return IHI_ERR_NULL;
-    TRY(ihi__check_positive(NULL, 0, "u", u)); /* a const ship: status only */
+    ihi__begin();
+    if (!ships)
+        return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "ships is NULL"));
+    if (count < 1 || count > IHI__FLEET_MAX)
+        return ihi__end(__func__, NULL,
+                        ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE,
+                                  "count %d: a fleet has 1 to %d ships", (int)count,
+                                  IHI__FLEET_MAX));
+    for (int32_t i = 0; i < count; i++)
+        if (!ships[i])
+            return ihi__end(__func__, NULL,
+                            ihi__fail(NULL, 0, IHI_ERR_NULL, "ships[%d] is NULL", (int)i));
+    int32_t held = 0, st = IHI_OK;
+    for (int32_t i = 0; i < count && st == IHI_OK; i++) {
+        for (int32_t j = 0; j < i && st == IHI_OK; j++)
+            if (ships[j] == ships[i])
+                st = ihi__fail(NULL, 0, IHI_ERR_INCONSISTENT,
+                               "ships[%d] and ships[%d] are the same ship", (int)j, (int)i);
+        if (st == IHI_OK) {
+            st = ihi__ship_enter(ships[i], 1);
+            if (st == IHI_OK)
+                held = i + 1;
+            else
+                st = ihi__fail(NULL, 0, st, "ships[%d]: %s", (int)i, ihi__thread_msg());
+        }
+    }
+    if (st == IHI_OK && ice)
+        st = ihi__field_enter(ice, IHI__FIELD_CHANGE, NULL);
+    if (st == IHI_OK) {
+        st = fleet_step(ships, count, ice, dt);
+        if (ice)
+            ihi__field_leave(ice, IHI__FIELD_CHANGE);
+    }
+    st = ihi__end(__func__, NULL, st);
+    for (int32_t i = 0; i < held; i++) {
+        if (st)
+            memcpy(ships[i]->err, ihi__thread_msg(), IHI__MSG_CAP);
+        else
+            ships[i]->err[0] = '\0';
+        ihi__ship_leave(ships[i], 1);
+    }
+    return st;
+}
+
+static int32_t ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps)
+{
+    if (!rps)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "rps is NULL");
+    TRY(ihi__check_positive(NULL, 0, "u", u));
     if (s->def.propeller.count == 0)
-        return IHI_ERR_UNSUPPORTED;
+        return ihi__fail(NULL, 0, IHI_ERR_UNSUPPORTED, "the ship has no propeller");
     ihi_ship tmp = *s; /* evaluate with rps control and no external hook */
     tmp.prop_mode = IHI_PROPULSION_RPS;
     tmp.def.external_force = NULL;
@@ -1007,11 +1093,15 @@ int32_t ihi_ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps)
     ihi_forces f = {.struct_size = sizeof f};
     st.rps = hi;
     if (ihi__ship_eval(&tmp, NULL, NULL, NULL, &st, &f) != IHI_OK || f.total[0] < 0.0)
-        return IHI_ERR_NO_CONVERGENCE;
+        return ihi__fail(NULL, 0, IHI_ERR_NO_CONVERGENCE,
+                         "the thrust at max_rps %g does not overcome the resistance at u = %g "
+                         "m/s",
+                         s->def.propeller.max_rps, u);
     for (int it = 0; it < 200 && hi - lo > 1e-13 * s->def.propeller.max_rps; it++) {
         st.rps = 0.5 * (lo + hi);
         if (ihi__ship_eval(&tmp, NULL, NULL, NULL, &st, &f) != IHI_OK)
-            return IHI_ERR_NO_CONVERGENCE;
+            return ihi__fail(NULL, 0, IHI_ERR_NO_CONVERGENCE,
+                             "the forces at rps %g, u = %g m/s are not finite", st.rps, u);
         if (f.total[0] < 0.0)
             lo = st.rps;
         else
@@ -1019,4 +1109,86 @@ int32_t ihi_ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps)
     }
     *rps = 0.5 * (lo + hi);
     return IHI_OK;
+}
+
+/* ---- the public entry points: the ship held (as its writer where it changes), the message
+ * of the calling thread and the ship's set or cleared ---- */
+
+#define SHIP_CALL(s, writer, expr)                                                            \
+    do {                                                                                      \
+        ihi__begin();                                                                         \
+        if (!(s))                                                                             \
+            return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "ship is NULL")); \
+        ihi_ship *h_ = (ihi_ship *)(s);                                                       \
+        int32_t st_ = ihi__ship_enter(h_, writer);                                            \
+        if (st_)                                                                              \
+            return ihi__end(__func__, NULL, st_);                                             \
+        st_ = ihi__end(__func__, ihi__own_msg(&h_->h, h_->err), (expr));                      \
+        ihi__ship_leave(h_, writer);                                                          \
+        return st_;                                                                           \
+    } while (0)
+
+int32_t ihi_ship_def_check(const ihi_ship_def *def, char *msg, size_t capacity)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, ship_def_check(def, msg, capacity));
+}
+
+int32_t ihi_ship_create(const ihi_ship_def *def, ihi_ship **out)
+{
+    ihi__begin();
+    return ihi__end(__func__, NULL, ship_create(def, out));
+}
+
+int32_t ihi_ship_get_hydro(const ihi_ship *s, ihi_hydro_def *out)
+{
+    SHIP_CALL(s, 0, ship_get_hydro(s, out));
+}
+
+int32_t ihi_ship_get_state(const ihi_ship *s, ihi_state *out)
+{
+    SHIP_CALL(s, 0, ship_get_state(s, out));
+}
+
+int32_t ihi_ship_set_state(ihi_ship *s, const ihi_state *state)
+{
+    SHIP_CALL(s, 1, ship_set_state(s, state));
+}
+
+int32_t ihi_ship_set_rudder_order(ihi_ship *s, double order)
+{
+    SHIP_CALL(s, 1, ship_set_rudder_order(s, order));
+}
+
+int32_t ihi_ship_set_propulsion(ihi_ship *s, int32_t mode, double value)
+{
+    SHIP_CALL(s, 1, ship_set_propulsion(s, mode, value));
+}
+
+int32_t ihi_ship_set_external_force(ihi_ship *s, double x, double y, double n)
+{
+    SHIP_CALL(s, 1, ship_set_external_force(s, x, y, n));
+}
+
+int32_t ihi_ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,
+                                     const ihi_state *state, ihi_forces *out)
+{
+    SHIP_CALL(s, 0, ship_query_forces_in_ice(s, ice, state, out));
+}
+
+int32_t ihi_ship_query_forces(const ihi_ship *s, const ihi_state *state, ihi_forces *out)
+{
+    SHIP_CALL(s, 0, ship_query_forces_in_ice(s, NULL, state, out));
+}
+
+int32_t ihi_ship_step_in_ice(ihi_ship *s, ihi_ice_field *ice, double dt)
+{
+    SHIP_CALL(s, 1, ihi__ship_step(s, ice, dt));
+}
+
+int32_t ihi_ship_step(ihi_ship *s, double dt) { SHIP_CALL(s, 1, ihi__ship_step(s, NULL, dt)); }
+
+int32_t ihi_ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps)
+{
+    SHIP_CALL(s, 0, ship_self_propulsion_rps(s, u, rps));
 }

@@ -20,6 +20,7 @@ typedef struct ihi__rps_memo {
 } ihi__rps_memo;
 
 struct ihi_ship {
+    ihi__handle h;           /* references and use (steps and setters write) */
     ihi_allocator alloc;
     ihi_hull *hull;
     ihi_ship_def def;        /* copy; table pointers point into `tables` */
@@ -36,7 +37,6 @@ struct ihi_ship {
     int32_t prop_mode;
     double prop_value;
     double ext[3];
-    int32_t busy;            /* inside a user callback */
     ihi__panel_cache cache;  /* open-water margins of the panels (ice only), and the last
                               * heading's cos and sin */
     ihi__rps_memo rps_memo;  /* the last rps solved for while stepping */
@@ -50,8 +50,20 @@ IHI__HIDDEN int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice,
                                    ihi__panel_cache *cache, ihi__rps_memo *memo,
                                    const ihi_state *st, ihi_forces *f);
 
+/* Hold a ship for a call (writer: one that changes it) and let it go; IHI_ERR_BUSY when it is
+ * in use. The last reference (the user's destroy, or a call's) frees it. */
+IHI__HIDDEN int32_t ihi__ship_enter(ihi_ship *s, int writer);
+IHI__HIDDEN void ihi__ship_leave(ihi_ship *s, int writer);
+IHI__HIDDEN void ihi__ship_put(ihi_ship *s);
+
+/* The clock's and the position's range (docs/api.md, "Limits"): |t| <= this, s, and
+ * |x0|, |y0| <= this, m */
+#define IHI__MAX_TIME 1e9
+#define IHI__MAX_POSITION 1e8
+
 /* One step (in the field when ice is not NULL); the panel cache carries over
- * from the ship's previous steps in the same field. */
+ * from the ship's previous steps in the same field. The caller holds the ship as its
+ * writer; the field is taken for the step (IHI_ERR_BUSY when in use). */
 IHI__HIDDEN int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt);
 
 #endif
