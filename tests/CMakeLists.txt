@@ -36,6 +36,7 @@ ihi_api_test(test_threads)
 ihi_api_test(test_alloc_failure)
 ihi_api_test(test_bad_input)
 ihi_api_test(test_degenerate)
+ihi_api_test(test_reliability)
 ihi_api_test(test_def_fields)
 ihi_internal_test(test_ice_cache)
 ihi_internal_test(test_core_internal)
@@ -44,6 +45,12 @@ add_test(NAME bad_input_covers_header
                  -DTABLE=${CMAKE_CURRENT_SOURCE_DIR}/unit/test_bad_input.c
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input_coverage.cmake)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
+target_link_libraries(test_reliability PRIVATE Threads::Threads)
+# two threads misusing one field and one ship for 2 s (any status but OK or BUSY, or under
+# TSan any race, fails); `stress_threads 600` is the ten-minute run
+add_executable(stress_threads unit/stress_threads.c)
+target_link_libraries(stress_threads PRIVATE ihi::ihi Threads::Threads m)
+add_test(NAME stress_threads COMMAND stress_threads 2)
 
 if(IHI_BUILD_SHARED)
   add_test(NAME exported_symbols

@@ -6,7 +6,12 @@
  * `bad_input_covers_header` checks that every IHI_API function in
  * include/ihi/ has a BAD(...) row here, so a new function without one fails
  * the build's tests. The rows run under a counting allocator, so a leak on an
- * error path fails too. */
+ * error path fails too.
+ *
+ * Every status checked here is also a message check: an error leaves a message
+ * (ihi_last_error()) that starts with the function's name, copied to the ship's
+ * or field's own last_error when the call was on G.ship or G.field; a success
+ * leaves both empty. */
 #include "test_util.h"
 
 static struct {
@@ -17,6 +22,45 @@ static struct {
     ihi_state s0;
     ihi_ice_field_stats f0;
 } G;
+
+/* the function a checked expression calls, and its first argument */
+static void check_message(const char *expr, int32_t status)
+{
+    char name[64] = "", first[32] = "";
+    (void)sscanf(expr, " %63[a-z0-9_] ( %31[^,)]", name, first);
+    const char *m = ihi_last_error();
+    assert_non_null(m);
+    if (status >= 0) {
+        if (m[0])
+            fail_msg("%s succeeded but left the message \"%s\"", expr, m);
+    } else {
+        if (!m[0])
+            fail_msg("%s returned %s without a message", expr, ihi_status_name(status));
+        size_t n = strlen(name);
+        if (strncmp(name, "ihi_", 4) == 0 && (strncmp(m, name, n) != 0 || m[n] != ':'))
+            fail_msg("%s: the message \"%s\" does not name %s", expr, m, name);
+    }
+    const char *own = NULL;
+    if (strcmp(first, "G.ship") == 0 && strncmp(name, "ihi_ship_", 9) == 0)
+        own = ihi_ship_last_error(G.ship);
+    else if (strcmp(first, "G.field") == 0 && strncmp(name, "ihi_ice_field_", 14) == 0)
+        own = ihi_ice_field_last_error(G.field);
+    if (own && strcmp(own, m) != 0)
+        fail_msg("%s: the handle's message \"%s\" is not the call's \"%s\"", expr, own, m);
+}
+
+#undef ASSERT_STATUS
+#define ASSERT_STATUS(expr, want)                                                            \
+    do {                                                                                     \
+        int32_t s_ = (expr), w_ = (want);                                                    \
+        if (s_ != w_)                                                                        \
+            fail_msg("%s returned %s, expected %s", #expr, ihi_status_name(s_),               \
+                     ihi_status_name(w_));                                                   \
+        check_message(#expr, s_);                                                            \
+    } while (0)
+#undef ASSERT_OK
+#define ASSERT_OK(expr) ASSERT_STATUS(expr, IHI_OK)
+
 
 static const double NaN_ = NAN, Inf_ = INFINITY;
 
@@ -89,6 +133,14 @@ static void bad_ihi_status_string(void)
     valid_string(ihi_status_string(IHI_ERR_TOO_FEW));
 }
 static void bad_ihi_status_name(void) { valid_string(ihi_status_name(-999)); }
+static void bad_ihi_last_error(void)
+{
+    double d;
+    ASSERT_STATUS(ihi_ice_field_distance(G.field, NaN_, 0.0, &d), IHI_ERR_NOT_FINITE);
+    assert_non_null(strstr(ihi_last_error(), "finite"));
+    ASSERT_OK(ihi_ice_field_distance(G.field, 0.0, 0.0, &d));
+    assert_string_equal(ihi_last_error(), "");
+}
 static void bad_ihi_version_number(void) { assert_true(ihi_version_number() > 0); }
 static void bad_ihi_version_string(void) { valid_string(ihi_version_string()); }
 
@@ -563,6 +615,7 @@ typedef struct row {
 static const row TABLE[] = {
     BAD(ihi_status_string),
     BAD(ihi_status_name),
+    BAD(ihi_last_error),
     BAD(ihi_version_number),
     BAD(ihi_version_string),
     BAD(ihi_hull_def_init),
@@ -625,6 +678,7 @@ static const row TABLE[] = {
 typedef struct meddler {
     int active, calls;
     int32_t st[6];
+    int32_t reads[5]; /* what the observer may do: read and query the ship and the field */
     ihi_ice_field *field;
     const ihi_hull *hull;
 } meddler;
@@ -645,6 +699,16 @@ static int32_t meddle(const ihi_ship *cship, const ihi_state *state, void *ud)
     m->st[3] = ihi_ship_set_rudder_order(ship, 0.1);
     m->st[4] = ihi_ship_run(ship, &rd, &rr);
     m->st[5] = ihi_ice_field_commit(m->field, m->hull, state, NULL);
+    ihi_state now;
+    ihi_forces f = {.struct_size = sizeof f};
+    ihi_ice_forces o = {.struct_size = sizeof o};
+    double d;
+    ihi_ice_field_stats fs = {.struct_size = sizeof fs};
+    m->reads[0] = ihi_ship_get_state(cship, &now);
+    m->reads[1] = ihi_ship_query_forces_in_ice(cship, m->field, NULL, &f);
+    m->reads[2] = ihi_ice_field_query(m->field, m->hull, state, &o, NULL, 0);
+    m->reads[3] = ihi_ice_field_distance(m->field, state->x0, state->y0, &d);
+    m->reads[4] = ihi_ice_field_get_stats(m->field, &fs);
     return 0;
 }
 
@@ -680,6 +744,9 @@ static void observer_cannot_mutate(void **state)
     for (int i = 0; i < 6; i++)
         if (loud.st[i] != IHI_ERR_BUSY)
             fail_msg("attempt %d from the observer returned %s", i, ihi_status_name(loud.st[i]));
+    for (int i = 0; i < 5; i++)
+        if (loud.reads[i] != IHI_OK)
+            fail_msg("read %d from the observer returned %s", i, ihi_status_name(loud.reads[i]));
     assert_true(loud.calls > 10);
     assert_memory_equal(&a, &b, sizeof a);
 }

@@ -171,11 +171,12 @@ static void zero_thickness_from_a_callback(void **state)
         ASSERT_OK(ihi_ship_get_state(s, &before));
         st = ihi_ship_step_in_ice(s, f, 0.02);
     }
-    ASSERT_OK(ihi_ship_get_state(s, &after));
     print_message("thickness_fn -> 0: step %d returned %s: %s\n", i, ihi_status_name(st),
                   ihi_ship_last_error(s));
     ASSERT_STATUS(st, IHI_ERR_CALLBACK);
-    assert_non_null(strstr(ihi_ship_last_error(s), "thickness_fn"));
+    /* which callback, the value and where */
+    assert_non_null(strstr(ihi_ship_last_error(s), "thickness_fn returned 0 m at ("));
+    ASSERT_OK(ihi_ship_get_state(s, &after));
     assert_memory_equal(&before, &after, sizeof before);
     assert_true(i > 100 && after.x0 + x_fwd(h) > 150.0); /* it sailed up to the thin ice */
     ihi_ice_field_destroy(f);

@@ -203,9 +203,13 @@ static void failed_step_leaves_state(void **state)
     ihi_ship_get_state(s, &before);
     for (mode = 1; mode <= 2; mode++) {
         ASSERT_STATUS(ihi_ship_step(s, 0.01), IHI_ERR_CALLBACK);
+        /* the message says which callback and what it gave (read before the next call, which
+         * sets or clears it) */
+        assert_non_null(strstr(ihi_ship_last_error(s), "external_force"));
+        assert_string_equal(ihi_last_error(), ihi_ship_last_error(s));
         ihi_ship_get_state(s, &after);
         assert_memory_equal(&before, &after, sizeof before);
-        assert_true(strlen(ihi_ship_last_error(s)) > 0);
+        assert_string_equal(ihi_ship_last_error(s), ""); /* a success clears it */
     }
     ASSERT_STATUS(ihi_ship_step(s, 0.0), IHI_ERR_OUT_OF_RANGE);
     ASSERT_STATUS(ihi_ship_step(s, -1.0), IHI_ERR_OUT_OF_RANGE);
