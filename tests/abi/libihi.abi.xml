@@ -2,6 +2,7 @@
   <elf-needed>
     <dependency name='libm.so.6'/>
     <dependency name='libc.so.6'/>
+    <dependency name='ld-linux-x86-64.so.2'/>
   </elf-needed>
   <elf-function-symbols>
     <elf-symbol name='ihi_bseries' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -29,6 +30,7 @@
     <elf-symbol name='ihi_ice_field_last_error' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_query' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ittc57_cf' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_last_error' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_lindqvist_resistance' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_preset_count' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_preset_hull_def' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -61,110 +63,110 @@
     <elf-symbol name='ihi_version_number' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_version_string' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
   </elf-function-symbols>
-  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <type-decl name='long long int' size-in-bits='64' id='type-id-1'/>
-    <class-decl name='ihi_captive_def' size-in-bits='1216' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='229' column='1' id='type-id-2'>
+    <class-decl name='ihi_captive_def' size-in-bits='1216' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='240' column='1' id='type-id-2'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='230' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='241' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='231' column='1'/>
+        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='242' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='232' column='1'/>
+        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='243' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='233' column='1'/>
+        <var-decl name='amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='244' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='yaw_amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='234' column='1'/>
+        <var-decl name='yaw_amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='245' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='period' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='235' column='1'/>
+        <var-decl name='period' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='246' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='236' column='1'/>
+        <var-decl name='radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='247' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='237' column='1'/>
+        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='248' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='237' column='1'/>
+        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='248' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='psi0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='237' column='1'/>
+        <var-decl name='psi0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='248' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='238' column='1'/>
+        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='249' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='duration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='239' column='1'/>
+        <var-decl name='duration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='250' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='window_start' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='240' column='1'/>
+        <var-decl name='window_start' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='251' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='series_t' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='241' column='1'/>
+        <var-decl name='series_t' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='252' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='series_a' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='242' column='1'/>
+        <var-decl name='series_a' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='series_b' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='242' column='1'/>
+        <var-decl name='series_b' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='series_c' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='242' column='1'/>
+        <var-decl name='series_c' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='series_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='243' column='1'/>
+        <var-decl name='series_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='254' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='record' type-id='type-id-7' visibility='default' filepath='/work/main/include/ihi/ice.h' line='244' column='1'/>
+        <var-decl name='record' type-id='type-id-7' visibility='default' filepath='/work/main/include/ihi/ice.h' line='255' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='record_capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='245' column='1'/>
+        <var-decl name='record_capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='256' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_captive_result' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='248' column='1' id='type-id-8'>
+    <class-decl name='ihi_captive_result' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='259' column='1' id='type-id-8'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='249' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='260' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='250' column='1'/>
+        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='261' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='recorded' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='250' column='1'/>
+        <var-decl name='recorded' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='261' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='96'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='250' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='261' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='mean' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='251' column='1'/>
+        <var-decl name='mean' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='262' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='peak' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='252' column='1'/>
+        <var-decl name='peak' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='263' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='mean_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
+        <var-decl name='mean_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='264' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='mean_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
+        <var-decl name='mean_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='264' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='mean_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
+        <var-decl name='mean_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='264' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='std' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='254' column='1'/>
+        <var-decl name='std' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='265' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='ci95' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='255' column='1'/>
+        <var-decl name='ci95' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='266' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='batches' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='256' column='1'/>
+        <var-decl name='batches' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='267' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_captive_def' type-id='type-id-2' filepath='/work/main/include/ihi/ice.h' line='246' column='1' id='type-id-10'/>
-    <typedef-decl name='ihi_captive_result' type-id='type-id-8' filepath='/work/main/include/ihi/ice.h' line='257' column='1' id='type-id-11'/>
+    <typedef-decl name='ihi_captive_def' type-id='type-id-2' filepath='/work/main/include/ihi/ice.h' line='257' column='1' id='type-id-10'/>
+    <typedef-decl name='ihi_captive_result' type-id='type-id-8' filepath='/work/main/include/ihi/ice.h' line='268' column='1' id='type-id-11'/>
     <qualified-type-def type-id='type-id-10' const='yes' id='type-id-12'/>
     <pointer-type-def type-id='type-id-12' size-in-bits='64' id='type-id-13'/>
     <pointer-type-def type-id='type-id-10' size-in-bits='64' id='type-id-14'/>
@@ -205,32 +207,50 @@
       <parameter type-id='type-id-4' name='kind' filepath='/work/main/lib/captive/captive.c' line='9' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_captive_run' mangled-name='ihi_captive_run' filepath='/work/main/lib/captive/captive.c' line='134' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_captive_run'>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/captive/captive.c' line='134' column='1'/>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/captive/captive.c' line='134' column='1'/>
-      <parameter type-id='type-id-13' name='d' filepath='/work/main/lib/captive/captive.c' line='134' column='1'/>
-      <parameter type-id='type-id-15' name='out' filepath='/work/main/lib/captive/captive.c' line='135' column='1'/>
+    <function-decl name='ihi_captive_run' mangled-name='ihi_captive_run' filepath='/work/main/lib/captive/captive.c' line='137' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_captive_run'>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/captive/captive.c' line='137' column='1'/>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/captive/captive.c' line='137' column='1'/>
+      <parameter type-id='type-id-13' name='d' filepath='/work/main/lib/captive/captive.c' line='137' column='1'/>
+      <parameter type-id='type-id-15' name='out' filepath='/work/main/lib/captive/captive.c' line='138' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__fail' filepath='/work/main/lib/core/core.h' line='26' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_check_reach' filepath='/work/main/lib/channel_geometry/channel.h' line='43' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-22'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__fail' filepath='/work/main/lib/core/core.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-4'/>
-      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-24'/>
       <parameter is-variadic='yes'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__check_positive' filepath='/work/main/lib/core/core.h' line='32' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
-      <parameter type-id='type-id-18'/>
+    <function-decl name='ihi__begin' filepath='/work/main/lib/core/core.h' line='38' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__end' filepath='/work/main/lib/core/core.h' line='39' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-24'/>
       <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-4'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__thread_msg' filepath='/work/main/lib/core/core.h' line='40' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <return type-id='type-id-24'/>
+    </function-decl>
+    <function-decl name='ihi__check_positive' filepath='/work/main/lib/core/core.h' line='89' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-18'/>
+      <parameter type-id='type-id-24'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__check_range' filepath='/work/main/lib/core/core.h' line='34' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
-      <parameter type-id='type-id-18'/>
+    <function-decl name='ihi__check_range' filepath='/work/main/lib/core/core.h' line='91' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-18'/>
+      <parameter type-id='type-id-24'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -238,64 +258,83 @@
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__check_fields' filepath='/work/main/lib/core/core.h' line='51' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
+    <function-decl name='ihi__check_fields' filepath='/work/main/lib/core/core.h' line='108' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-16'/>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-25'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_query' filepath='/work/main/lib/ice_forces/ice_internal.h' line='190' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-25'/>
-      <parameter type-id='type-id-20'/>
+    <function-decl name='ihi__hull_retain' filepath='/work/main/lib/hull/hull_internal.h' line='36' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
+      <return type-id='type-id-26'/>
+    </function-decl>
+    <function-decl name='ihi__hull_release' filepath='/work/main/lib/hull/hull_internal.h' line='37' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__field_enter' filepath='/work/main/lib/ice_forces/ice_internal.h' line='48' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-17'/>
+      <parameter type-id='type-id-23'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__field_leave' filepath='/work/main/lib/ice_forces/ice_internal.h' line='49' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-17'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__ice_query' filepath='/work/main/lib/ice_forces/ice_internal.h' line='222' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-20'/>
+      <parameter type-id='type-id-28'/>
+      <parameter type-id='type-id-29'/>
       <parameter type-id='type-id-17'/>
       <parameter type-id='type-id-7'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_commit' filepath='/work/main/lib/ice_forces/ice_internal.h' line='216' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_commit' filepath='/work/main/lib/ice_forces/ice_internal.h' line='248' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-28'/>
+      <parameter type-id='type-id-30'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <function-decl name='floor' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='165' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__alloc' filepath='/work/main/lib/core/core.h' line='21' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-29'/>
+    <function-decl name='ihi__alloc' filepath='/work/main/lib/core/core.h' line='24' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-31'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-16'/>
     </function-decl>
-    <function-decl name='ihi__realloc' filepath='/work/main/lib/core/core.h' line='22' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-29'/>
+    <function-decl name='ihi__realloc' filepath='/work/main/lib/core/core.h' line='25' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-31'/>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-16'/>
     </function-decl>
-    <function-decl name='ihi__free' filepath='/work/main/lib/core/core.h' line='23' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-29'/>
+    <function-decl name='ihi__free' filepath='/work/main/lib/core/core.h' line='26' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-31'/>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <type-decl name='char' size-in-bits='8' id='type-id-30'/>
+  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+    <type-decl name='char' size-in-bits='8' id='type-id-32'/>
     <type-decl name='int' size-in-bits='32' id='type-id-17'/>
-    <class-decl name='__va_list_tag' size-in-bits='192' is-struct='yes' visibility='default' id='type-id-31'>
+    <class-decl name='__va_list_tag' size-in-bits='192' is-struct='yes' visibility='default' id='type-id-33'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='gp_offset' type-id='type-id-32' visibility='default'/>
+        <var-decl name='gp_offset' type-id='type-id-34' visibility='default'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='fp_offset' type-id='type-id-32' visibility='default'/>
+        <var-decl name='fp_offset' type-id='type-id-34' visibility='default'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
         <var-decl name='overflow_arg_area' type-id='type-id-16' visibility='default'/>
@@ -304,20 +343,33 @@
         <var-decl name='reg_save_area' type-id='type-id-16' visibility='default'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='size_t' type-id='type-id-33' filepath='/usr/lib/gcc/x86_64-linux-gnu/12/include/stddef.h' line='214' column='1' id='type-id-18'/>
-    <type-decl name='unsigned int' size-in-bits='32' id='type-id-32'/>
-    <type-decl name='unsigned long int' size-in-bits='64' id='type-id-33'/>
-    <pointer-type-def type-id='type-id-31' size-in-bits='64' id='type-id-34'/>
-    <pointer-type-def type-id='type-id-30' size-in-bits='64' id='type-id-22'/>
-    <qualified-type-def type-id='type-id-30' const='yes' id='type-id-35'/>
-    <pointer-type-def type-id='type-id-35' size-in-bits='64' id='type-id-23'/>
+    <typedef-decl name='__int32_t' type-id='type-id-17' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='41' column='1' id='type-id-35'/>
+    <typedef-decl name='int32_t' type-id='type-id-35' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='26' column='1' id='type-id-4'/>
+    <typedef-decl name='size_t' type-id='type-id-36' filepath='/usr/lib/gcc/x86_64-linux-gnu/12/include/stddef.h' line='214' column='1' id='type-id-18'/>
+    <type-decl name='unsigned int' size-in-bits='32' id='type-id-34'/>
+    <type-decl name='unsigned long int' size-in-bits='64' id='type-id-36'/>
+    <pointer-type-def type-id='type-id-33' size-in-bits='64' id='type-id-37'/>
+    <pointer-type-def type-id='type-id-32' size-in-bits='64' id='type-id-23'/>
+    <qualified-type-def type-id='type-id-32' const='yes' id='type-id-38'/>
+    <pointer-type-def type-id='type-id-38' size-in-bits='64' id='type-id-24'/>
     <pointer-type-def type-id='type-id-19' size-in-bits='64' id='type-id-16'/>
+    <type-decl name='variadic parameter type' id='type-id-39'/>
     <type-decl name='void' id='type-id-19'/>
-    <function-decl name='vsnprintf' filepath='/usr/include/stdio.h' line='382' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
-      <parameter type-id='type-id-18'/>
+    <function-decl name='sched_yield' filepath='/usr/include/sched.h' line='68' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <return type-id='type-id-17'/>
+    </function-decl>
+    <function-decl name='snprintf' filepath='/usr/include/stdio.h' line='378' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-23'/>
-      <parameter type-id='type-id-34'/>
+      <parameter type-id='type-id-18'/>
+      <parameter type-id='type-id-24'/>
+      <parameter is-variadic='yes'/>
+      <return type-id='type-id-17'/>
+    </function-decl>
+    <function-decl name='vsnprintf' filepath='/usr/include/stdio.h' line='382' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-18'/>
+      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-37'/>
       <return type-id='type-id-17'/>
     </function-decl>
     <function-decl name='realloc' filepath='/usr/include/stdlib.h' line='564' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -329,46 +381,63 @@
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-19'/>
     </function-decl>
-  </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <typedef-decl name='__int32_t' type-id='type-id-17' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='41' column='1' id='type-id-36'/>
-    <typedef-decl name='int32_t' type-id='type-id-36' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='26' column='1' id='type-id-4'/>
-    <function-decl name='ihi_status_string' mangled-name='ihi_status_string' filepath='/work/main/lib/core/status.c' line='4' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_status_string'>
-      <parameter type-id='type-id-4' name='status' filepath='/work/main/lib/core/status.c' line='4' column='1'/>
-      <return type-id='type-id-23'/>
+    <function-decl name='memcpy' filepath='/usr/include/string.h' line='43' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-18'/>
+      <return type-id='type-id-16'/>
     </function-decl>
+    <function-decl name='strncmp' filepath='/usr/include/string.h' line='159' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-18'/>
+      <return type-id='type-id-17'/>
+    </function-decl>
+    <function-decl name='strlen' filepath='/usr/include/string.h' line='407' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-24'/>
+      <return type-id='type-id-18'/>
+    </function-decl>
+    <function-decl name='ihi_status_string' filepath='/work/main/include/ihi/common.h' line='75' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-4'/>
+      <return type-id='type-id-24'/>
+    </function-decl>
+    <function-decl name='ihi_last_error' mangled-name='ihi_last_error' filepath='/work/main/lib/core/core.c' line='58' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_last_error'>
+      <return type-id='type-id-24'/>
+    </function-decl>
+  </abi-instr>
+  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <function-decl name='ihi_status_name' mangled-name='ihi_status_name' filepath='/work/main/lib/core/status.c' line='17' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_status_name'>
       <parameter type-id='type-id-4' name='status' filepath='/work/main/lib/core/status.c' line='17' column='1'/>
-      <return type-id='type-id-23'/>
+      <return type-id='type-id-24'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <typedef-decl name='__uint32_t' type-id='type-id-32' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='42' column='1' id='type-id-37'/>
-    <typedef-decl name='uint32_t' type-id='type-id-37' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='26' column='1' id='type-id-3'/>
+  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+    <typedef-decl name='__uint32_t' type-id='type-id-34' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='42' column='1' id='type-id-40'/>
+    <typedef-decl name='uint32_t' type-id='type-id-40' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='26' column='1' id='type-id-3'/>
     <function-decl name='ihi_version_number' mangled-name='ihi_version_number' filepath='/work/main/lib/core/version.c' line='5' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_version_number'>
       <return type-id='type-id-3'/>
     </function-decl>
     <function-decl name='ihi_version_string' mangled-name='ihi_version_string' filepath='/work/main/lib/core/version.c' line='7' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_version_string'>
-      <return type-id='type-id-23'/>
+      <return type-id='type-id-24'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <type-decl name='double' size-in-bits='64' id='type-id-5'/>
-    <class-decl name='ihi__field' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='43' column='1' id='type-id-38'>
+    <class-decl name='ihi__field' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='100' column='1' id='type-id-41'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='name' type-id='type-id-23' visibility='default' filepath='/work/main/lib/core/core.h' line='44' column='1'/>
+        <var-decl name='name' type-id='type-id-24' visibility='default' filepath='/work/main/lib/core/core.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='offset' type-id='type-id-18' visibility='default' filepath='/work/main/lib/core/core.h' line='45' column='1'/>
+        <var-decl name='offset' type-id='type-id-18' visibility='default' filepath='/work/main/lib/core/core.h' line='102' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='lo' type-id='type-id-5' visibility='default' filepath='/work/main/lib/core/core.h' line='46' column='1'/>
+        <var-decl name='lo' type-id='type-id-5' visibility='default' filepath='/work/main/lib/core/core.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='hi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/core/core.h' line='46' column='1'/>
+        <var-decl name='hi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/core/core.h' line='103' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__wl_info' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='9' column='1' id='type-id-39'>
+    <class-decl name='ihi__wl_info' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='9' column='1' id='type-id-42'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='10' column='1'/>
       </data-member>
@@ -391,15 +460,15 @@
         <var-decl name='stem_slope' type-id='type-id-5' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='14' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_allocator' size-in-bits='128' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/common.h' line='82' column='1' id='type-id-40'>
+    <class-decl name='ihi_allocator' size-in-bits='128' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/common.h' line='106' column='1' id='type-id-43'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='realloc_fn' type-id='type-id-41' visibility='default' filepath='/work/main/include/ihi/common.h' line='83' column='1'/>
+        <var-decl name='realloc_fn' type-id='type-id-44' visibility='default' filepath='/work/main/include/ihi/common.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/common.h' line='84' column='1'/>
+        <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/common.h' line='108' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_bow_def' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='41' column='1' id='type-id-42'>
+    <class-decl name='ihi_bow_def' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='41' column='1' id='type-id-45'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='42' column='1'/>
       </data-member>
@@ -422,32 +491,32 @@
         <var-decl name='transom_breadth_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='48' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_hull' size-in-bits='4608' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='17' column='1' id='type-id-43'>
+    <class-decl name='ihi_hull' size-in-bits='4608' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='17' column='1' id='type-id-46'>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='alloc' type-id='type-id-44' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='19' column='1'/>
+        <var-decl name='alloc' type-id='type-id-47' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='19' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='def' type-id='type-id-45' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='20' column='1'/>
+        <var-decl name='def' type-id='type-id-48' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='20' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2496'>
-        <var-decl name='part' type-id='type-id-46' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='21' column='1'/>
+        <var-decl name='part' type-id='type-id-49' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='21' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4416'>
-        <var-decl name='nodes' type-id='type-id-47' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='22' column='1'/>
+        <var-decl name='nodes' type-id='type-id-50' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='22' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4480'>
         <var-decl name='n_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='23' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4544'>
-        <var-decl name='trig' type-id='type-id-48' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='24' column='1'/>
+        <var-decl name='trig' type-id='type-id-51' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='24' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_hull_def' size-in-bits='2304' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='54' column='1' id='type-id-49'>
+    <class-decl name='ihi_hull_def' size-in-bits='2304' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='54' column='1' id='type-id-52'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/hull.h' line='55' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-44' visibility='default' filepath='/work/main/include/ihi/hull.h' line='56' column='1'/>
+        <var-decl name='allocator' type-id='type-id-47' visibility='default' filepath='/work/main/include/ihi/hull.h' line='56' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
         <var-decl name='lpp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='57' column='1'/>
@@ -513,16 +582,16 @@
         <var-decl name='waterline_kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='77' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='bow' type-id='type-id-50' visibility='default' filepath='/work/main/include/ihi/hull.h' line='78' column='1'/>
+        <var-decl name='bow' type-id='type-id-53' visibility='default' filepath='/work/main/include/ihi/hull.h' line='78' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='offsets' type-id='type-id-51' visibility='default' filepath='/work/main/include/ihi/hull.h' line='79' column='1'/>
+        <var-decl name='offsets' type-id='type-id-54' visibility='default' filepath='/work/main/include/ihi/hull.h' line='79' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2240'>
         <var-decl name='node_spacing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='80' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_hull_particulars' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='95' column='1' id='type-id-52'>
+    <class-decl name='ihi_hull_particulars' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='95' column='1' id='type-id-55'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/hull.h' line='96' column='1'/>
       </data-member>
@@ -620,7 +689,7 @@
         <var-decl name='entrance_angle_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='120' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_offsets_table' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='30' column='1' id='type-id-53'>
+    <class-decl name='ihi_offsets_table' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='30' column='1' id='type-id-56'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/hull.h' line='31' column='1'/>
       </data-member>
@@ -634,7 +703,7 @@
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='34' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_waterline_node' size-in-bits='512' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='86' column='1' id='type-id-54'>
+    <class-decl name='ihi_waterline_node' size-in-bits='512' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='86' column='1' id='type-id-57'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='87' column='1'/>
       </data-member>
@@ -660,49 +729,35 @@
         <var-decl name='slope' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='91' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__field' type-id='type-id-38' filepath='/work/main/lib/core/core.h' line='47' column='1' id='type-id-55'/>
-    <typedef-decl name='ihi__wl_info' type-id='type-id-39' filepath='/work/main/lib/hull/hull_internal.h' line='15' column='1' id='type-id-56'/>
-    <typedef-decl name='ihi_allocator' type-id='type-id-40' filepath='/work/main/include/ihi/common.h' line='85' column='1' id='type-id-44'/>
-    <typedef-decl name='ihi_bow_def' type-id='type-id-42' filepath='/work/main/include/ihi/hull.h' line='49' column='1' id='type-id-50'/>
-    <typedef-decl name='ihi_hull' type-id='type-id-43' filepath='/work/main/include/ihi/hull.h' line='20' column='1' id='type-id-57'/>
-    <typedef-decl name='ihi_hull_def' type-id='type-id-49' filepath='/work/main/include/ihi/hull.h' line='81' column='1' id='type-id-45'/>
-    <typedef-decl name='ihi_hull_particulars' type-id='type-id-52' filepath='/work/main/include/ihi/hull.h' line='121' column='1' id='type-id-46'/>
-    <typedef-decl name='ihi_offsets_table' type-id='type-id-53' filepath='/work/main/include/ihi/hull.h' line='35' column='1' id='type-id-51'/>
-    <typedef-decl name='ihi_waterline_node' type-id='type-id-54' filepath='/work/main/include/ihi/hull.h' line='92' column='1' id='type-id-58'/>
-    <qualified-type-def type-id='type-id-5' const='yes' id='type-id-59'/>
-    <pointer-type-def type-id='type-id-59' size-in-bits='64' id='type-id-6'/>
-    <qualified-type-def type-id='type-id-55' const='yes' id='type-id-60'/>
-    <pointer-type-def type-id='type-id-60' size-in-bits='64' id='type-id-24'/>
-    <qualified-type-def type-id='type-id-44' const='yes' id='type-id-61'/>
-    <pointer-type-def type-id='type-id-61' size-in-bits='64' id='type-id-29'/>
-    <qualified-type-def type-id='type-id-57' const='yes' id='type-id-62'/>
-    <pointer-type-def type-id='type-id-62' size-in-bits='64' id='type-id-20'/>
-    <qualified-type-def type-id='type-id-45' const='yes' id='type-id-63'/>
-    <pointer-type-def type-id='type-id-63' size-in-bits='64' id='type-id-64'/>
-    <pointer-type-def type-id='type-id-5' size-in-bits='64' id='type-id-48'/>
-    <pointer-type-def type-id='type-id-56' size-in-bits='64' id='type-id-65'/>
-    <pointer-type-def type-id='type-id-57' size-in-bits='64' id='type-id-66'/>
+    <typedef-decl name='ihi__field' type-id='type-id-41' filepath='/work/main/lib/core/core.h' line='104' column='1' id='type-id-58'/>
+    <typedef-decl name='ihi__wl_info' type-id='type-id-42' filepath='/work/main/lib/hull/hull_internal.h' line='15' column='1' id='type-id-59'/>
+    <typedef-decl name='ihi_allocator' type-id='type-id-43' filepath='/work/main/include/ihi/common.h' line='109' column='1' id='type-id-47'/>
+    <typedef-decl name='ihi_bow_def' type-id='type-id-45' filepath='/work/main/include/ihi/hull.h' line='49' column='1' id='type-id-53'/>
+    <typedef-decl name='ihi_hull' type-id='type-id-46' filepath='/work/main/include/ihi/hull.h' line='20' column='1' id='type-id-60'/>
+    <typedef-decl name='ihi_hull_def' type-id='type-id-52' filepath='/work/main/include/ihi/hull.h' line='81' column='1' id='type-id-48'/>
+    <typedef-decl name='ihi_hull_particulars' type-id='type-id-55' filepath='/work/main/include/ihi/hull.h' line='121' column='1' id='type-id-49'/>
+    <typedef-decl name='ihi_offsets_table' type-id='type-id-56' filepath='/work/main/include/ihi/hull.h' line='35' column='1' id='type-id-54'/>
+    <typedef-decl name='ihi_waterline_node' type-id='type-id-57' filepath='/work/main/include/ihi/hull.h' line='92' column='1' id='type-id-61'/>
+    <qualified-type-def type-id='type-id-5' const='yes' id='type-id-62'/>
+    <pointer-type-def type-id='type-id-62' size-in-bits='64' id='type-id-6'/>
+    <qualified-type-def type-id='type-id-58' const='yes' id='type-id-63'/>
+    <pointer-type-def type-id='type-id-63' size-in-bits='64' id='type-id-25'/>
+    <qualified-type-def type-id='type-id-47' const='yes' id='type-id-64'/>
+    <pointer-type-def type-id='type-id-64' size-in-bits='64' id='type-id-31'/>
+    <qualified-type-def type-id='type-id-60' const='yes' id='type-id-65'/>
+    <pointer-type-def type-id='type-id-65' size-in-bits='64' id='type-id-20'/>
+    <qualified-type-def type-id='type-id-48' const='yes' id='type-id-66'/>
     <pointer-type-def type-id='type-id-66' size-in-bits='64' id='type-id-67'/>
-    <pointer-type-def type-id='type-id-45' size-in-bits='64' id='type-id-68'/>
-    <pointer-type-def type-id='type-id-46' size-in-bits='64' id='type-id-69'/>
-    <pointer-type-def type-id='type-id-58' size-in-bits='64' id='type-id-47'/>
-    <pointer-type-def type-id='type-id-47' size-in-bits='64' id='type-id-70'/>
-    <pointer-type-def type-id='type-id-4' size-in-bits='64' id='type-id-71'/>
-    <pointer-type-def type-id='type-id-72' size-in-bits='64' id='type-id-41'/>
-    <type-decl name='variadic parameter type' id='type-id-73'/>
-    <function-decl name='snprintf' filepath='/usr/include/stdio.h' line='378' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
-      <parameter type-id='type-id-18'/>
-      <parameter type-id='type-id-23'/>
-      <parameter is-variadic='yes'/>
-      <return type-id='type-id-17'/>
-    </function-decl>
-    <function-decl name='memcpy' filepath='/usr/include/string.h' line='43' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-16'/>
-      <parameter type-id='type-id-16'/>
-      <parameter type-id='type-id-18'/>
-      <return type-id='type-id-16'/>
-    </function-decl>
+    <pointer-type-def type-id='type-id-5' size-in-bits='64' id='type-id-51'/>
+    <pointer-type-def type-id='type-id-59' size-in-bits='64' id='type-id-68'/>
+    <pointer-type-def type-id='type-id-60' size-in-bits='64' id='type-id-26'/>
+    <pointer-type-def type-id='type-id-26' size-in-bits='64' id='type-id-69'/>
+    <pointer-type-def type-id='type-id-48' size-in-bits='64' id='type-id-70'/>
+    <pointer-type-def type-id='type-id-49' size-in-bits='64' id='type-id-71'/>
+    <pointer-type-def type-id='type-id-61' size-in-bits='64' id='type-id-50'/>
+    <pointer-type-def type-id='type-id-50' size-in-bits='64' id='type-id-72'/>
+    <pointer-type-def type-id='type-id-4' size-in-bits='64' id='type-id-73'/>
+    <pointer-type-def type-id='type-id-74' size-in-bits='64' id='type-id-44'/>
     <function-decl name='tan' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='66' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -721,68 +776,68 @@
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__check_finite' filepath='/work/main/lib/core/core.h' line='31' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
-      <parameter type-id='type-id-18'/>
+    <function-decl name='ihi__check_finite' filepath='/work/main/lib/core/core.h' line='88' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-18'/>
+      <parameter type-id='type-id-24'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__check_nonneg' filepath='/work/main/lib/core/core.h' line='33' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
-      <parameter type-id='type-id-18'/>
+    <function-decl name='ihi__check_nonneg' filepath='/work/main/lib/core/core.h' line='90' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-18'/>
+      <parameter type-id='type-id-24'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_hull_def_init' mangled-name='ihi_hull_def_init' filepath='/work/main/lib/hull/hull.c' line='9' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_def_init'>
-      <parameter type-id='type-id-68' name='def' filepath='/work/main/lib/hull/hull.c' line='9' column='1'/>
+      <parameter type-id='type-id-70' name='def' filepath='/work/main/lib/hull/hull.c' line='9' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_hull_def_check' mangled-name='ihi_hull_def_check' filepath='/work/main/lib/hull/hull.c' line='297' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_def_check'>
-      <parameter type-id='type-id-64' name='def' filepath='/work/main/lib/hull/hull.c' line='297' column='1'/>
-      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/hull/hull.c' line='297' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/hull/hull.c' line='297' column='1'/>
+    <function-decl name='ihi_hull_def_check' mangled-name='ihi_hull_def_check' filepath='/work/main/lib/hull/hull.c' line='304' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_def_check'>
+      <parameter type-id='type-id-67' name='def' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
+      <parameter type-id='type-id-23' name='msg' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_hull_create' mangled-name='ihi_hull_create' filepath='/work/main/lib/hull/hull.c' line='311' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_create'>
-      <parameter type-id='type-id-64' name='def' filepath='/work/main/lib/hull/hull.c' line='311' column='1'/>
-      <parameter type-id='type-id-67' name='out' filepath='/work/main/lib/hull/hull.c' line='311' column='1'/>
+    <function-decl name='ihi_hull_create' mangled-name='ihi_hull_create' filepath='/work/main/lib/hull/hull.c' line='312' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_create'>
+      <parameter type-id='type-id-67' name='def' filepath='/work/main/lib/hull/hull.c' line='312' column='1'/>
+      <parameter type-id='type-id-69' name='out' filepath='/work/main/lib/hull/hull.c' line='312' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_hull_destroy' mangled-name='ihi_hull_destroy' filepath='/work/main/lib/hull/hull.c' line='369' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_destroy'>
-      <parameter type-id='type-id-66' name='hull' filepath='/work/main/lib/hull/hull.c' line='369' column='1'/>
+    <function-decl name='ihi_hull_destroy' mangled-name='ihi_hull_destroy' filepath='/work/main/lib/hull/hull.c' line='390' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_destroy'>
+      <parameter type-id='type-id-26' name='hull' filepath='/work/main/lib/hull/hull.c' line='390' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_hull_get_particulars' mangled-name='ihi_hull_get_particulars' filepath='/work/main/lib/hull/hull.c' line='371' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_particulars'>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='371' column='1'/>
-      <parameter type-id='type-id-69' name='out' filepath='/work/main/lib/hull/hull.c' line='371' column='1'/>
+    <function-decl name='ihi_hull_get_particulars' mangled-name='ihi_hull_get_particulars' filepath='/work/main/lib/hull/hull.c' line='392' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_particulars'>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='392' column='1'/>
+      <parameter type-id='type-id-71' name='out' filepath='/work/main/lib/hull/hull.c' line='392' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_hull_waterline_count' mangled-name='ihi_hull_waterline_count' filepath='/work/main/lib/hull/hull.c' line='381' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_waterline_count'>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='381' column='1'/>
+    <function-decl name='ihi_hull_waterline_count' mangled-name='ihi_hull_waterline_count' filepath='/work/main/lib/hull/hull.c' line='408' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_waterline_count'>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='408' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_hull_get_waterline' mangled-name='ihi_hull_get_waterline' filepath='/work/main/lib/hull/hull.c' line='388' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_waterline'>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='388' column='1'/>
-      <parameter type-id='type-id-47' name='nodes' filepath='/work/main/lib/hull/hull.c' line='388' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/hull/hull.c' line='388' column='1'/>
-      <parameter type-id='type-id-71' name='count' filepath='/work/main/lib/hull/hull.c' line='389' column='1'/>
+    <function-decl name='ihi_hull_get_waterline' mangled-name='ihi_hull_get_waterline' filepath='/work/main/lib/hull/hull.c' line='436' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_waterline'>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
+      <parameter type-id='type-id-50' name='nodes' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
+      <parameter type-id='type-id-73' name='count' filepath='/work/main/lib/hull/hull.c' line='437' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__waterline_build' filepath='/work/main/lib/hull/hull_internal.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-64'/>
+      <parameter type-id='type-id-67'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-29'/>
-      <parameter type-id='type-id-70'/>
-      <parameter type-id='type-id-71'/>
-      <parameter type-id='type-id-65'/>
-      <parameter type-id='type-id-22'/>
+      <parameter type-id='type-id-31'/>
+      <parameter type-id='type-id-72'/>
+      <parameter type-id='type-id-73'/>
+      <parameter type-id='type-id-68'/>
+      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-72'>
+    <function-type size-in-bits='64' id='type-id-74'>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-18'/>
@@ -790,7 +845,7 @@
       <return type-id='type-id-16'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <function-decl name='atan' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -801,8 +856,8 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <class-decl name='ihi_hydro_def' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='31' column='1' id='type-id-74'>
+  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+    <class-decl name='ihi_hydro_def' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='31' column='1' id='type-id-75'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='dimensional' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='32' column='1'/>
       </data-member>
@@ -882,151 +937,151 @@
         <var-decl name='nrar' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='38' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_hydro_def' type-id='type-id-74' filepath='/work/main/include/ihi/ship.h' line='39' column='1' id='type-id-75'/>
-    <pointer-type-def type-id='type-id-75' size-in-bits='64' id='type-id-76'/>
-    <function-decl name='ihi_estimate_hydro' mangled-name='ihi_estimate_hydro' filepath='/work/main/lib/hydrodynamics/estimate.c' line='46' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_estimate_hydro'>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hydrodynamics/estimate.c' line='46' column='1'/>
-      <parameter type-id='type-id-76' name='out' filepath='/work/main/lib/hydrodynamics/estimate.c' line='46' column='1'/>
+    <typedef-decl name='ihi_hydro_def' type-id='type-id-75' filepath='/work/main/include/ihi/ship.h' line='39' column='1' id='type-id-76'/>
+    <pointer-type-def type-id='type-id-76' size-in-bits='64' id='type-id-77'/>
+    <function-decl name='ihi_estimate_hydro' mangled-name='ihi_estimate_hydro' filepath='/work/main/lib/hydrodynamics/estimate.c' line='55' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_estimate_hydro'>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hydrodynamics/estimate.c' line='55' column='1'/>
+      <parameter type-id='type-id-77' name='out' filepath='/work/main/lib/hydrodynamics/estimate.c' line='55' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <function-decl name='memcmp' filepath='/usr/include/string.h' line='64' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-17'/>
     </function-decl>
-    <function-decl name='ihi__channel_psi' filepath='/work/main/lib/channel_geometry/channel.h' line='63' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-77'/>
+    <function-decl name='ihi__channel_psi' filepath='/work/main/lib/channel_geometry/channel.h' line='69' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-78'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__channel_psi_grad' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-77'/>
+    <function-decl name='ihi__channel_psi_grad' filepath='/work/main/lib/channel_geometry/channel.h' line='71' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-48'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-51'/>
       <parameter type-id='type-id-78'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='225' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_buoyancy_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='257' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_clearing_cos2' filepath='/work/main/lib/ice_forces/ice_internal.h' line='226' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-25'/>
+    <function-decl name='ihi__ice_clearing_cos2' filepath='/work/main/lib/ice_forces/ice_internal.h' line='258' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy' filepath='/work/main/lib/ice_forces/ice_internal.h' line='227' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-25'/>
+    <function-decl name='ihi__ice_buoyancy' filepath='/work/main/lib/ice_forces/ice_internal.h' line='259' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-26'/>
+      <parameter type-id='type-id-28'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_clearing' filepath='/work/main/lib/ice_forces/ice_internal.h' line='229' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-25'/>
+    <function-decl name='ihi__ice_clearing' filepath='/work/main/lib/ice_forces/ice_internal.h' line='261' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-26'/>
+      <parameter type-id='type-id-28'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <class-decl name='ihi__lookup' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='56' column='1' id='type-id-79'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+    <class-decl name='ihi__lookup' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='62' column='1' id='type-id-79'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='work' type-id='type-id-80' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='57' column='1'/>
+        <var-decl name='work' type-id='type-id-80' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='58' column='1'/>
+        <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='96'>
-        <var-decl name='tj' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='58' column='1'/>
+        <var-decl name='tj' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='has' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='58' column='1'/>
+        <var-decl name='has' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='t' type-id='type-id-81' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='59' column='1'/>
+        <var-decl name='t' type-id='type-id-81' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field_stats' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='140' column='1' id='type-id-82'>
+    <class-decl name='ihi_ice_field_stats' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='149' column='1' id='type-id-82'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='141' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='150' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='bytes' type-id='type-id-80' visibility='default' filepath='/work/main/include/ihi/ice.h' line='142' column='1'/>
+        <var-decl name='bytes' type-id='type-id-80' visibility='default' filepath='/work/main/include/ihi/ice.h' line='151' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='143' column='1'/>
+        <var-decl name='tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='152' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='160'>
-        <var-decl name='broken_tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='144' column='1'/>
+        <var-decl name='broken_tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='153' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='145' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='154' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='224'>
-        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='146' column='1'/>
+        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='155' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='147' column='1'/>
+        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='156' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='characteristic_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='148' column='1'/>
+        <var-decl name='characteristic_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='157' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_node' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1' id='type-id-83'>
+    <class-decl name='ihi_ice_node' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='108' column='1' id='type-id-83'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
+        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
+        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='contact' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='101' column='1'/>
+        <var-decl name='contact' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='110' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='160'>
-        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='102' column='1'/>
+        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='111' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='broken' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='103' column='1'/>
+        <var-decl name='broken' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='112' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='224'>
-        <var-decl name='reserved' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='104' column='1'/>
+        <var-decl name='reserved' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='113' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='105' column='1'/>
+        <var-decl name='penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='114' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='106' column='1'/>
+        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='115' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='107' column='1'/>
+        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='116' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='vertical' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='108' column='1'/>
+        <var-decl name='vertical' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='117' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='capacity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
+        <var-decl name='capacity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='118' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='110' column='1'/>
+        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='119' column='1'/>
       </data-member>
     </class-decl>
     <class-decl name='timespec' size-in-bits='128' is-struct='yes' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='11' column='1' id='type-id-84'>
@@ -1039,12 +1094,12 @@
     </class-decl>
     <typedef-decl name='__syscall_slong_t' type-id='type-id-87' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='197' column='1' id='type-id-86'/>
     <typedef-decl name='__time_t' type-id='type-id-87' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='160' column='1' id='type-id-85'/>
-    <typedef-decl name='ihi__lookup' type-id='type-id-79' filepath='/work/main/lib/channel_geometry/channel.h' line='60' column='1' id='type-id-88'/>
-    <typedef-decl name='ihi__sd_fn' type-id='type-id-89' filepath='/work/main/lib/channel_geometry/channel.h' line='40' column='1' id='type-id-90'/>
-    <typedef-decl name='ihi_ice_field_stats' type-id='type-id-82' filepath='/work/main/include/ihi/ice.h' line='149' column='1' id='type-id-91'/>
-    <typedef-decl name='ihi_ice_node' type-id='type-id-83' filepath='/work/main/include/ihi/ice.h' line='111' column='1' id='type-id-92'/>
+    <typedef-decl name='ihi__lookup' type-id='type-id-79' filepath='/work/main/lib/channel_geometry/channel.h' line='66' column='1' id='type-id-88'/>
+    <typedef-decl name='ihi__sd_fn' type-id='type-id-89' filepath='/work/main/lib/channel_geometry/channel.h' line='46' column='1' id='type-id-90'/>
+    <typedef-decl name='ihi_ice_field_stats' type-id='type-id-82' filepath='/work/main/include/ihi/ice.h' line='158' column='1' id='type-id-91'/>
+    <typedef-decl name='ihi_ice_node' type-id='type-id-83' filepath='/work/main/include/ihi/ice.h' line='120' column='1' id='type-id-92'/>
     <qualified-type-def type-id='type-id-93' const='yes' id='type-id-94'/>
-    <pointer-type-def type-id='type-id-94' size-in-bits='64' id='type-id-77'/>
+    <pointer-type-def type-id='type-id-94' size-in-bits='64' id='type-id-22'/>
     <qualified-type-def type-id='type-id-95' const='yes' id='type-id-96'/>
     <pointer-type-def type-id='type-id-96' size-in-bits='64' id='type-id-81'/>
     <qualified-type-def type-id='type-id-97' const='yes' id='type-id-98'/>
@@ -1061,19 +1116,19 @@
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-17'/>
     </function-decl>
-    <function-decl name='ihi__channel_init' filepath='/work/main/lib/channel_geometry/channel.h' line='42' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_init' filepath='/work/main/lib/channel_geometry/channel.h' line='48' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-100'/>
-      <parameter type-id='type-id-29'/>
+      <parameter type-id='type-id-31'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__channel_free' filepath='/work/main/lib/channel_geometry/channel.h' line='44' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_free' filepath='/work/main/lib/channel_geometry/channel.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-100'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__channel_new_tiles' filepath='/work/main/lib/channel_geometry/channel.h' line='47' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-77'/>
+    <function-decl name='ihi__channel_new_tiles' filepath='/work/main/lib/channel_geometry/channel.h' line='53' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1082,12 +1137,12 @@
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__channel_reserve' filepath='/work/main/lib/channel_geometry/channel.h' line='51' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_reserve' filepath='/work/main/lib/channel_geometry/channel.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-100'/>
       <parameter type-id='type-id-4'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__channel_union' filepath='/work/main/lib/channel_geometry/channel.h' line='70' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_union' filepath='/work/main/lib/channel_geometry/channel.h' line='76' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-100'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1097,189 +1152,199 @@
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__sd_disc' filepath='/work/main/lib/channel_geometry/channel.h' line='83' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__sd_disc' filepath='/work/main/lib/channel_geometry/channel.h' line='89' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__sd_box' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__sd_box' filepath='/work/main/lib/channel_geometry/channel.h' line='90' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__sd_capsule' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__sd_capsule' filepath='/work/main/lib/channel_geometry/channel.h' line='91' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__channel_edges' filepath='/work/main/lib/channel_geometry/channel.h' line='89' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-77'/>
+    <function-decl name='ihi__channel_edges' filepath='/work/main/lib/channel_geometry/channel.h' line='95' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
       <parameter type-id='type-id-4'/>
-      <parameter type-id='type-id-71'/>
+      <parameter type-id='type-id-73'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__acquire' filepath='/work/main/lib/core/core.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-106'/>
+      <parameter type-id='type-id-17'/>
+      <return type-id='type-id-17'/>
+    </function-decl>
+    <function-decl name='ihi__release' filepath='/work/main/lib/core/core.h' line='58' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-106'/>
+      <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_ice_field_def_init' mangled-name='ihi_ice_field_def_init' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_init'>
       <parameter type-id='type-id-102' name='d' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_def_check' mangled-name='ihi_ice_field_def_check' filepath='/work/main/lib/ice_forces/ice_field.c' line='184' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_check'>
-      <parameter type-id='type-id-99' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='184' column='1'/>
-      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/ice_forces/ice_field.c' line='184' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='184' column='1'/>
+    <function-decl name='ihi_ice_field_def_check' mangled-name='ihi_ice_field_def_check' filepath='/work/main/lib/ice_forces/ice_field.c' line='196' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_check'>
+      <parameter type-id='type-id-99' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='196' column='1'/>
+      <parameter type-id='type-id-23' name='msg' filepath='/work/main/lib/ice_forces/ice_field.c' line='196' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='196' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_characteristic_length' mangled-name='ihi_ice_characteristic_length' filepath='/work/main/lib/ice_forces/ice_field.c' line='191' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_characteristic_length'>
-      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/ice_field.c' line='191' column='1'/>
-      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/ice_field.c' line='191' column='1'/>
-      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/ice_field.c' line='191' column='1'/>
-      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/ice_field.c' line='191' column='1'/>
-      <parameter type-id='type-id-48' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='191' column='1'/>
+    <function-decl name='ihi_ice_characteristic_length' mangled-name='ihi_ice_characteristic_length' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_characteristic_length'>
+      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
+      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
+      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
+      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
+      <parameter type-id='type-id-51' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_destroy' mangled-name='ihi_ice_field_destroy' filepath='/work/main/lib/ice_forces/ice_field.c' line='203' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_destroy'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='203' column='1'/>
+    <function-decl name='ihi_ice_field_destroy' mangled-name='ihi_ice_field_destroy' filepath='/work/main/lib/ice_forces/ice_field.c' line='240' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_destroy'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='240' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_create' mangled-name='ihi_ice_field_create' filepath='/work/main/lib/ice_forces/ice_field.c' line='237' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_create'>
-      <parameter type-id='type-id-99' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='237' column='1'/>
-      <parameter type-id='type-id-101' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='237' column='1'/>
+    <function-decl name='ihi_ice_field_create' mangled-name='ihi_ice_field_create' filepath='/work/main/lib/ice_forces/ice_field.c' line='299' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_create'>
+      <parameter type-id='type-id-99' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='299' column='1'/>
+      <parameter type-id='type-id-101' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='299' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_last_error' mangled-name='ihi_ice_field_last_error' filepath='/work/main/lib/ice_forces/ice_field.c' line='303' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_last_error'>
-      <parameter type-id='type-id-25' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='303' column='1'/>
-      <return type-id='type-id-23'/>
+    <function-decl name='ihi_ice_field_last_error' mangled-name='ihi_ice_field_last_error' filepath='/work/main/lib/ice_forces/ice_field.c' line='410' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_last_error'>
+      <parameter type-id='type-id-27' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='410' column='1'/>
+      <return type-id='type-id-24'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='308' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
-      <parameter type-id='type-id-25' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='308' column='1'/>
-      <parameter type-id='type-id-103' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='308' column='1'/>
+    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='433' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
+      <parameter type-id='type-id-27' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='433' column='1'/>
+      <parameter type-id='type-id-103' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='433' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='397' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
-      <parameter type-id='type-id-25' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='397' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='397' column='1'/>
-      <parameter type-id='type-id-26' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='397' column='1'/>
-      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='398' column='1'/>
-      <parameter type-id='type-id-104' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='398' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='398' column='1'/>
+    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='539' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
+      <parameter type-id='type-id-27' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='539' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='539' column='1'/>
+      <parameter type-id='type-id-28' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='539' column='1'/>
+      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='540' column='1'/>
+      <parameter type-id='type-id-104' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='540' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='540' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='610' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='610' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='610' column='1'/>
-      <parameter type-id='type-id-26' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='610' column='1'/>
-      <parameter type-id='type-id-28' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='611' column='1'/>
+    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='800' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='800' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='800' column='1'/>
+      <parameter type-id='type-id-28' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='800' column='1'/>
+      <parameter type-id='type-id-30' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='801' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='643' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
-      <parameter type-id='type-id-25' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='643' column='1'/>
-      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='643' column='1'/>
-      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='643' column='1'/>
-      <parameter type-id='type-id-48' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='643' column='1'/>
+    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
+      <parameter type-id='type-id-27' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1'/>
+      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1'/>
+      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1'/>
+      <parameter type-id='type-id-51' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='653' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
-      <parameter type-id='type-id-25' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='653' column='1'/>
-      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='653' column='1'/>
-      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='653' column='1'/>
-      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='653' column='1'/>
-      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='654' column='1'/>
-      <parameter type-id='type-id-48' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='654' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='654' column='1'/>
-      <parameter type-id='type-id-71' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='654' column='1'/>
+    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
+      <parameter type-id='type-id-27' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1'/>
+      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1'/>
+      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1'/>
+      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1'/>
+      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='896' column='1'/>
+      <parameter type-id='type-id-51' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='896' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='896' column='1'/>
+      <parameter type-id='type-id-73' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='896' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_evaluate' filepath='/work/main/lib/ice_forces/ice_internal.h' line='182' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-25'/>
-      <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-26'/>
+    <function-decl name='ihi__ice_evaluate' filepath='/work/main/lib/ice_forces/ice_internal.h' line='214' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-20'/>
+      <parameter type-id='type-id-28'/>
+      <parameter type-id='type-id-29'/>
       <parameter type-id='type-id-17'/>
       <parameter type-id='type-id-7'/>
-      <parameter type-id='type-id-71'/>
+      <parameter type-id='type-id-73'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__char_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='220' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__char_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='252' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-106'>
+    <function-type size-in-bits='64' id='type-id-107'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <class-decl name='ihi_ice_resistance' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='190' column='1' id='type-id-107'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+    <class-decl name='ihi_ice_resistance' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='201' column='1' id='type-id-108'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='191' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='202' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='192' column='1'/>
+        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='203' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='bending' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='193' column='1'/>
+        <var-decl name='bending' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='204' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='submersion' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='194' column='1'/>
+        <var-decl name='submersion' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='205' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='195' column='1'/>
+        <var-decl name='total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='206' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='c1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='196' column='1'/>
+        <var-decl name='c1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='207' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='c2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='196' column='1'/>
+        <var-decl name='c2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='207' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_ice_resistance' type-id='type-id-107' filepath='/work/main/include/ihi/ice.h' line='197' column='1' id='type-id-108'/>
-    <pointer-type-def type-id='type-id-108' size-in-bits='64' id='type-id-109'/>
-    <function-decl name='ihi_lindqvist_resistance' mangled-name='ihi_lindqvist_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='31' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_lindqvist_resistance'>
-      <parameter type-id='type-id-5' name='L' filepath='/work/main/lib/ice_forces/regressions.c' line='31' column='1'/>
-      <parameter type-id='type-id-5' name='B' filepath='/work/main/lib/ice_forces/regressions.c' line='31' column='1'/>
-      <parameter type-id='type-id-5' name='T' filepath='/work/main/lib/ice_forces/regressions.c' line='31' column='1'/>
-      <parameter type-id='type-id-5' name='phi' filepath='/work/main/lib/ice_forces/regressions.c' line='31' column='1'/>
-      <parameter type-id='type-id-5' name='alpha' filepath='/work/main/lib/ice_forces/regressions.c' line='31' column='1'/>
-      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/regressions.c' line='32' column='1'/>
-      <parameter type-id='type-id-5' name='sigma_f' filepath='/work/main/lib/ice_forces/regressions.c' line='32' column='1'/>
-      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/regressions.c' line='32' column='1'/>
-      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/regressions.c' line='32' column='1'/>
-      <parameter type-id='type-id-5' name='mu' filepath='/work/main/lib/ice_forces/regressions.c' line='32' column='1'/>
-      <parameter type-id='type-id-5' name='rho_i' filepath='/work/main/lib/ice_forces/regressions.c' line='33' column='1'/>
-      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/regressions.c' line='33' column='1'/>
-      <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='33' column='1'/>
-      <parameter type-id='type-id-109' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='33' column='1'/>
-      <return type-id='type-id-4'/>
-    </function-decl>
-    <function-decl name='ihi_riska_resistance' mangled-name='ihi_riska_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_riska_resistance'>
+    <typedef-decl name='ihi_ice_resistance' type-id='type-id-108' filepath='/work/main/include/ihi/ice.h' line='208' column='1' id='type-id-109'/>
+    <pointer-type-def type-id='type-id-109' size-in-bits='64' id='type-id-110'/>
+    <function-decl name='ihi_lindqvist_resistance' mangled-name='ihi_lindqvist_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_lindqvist_resistance'>
       <parameter type-id='type-id-5' name='L' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
       <parameter type-id='type-id-5' name='B' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
       <parameter type-id='type-id-5' name='T' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
-      <parameter type-id='type-id-5' name='Lpar' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
-      <parameter type-id='type-id-5' name='Lbow' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
       <parameter type-id='type-id-5' name='phi' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
+      <parameter type-id='type-id-5' name='alpha' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
       <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/regressions.c' line='68' column='1'/>
-      <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='68' column='1'/>
-      <parameter type-id='type-id-109' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='68' column='1'/>
+      <parameter type-id='type-id-5' name='sigma_f' filepath='/work/main/lib/ice_forces/regressions.c' line='68' column='1'/>
+      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/regressions.c' line='68' column='1'/>
+      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/regressions.c' line='68' column='1'/>
+      <parameter type-id='type-id-5' name='mu' filepath='/work/main/lib/ice_forces/regressions.c' line='68' column='1'/>
+      <parameter type-id='type-id-5' name='rho_i' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
+      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
+      <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
+      <parameter type-id='type-id-110' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_riska_resistance' mangled-name='ihi_riska_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_riska_resistance'>
+      <parameter type-id='type-id-5' name='L' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1'/>
+      <parameter type-id='type-id-5' name='B' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1'/>
+      <parameter type-id='type-id-5' name='T' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1'/>
+      <parameter type-id='type-id-5' name='Lpar' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1'/>
+      <parameter type-id='type-id-5' name='Lbow' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1'/>
+      <parameter type-id='type-id-5' name='phi' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1'/>
+      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
+      <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
+      <parameter type-id='type-id-110' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <class-decl name='ihi__stepper' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='15' column='1' id='type-id-110'>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+    <class-decl name='ihi__stepper' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='15' column='1' id='type-id-111'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='name' type-id='type-id-23' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='16' column='1'/>
+        <var-decl name='name' type-id='type-id-24' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='16' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
         <var-decl name='id' type-id='type-id-4' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='17' column='1'/>
@@ -1291,38 +1356,38 @@
         <var-decl name='evals' type-id='type-id-4' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='19' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='step' type-id='type-id-111' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='22' column='1'/>
+        <var-decl name='step' type-id='type-id-112' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='22' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__deriv_fn' type-id='type-id-112' filepath='/work/main/lib/integrators/integrator.h' line='13' column='1' id='type-id-113'/>
-    <typedef-decl name='ihi__stepper' type-id='type-id-110' filepath='/work/main/lib/integrators/integrator.h' line='24' column='1' id='type-id-114'/>
-    <qualified-type-def type-id='type-id-114' const='yes' id='type-id-115'/>
-    <pointer-type-def type-id='type-id-116' size-in-bits='64' id='type-id-112'/>
-    <pointer-type-def type-id='type-id-117' size-in-bits='64' id='type-id-111'/>
-    <var-decl name='ihi__stepper_rk4' type-id='type-id-115' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='26' column='1'/>
-    <function-type size-in-bits='64' id='type-id-116'>
-      <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-6'/>
-      <parameter type-id='type-id-48'/>
-      <parameter type-id='type-id-16'/>
-      <return type-id='type-id-4'/>
-    </function-type>
+    <typedef-decl name='ihi__deriv_fn' type-id='type-id-113' filepath='/work/main/lib/integrators/integrator.h' line='13' column='1' id='type-id-114'/>
+    <typedef-decl name='ihi__stepper' type-id='type-id-111' filepath='/work/main/lib/integrators/integrator.h' line='24' column='1' id='type-id-115'/>
+    <qualified-type-def type-id='type-id-115' const='yes' id='type-id-116'/>
+    <pointer-type-def type-id='type-id-117' size-in-bits='64' id='type-id-113'/>
+    <pointer-type-def type-id='type-id-118' size-in-bits='64' id='type-id-112'/>
+    <var-decl name='ihi__stepper_rk4' type-id='type-id-116' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='26' column='1'/>
     <function-type size-in-bits='64' id='type-id-117'>
-      <parameter type-id='type-id-113'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-6'/>
+      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-16'/>
+      <return type-id='type-id-4'/>
+    </function-type>
+    <function-type size-in-bits='64' id='type-id-118'>
+      <parameter type-id='type-id-114'/>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-6'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <var-decl name='ihi__stepper_semi_implicit_euler' type-id='type-id-115' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='27' column='1'/>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+    <var-decl name='ihi__stepper_semi_implicit_euler' type-id='type-id-116' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='27' column='1'/>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <function-decl name='atan2' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='59' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1334,8 +1399,8 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <class-decl name='ihi__los' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='17' column='1' id='type-id-118'>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+    <class-decl name='ihi__los' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='17' column='1' id='type-id-119'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='wx' type-id='type-id-6' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='18' column='1'/>
       </data-member>
@@ -1358,7 +1423,7 @@
         <var-decl name='done' type-id='type-id-4' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='21' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__pid' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='10' column='1' id='type-id-119'>
+    <class-decl name='ihi__pid' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='10' column='1' id='type-id-120'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='kp' type-id='type-id-5' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='11' column='1'/>
       </data-member>
@@ -1375,296 +1440,318 @@
         <var-decl name='limit' type-id='type-id-5' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='11' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_run_def' size-in-bits='1984' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='48' column='1' id='type-id-120'>
+    <class-decl name='ihi_run_def' size-in-bits='1984' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='51' column='1' id='type-id-121'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='49' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='52' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='50' column='1'/>
+        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='53' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='51' column='1'/>
+        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='54' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='max_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='52' column='1'/>
+        <var-decl name='max_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='55' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='approach_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='53' column='1'/>
+        <var-decl name='approach_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='56' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='rudder_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='54' column='1'/>
+        <var-decl name='rudder_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='57' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='heading_change' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='55' column='1'/>
+        <var-decl name='heading_change' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='58' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='executes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='56' column='1'/>
+        <var-decl name='executes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='59' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='spiral_rudder' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='57' column='1'/>
+        <var-decl name='spiral_rudder' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='60' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='spiral_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='58' column='1'/>
+        <var-decl name='spiral_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='61' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='spiral_hold_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='59' column='1'/>
+        <var-decl name='spiral_hold_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='spiral_yaw_rate' type-id='type-id-48' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='60' column='1'/>
+        <var-decl name='spiral_yaw_rate' type-id='type-id-51' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='pullout_hold_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='61' column='1'/>
+        <var-decl name='pullout_hold_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='schedule_time' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='62' column='1'/>
+        <var-decl name='schedule_time' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='65' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='schedule_rudder' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='63' column='1'/>
+        <var-decl name='schedule_rudder' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='66' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='schedule_rps' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='64' column='1'/>
+        <var-decl name='schedule_rps' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='67' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='schedule_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='65' column='1'/>
+        <var-decl name='schedule_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='heading_order' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='66' column='1'/>
+        <var-decl name='heading_order' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='69' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='kp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='67' column='1'/>
+        <var-decl name='kp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='70' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='ki' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='67' column='1'/>
+        <var-decl name='ki' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='70' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='kd' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='67' column='1'/>
+        <var-decl name='kd' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='70' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='waypoints_x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='68' column='1'/>
+        <var-decl name='waypoints_x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='71' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='waypoints_y' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='68' column='1'/>
+        <var-decl name='waypoints_y' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='71' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='waypoint_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='69' column='1'/>
+        <var-decl name='waypoint_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='72' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='lookahead' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='70' column='1'/>
+        <var-decl name='lookahead' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='73' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='acceptance_radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='71' column='1'/>
+        <var-decl name='acceptance_radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='74' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1600'>
-        <var-decl name='steady_window' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='72' column='1'/>
+        <var-decl name='steady_window' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='75' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='buffer' type-id='type-id-121' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='74' column='1'/>
+        <var-decl name='buffer' type-id='type-id-122' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='77' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='75' column='1'/>
+        <var-decl name='capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='78' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1760'>
-        <var-decl name='stride' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='76' column='1'/>
+        <var-decl name='stride' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='79' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='observer' type-id='type-id-122' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='77' column='1'/>
+        <var-decl name='observer' type-id='type-id-123' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='80' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='78' column='1'/>
+        <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='81' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1920'>
-        <var-decl name='ice' type-id='type-id-21' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='79' column='1'/>
+        <var-decl name='ice' type-id='type-id-21' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='82' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_run_result' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='82' column='1' id='type-id-123'>
+    <class-decl name='ihi_run_result' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='85' column='1' id='type-id-124'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='83' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='86' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='84' column='1'/>
+        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='87' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='samples' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='85' column='1'/>
+        <var-decl name='samples' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='88' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='96'>
-        <var-decl name='samples_dropped' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='86' column='1'/>
+        <var-decl name='samples_dropped' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='stopped' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='87' column='1'/>
+        <var-decl name='stopped' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='160'>
-        <var-decl name='completed' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='88' column='1'/>
+        <var-decl name='completed' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='91' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='valid' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='89' column='1'/>
+        <var-decl name='valid' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='92' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='t_execute' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='90' column='1'/>
+        <var-decl name='t_execute' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='93' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='advance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='91' column='1'/>
+        <var-decl name='advance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='94' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='transfer' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='91' column='1'/>
+        <var-decl name='transfer' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='94' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='tactical_diameter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='92' column='1'/>
+        <var-decl name='tactical_diameter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='95' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='steady_diameter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='93' column='1'/>
+        <var-decl name='steady_diameter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='96' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='steady_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='94' column='1'/>
+        <var-decl name='steady_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='97' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='steady_yaw_rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='95' column='1'/>
+        <var-decl name='steady_yaw_rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='98' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='time_to_90' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='96' column='1'/>
+        <var-decl name='time_to_90' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='time_to_180' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='96' column='1'/>
+        <var-decl name='time_to_180' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='overshoot1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='97' column='1'/>
+        <var-decl name='overshoot1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='overshoot2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='97' column='1'/>
+        <var-decl name='overshoot2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='overshoot_time1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='98' column='1'/>
+        <var-decl name='overshoot_time1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='overshoot_time2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='98' column='1'/>
+        <var-decl name='overshoot_time2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='time_to_first_execute' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='99' column='1'/>
+        <var-decl name='time_to_first_execute' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='102' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='time_to_second_execute' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='100' column='1'/>
+        <var-decl name='time_to_second_execute' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='spiral_loop_width' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='101' column='1'/>
+        <var-decl name='spiral_loop_width' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='104' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='pullout_yaw_rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='102' column='1'/>
+        <var-decl name='pullout_yaw_rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='105' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='pullout_residual_yaw_rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='103' column='1'/>
+        <var-decl name='pullout_residual_yaw_rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='106' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='mean_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='104' column='1'/>
+        <var-decl name='mean_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='max_cross_track' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='105' column='1'/>
+        <var-decl name='max_cross_track' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='108' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='final_cross_track' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='106' column='1'/>
+        <var-decl name='final_cross_track' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='109' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__los' type-id='type-id-118' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='22' column='1' id='type-id-124'/>
-    <typedef-decl name='ihi__pid' type-id='type-id-119' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='12' column='1' id='type-id-125'/>
-    <typedef-decl name='ihi_observer_fn' type-id='type-id-126' filepath='/work/main/include/ihi/manoeuvre.h' line='46' column='1' id='type-id-122'/>
-    <typedef-decl name='ihi_run_def' type-id='type-id-120' filepath='/work/main/include/ihi/manoeuvre.h' line='80' column='1' id='type-id-127'/>
-    <typedef-decl name='ihi_run_result' type-id='type-id-123' filepath='/work/main/include/ihi/manoeuvre.h' line='107' column='1' id='type-id-128'/>
-    <qualified-type-def type-id='type-id-127' const='yes' id='type-id-129'/>
-    <pointer-type-def type-id='type-id-129' size-in-bits='64' id='type-id-130'/>
-    <pointer-type-def type-id='type-id-124' size-in-bits='64' id='type-id-131'/>
+    <typedef-decl name='ihi__los' type-id='type-id-119' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='22' column='1' id='type-id-125'/>
+    <typedef-decl name='ihi__pid' type-id='type-id-120' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='12' column='1' id='type-id-126'/>
+    <typedef-decl name='ihi_observer_fn' type-id='type-id-127' filepath='/work/main/include/ihi/manoeuvre.h' line='49' column='1' id='type-id-123'/>
+    <typedef-decl name='ihi_run_def' type-id='type-id-121' filepath='/work/main/include/ihi/manoeuvre.h' line='83' column='1' id='type-id-128'/>
+    <typedef-decl name='ihi_run_result' type-id='type-id-124' filepath='/work/main/include/ihi/manoeuvre.h' line='110' column='1' id='type-id-129'/>
+    <qualified-type-def type-id='type-id-128' const='yes' id='type-id-130'/>
+    <pointer-type-def type-id='type-id-130' size-in-bits='64' id='type-id-131'/>
     <pointer-type-def type-id='type-id-125' size-in-bits='64' id='type-id-132'/>
-    <pointer-type-def type-id='type-id-127' size-in-bits='64' id='type-id-133'/>
+    <pointer-type-def type-id='type-id-126' size-in-bits='64' id='type-id-133'/>
     <pointer-type-def type-id='type-id-128' size-in-bits='64' id='type-id-134'/>
-    <pointer-type-def type-id='type-id-135' size-in-bits='64' id='type-id-126'/>
+    <pointer-type-def type-id='type-id-129' size-in-bits='64' id='type-id-135'/>
+    <pointer-type-def type-id='type-id-136' size-in-bits='64' id='type-id-127'/>
+    <function-decl name='ihi__downgrade' filepath='/work/main/lib/core/core.h' line='61' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-106'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__upgrade' filepath='/work/main/lib/core/core.h' line='62' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-106'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__field_put' filepath='/work/main/lib/ice_forces/ice_internal.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-21'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
     <function-decl name='ihi__pid_rudder' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='13' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-132'/>
+      <parameter type-id='type-id-133'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__los_heading' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='23' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-131'/>
+      <parameter type-id='type-id-132'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__wrap_pi' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='26' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi_run_def_init' mangled-name='ihi_run_def_init' filepath='/work/main/lib/manoeuvres/run.c' line='24' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_init'>
-      <parameter type-id='type-id-133' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='24' column='1'/>
-      <parameter type-id='type-id-4' name='kind' filepath='/work/main/lib/manoeuvres/run.c' line='24' column='1'/>
+    <function-decl name='ihi_run_def_init' mangled-name='ihi_run_def_init' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_init'>
+      <parameter type-id='type-id-134' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
+      <parameter type-id='type-id-4' name='kind' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_run_def_check' mangled-name='ihi_run_def_check' filepath='/work/main/lib/manoeuvres/run.c' line='70' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_check'>
-      <parameter type-id='type-id-136' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='70' column='1'/>
-      <parameter type-id='type-id-130' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='70' column='1'/>
-      <parameter type-id='type-id-22' name='m' filepath='/work/main/lib/manoeuvres/run.c' line='70' column='1'/>
-      <parameter type-id='type-id-18' name='c' filepath='/work/main/lib/manoeuvres/run.c' line='70' column='1'/>
+    <function-decl name='ihi_run_def_check' mangled-name='ihi_run_def_check' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_check'>
+      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
+      <parameter type-id='type-id-131' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
+      <parameter type-id='type-id-23' name='m' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
+      <parameter type-id='type-id-18' name='c' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_run' mangled-name='ihi_ship_run' filepath='/work/main/lib/manoeuvres/run.c' line='318' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_run'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='318' column='1'/>
-      <parameter type-id='type-id-130' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='318' column='1'/>
-      <parameter type-id='type-id-134' name='res' filepath='/work/main/lib/manoeuvres/run.c' line='318' column='1'/>
+    <function-decl name='ihi_ship_run' mangled-name='ihi_ship_run' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_run'>
+      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
+      <parameter type-id='type-id-131' name='def' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
+      <parameter type-id='type-id-135' name='res' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_step' filepath='/work/main/lib/motion_solver/ship_internal.h' line='55' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-137'/>
+    <function-decl name='ihi__ship_enter' filepath='/work/main/lib/motion_solver/ship_internal.h' line='55' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-138'/>
+      <parameter type-id='type-id-17'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__ship_leave' filepath='/work/main/lib/motion_solver/ship_internal.h' line='56' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-138'/>
+      <parameter type-id='type-id-17'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__ship_step' filepath='/work/main/lib/motion_solver/ship_internal.h' line='67' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-138'/>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-135'>
-      <parameter type-id='type-id-136'/>
-      <parameter type-id='type-id-26'/>
+    <function-type size-in-bits='64' id='type-id-136'>
+      <parameter type-id='type-id-137'/>
+      <parameter type-id='type-id-28'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
-    <array-type-def dimensions='1' type-id='type-id-138' size-in-bits='17408' id='type-id-139'>
-      <subrange length='16' type-id='type-id-33' id='type-id-140'/>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+    <array-type-def dimensions='1' type-id='type-id-139' size-in-bits='17408' id='type-id-140'>
+      <subrange length='16' type-id='type-id-36' id='type-id-141'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-30' size-in-bits='2048' id='type-id-141'>
-      <subrange length='256' type-id='type-id-33' id='type-id-142'/>
+    <array-type-def dimensions='1' type-id='type-id-32' size-in-bits='2048' id='type-id-142'>
+      <subrange length='256' type-id='type-id-36' id='type-id-143'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='256' id='type-id-143'>
-      <subrange length='4' type-id='type-id-33' id='type-id-144'/>
+    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='256' id='type-id-144'>
+      <subrange length='4' type-id='type-id-36' id='type-id-145'/>
     </array-type-def>
-    <array-type-def dimensions='2' type-id='type-id-5' size-in-bits='1024' id='type-id-145'>
-      <subrange length='4' type-id='type-id-33' id='type-id-144'/>
-      <subrange length='4' type-id='type-id-33' id='type-id-144'/>
+    <array-type-def dimensions='2' type-id='type-id-5' size-in-bits='1024' id='type-id-146'>
+      <subrange length='4' type-id='type-id-36' id='type-id-145'/>
+      <subrange length='4' type-id='type-id-36' id='type-id-145'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='384' id='type-id-146'>
-      <subrange length='6' type-id='type-id-33' id='type-id-147'/>
+    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='384' id='type-id-147'>
+      <subrange length='6' type-id='type-id-36' id='type-id-148'/>
     </array-type-def>
     <type-decl name='long int' size-in-bits='64' id='type-id-87'/>
-    <type-decl name='short int' size-in-bits='16' id='type-id-148'/>
-    <class-decl name='ihi__box' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='77' column='1' id='type-id-149'>
+    <type-decl name='short int' size-in-bits='16' id='type-id-149'/>
+    <class-decl name='ihi__box' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='83' column='1' id='type-id-150'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='78' column='1'/>
+        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='78' column='1'/>
+        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='ux' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='78' column='1'/>
+        <var-decl name='ux' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='uy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='78' column='1'/>
+        <var-decl name='uy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='hl' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='78' column='1'/>
+        <var-decl name='hl' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='hw' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='78' column='1'/>
+        <var-decl name='hw' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__channel' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='26' column='1' id='type-id-150'>
+    <class-decl name='ihi__channel' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='26' column='1' id='type-id-151'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='alloc' type-id='type-id-44' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='27' column='1'/>
+        <var-decl name='alloc' type-id='type-id-47' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='27' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
         <var-decl name='c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='28' column='1'/>
@@ -1694,7 +1781,7 @@
         <var-decl name='eny' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='30' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='slots' type-id='type-id-151' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
+        <var-decl name='slots' type-id='type-id-152' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
         <var-decl name='cap' type-id='type-id-3' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='32' column='1'/>
@@ -1712,7 +1799,7 @@
         <var-decl name='bytes' type-id='type-id-80' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='34' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='pool' type-id='type-id-152' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='35' column='1'/>
+        <var-decl name='pool' type-id='type-id-153' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='35' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
         <var-decl name='pool_n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='36' column='1'/>
@@ -1721,189 +1808,193 @@
         <var-decl name='pool_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='36' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__disc' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='74' column='1' id='type-id-153'>
+    <class-decl name='ihi__disc' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='80' column='1' id='type-id-154'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='75' column='1'/>
+        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='75' column='1'/>
+        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='75' column='1'/>
+        <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__node_tmp' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='30' column='1' id='type-id-154'>
+    <class-decl name='ihi__handle' size-in-bits='64' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='47' column='1' id='type-id-155'/>
+    <class-decl name='ihi__node_tmp' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='60' column='1' id='type-id-156'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='px' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='31' column='1'/>
+        <var-decl name='px' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='py' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='31' column='1'/>
+        <var-decl name='py' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='d' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='32' column='1'/>
+        <var-decl name='d' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='h' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='32' column='1'/>
+        <var-decl name='h' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='32' column='1'/>
+        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='fcr' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='32' column='1'/>
+        <var-decl name='fcr' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='fv' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='32' column='1'/>
+        <var-decl name='fv' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='vn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='32' column='1'/>
+        <var-decl name='vn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='33' column='1'/>
+        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='63' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__panel_cache' size-in-bits='4288' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='110' column='1' id='type-id-155'>
+    <class-decl name='ihi__panel_cache' size-in-bits='4352' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='141' column='1' id='type-id-157'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='111' column='1'/>
+        <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='142' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='valid' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='111' column='1'/>
+        <var-decl name='valid' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='142' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='field' type-id='type-id-25' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='112' column='1'/>
+        <var-decl name='field' type-id='type-id-27' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='143' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='field_uid' type-id='type-id-156' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='113' column='1'/>
+        <var-decl name='field_uid' type-id='type-id-158' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='144' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='has_last' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='114' column='1'/>
+        <var-decl name='has_last' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='145' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='lx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='115' column='1'/>
+        <var-decl name='lx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='146' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='ly' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='115' column='1'/>
+        <var-decl name='ly' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='146' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='lpsi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='115' column='1'/>
+        <var-decl name='lpsi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='146' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='st' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='116' column='1'/>
+        <var-decl name='st' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='147' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='sr' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='116' column='1'/>
+        <var-decl name='sr' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='147' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='dc' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='117' column='1'/>
+        <var-decl name='dc' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='148' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='blen' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='118' column='1'/>
+        <var-decl name='blen' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='149' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='ccos2' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='118' column='1'/>
+        <var-decl name='ccos2' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='149' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='r' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='119' column='1'/>
+        <var-decl name='r' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='150' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='k' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='119' column='1'/>
+        <var-decl name='k' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='150' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='nb' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='120' column='1'/>
+        <var-decl name='nb' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='151' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='kb' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='121' column='1'/>
+        <var-decl name='kb' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='152' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='br' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='121' column='1'/>
+        <var-decl name='br' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='152' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='ns' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='122' column='1'/>
+        <var-decl name='ns' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='153' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1120'>
-        <var-decl name='nsb' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='122' column='1'/>
+        <var-decl name='nsb' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='153' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='sp' type-id='type-id-71' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='123' column='1'/>
+        <var-decl name='sp' type-id='type-id-73' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='154' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='rc' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='124' column='1'/>
+        <var-decl name='rc' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='155' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='kc' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='124' column='1'/>
+        <var-decl name='kc' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='155' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='ki' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='124' column='1'/>
+        <var-decl name='ki' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='155' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='ix' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='125' column='1'/>
+        <var-decl name='ix' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='156' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='iy' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='125' column='1'/>
+        <var-decl name='iy' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='156' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='ir' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='125' column='1'/>
+        <var-decl name='ir' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='156' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1600'>
-        <var-decl name='qg' type-id='type-id-157' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='126' column='1'/>
+        <var-decl name='qg' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='157' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='brc' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='130' column='1'/>
+        <var-decl name='brc' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='161' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='kbs' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='130' column='1'/>
+        <var-decl name='kbs' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='161' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='bbs' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='130' column='1'/>
+        <var-decl name='bbs' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='161' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='inm' type-id='type-id-157' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='131' column='1'/>
+        <var-decl name='inm' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='162' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1920'>
-        <var-decl name='qgb' type-id='type-id-157' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='131' column='1'/>
+        <var-decl name='qgb' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='162' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='unk' type-id='type-id-157' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='132' column='1'/>
+        <var-decl name='unk' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='163' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2048'>
-        <var-decl name='flm' type-id='type-id-157' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='134' column='1'/>
+        <var-decl name='flm' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='165' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2112'>
-        <var-decl name='nin' type-id='type-id-71' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='135' column='1'/>
+        <var-decl name='nin' type-id='type-id-73' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='166' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2176'>
-        <var-decl name='skip' type-id='type-id-158' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='136' column='1'/>
+        <var-decl name='skip' type-id='type-id-160' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='167' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2240'>
-        <var-decl name='sj' type-id='type-id-71' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='137' column='1'/>
+        <var-decl name='sj' type-id='type-id-73' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='168' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2304'>
-        <var-decl name='trig_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='140' column='1'/>
+        <var-decl name='ext' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='169' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2368'>
-        <var-decl name='trig_psi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='141' column='1'/>
+        <var-decl name='trig_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='172' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='trig_c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='141' column='1'/>
+        <var-decl name='trig_psi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='173' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2496'>
-        <var-decl name='trig_s' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='141' column='1'/>
+        <var-decl name='trig_c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='173' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2560'>
-        <var-decl name='memo_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='145' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2592'>
-        <var-decl name='memo_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='146' column='1'/>
+        <var-decl name='trig_s' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='173' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2624'>
-        <var-decl name='memo_pose' type-id='type-id-146' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='147' column='1'/>
+        <var-decl name='memo_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='177' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='3008'>
-        <var-decl name='memo' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='148' column='1'/>
+      <data-member access='public' layout-offset-in-bits='2656'>
+        <var-decl name='memo_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='178' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2688'>
+        <var-decl name='memo_pose' type-id='type-id-147' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='179' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3072'>
+        <var-decl name='memo' type-id='type-id-161' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='180' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__prop' size-in-bits='3072' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='20' column='1' id='type-id-160'>
+    <class-decl name='ihi__prop' size-in-bits='3072' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='20' column='1' id='type-id-162'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='d' type-id='type-id-161' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='21' column='1'/>
+        <var-decl name='d' type-id='type-id-163' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='21' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1920'>
         <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='22' column='1'/>
@@ -1930,10 +2021,10 @@
         <var-decl name='kq0' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='24' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='ktc' type-id='type-id-143' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
+        <var-decl name='ktc' type-id='type-id-144' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2688'>
-        <var-decl name='kqc' type-id='type-id-143' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
+        <var-decl name='kqc' type-id='type-id-144' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2944'>
         <var-decl name='j0t' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
@@ -1942,7 +2033,7 @@
         <var-decl name='j0q' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__prop_out' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='46' column='1' id='type-id-162'>
+    <class-decl name='ihi__prop_out' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='46' column='1' id='type-id-164'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='j' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
       </data-member>
@@ -1959,7 +2050,7 @@
         <var-decl name='torque' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rps_memo' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='17' column='1' id='type-id-163'>
+    <class-decl name='ihi__rps_memo' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='17' column='1' id='type-id-165'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='18' column='1'/>
       </data-member>
@@ -1976,7 +2067,7 @@
         <var-decl name='n' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='19' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rudder_in' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='8' column='1' id='type-id-164'>
+    <class-decl name='ihi__rudder_in' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='8' column='1' id='type-id-166'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='u' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='9' column='1'/>
       </data-member>
@@ -2014,7 +2105,7 @@
         <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='13' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rudder_out' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='16' column='1' id='type-id-165'>
+    <class-decl name='ihi__rudder_out' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='16' column='1' id='type-id-167'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='17' column='1'/>
       </data-member>
@@ -2037,21 +2128,21 @@
         <var-decl name='fn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='18' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__shape' size-in-bits='704' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='45' column='1' id='type-id-166'>
+    <class-decl name='ihi__shape' size-in-bits='704' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='75' column='1' id='type-id-168'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='is_box' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='46' column='1'/>
+        <var-decl name='is_box' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='76' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='disc' type-id='type-id-167' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='47' column='1'/>
+        <var-decl name='disc' type-id='type-id-169' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='77' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='box' type-id='type-id-168' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='48' column='1'/>
+        <var-decl name='box' type-id='type-id-170' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='78' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='49' column='1'/>
+        <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='79' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__tile' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='20' column='1' id='type-id-169'>
+    <class-decl name='ihi__tile' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='20' column='1' id='type-id-171'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='21' column='1'/>
       </data-member>
@@ -2062,51 +2153,51 @@
         <var-decl name='state' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='22' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='v' type-id='type-id-170' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='23' column='1'/>
+        <var-decl name='v' type-id='type-id-172' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='23' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__zone' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='36' column='1' id='type-id-171'>
+    <class-decl name='ihi__zone' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='66' column='1' id='type-id-173'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='first' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='37' column='1'/>
+        <var-decl name='first' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='67' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='37' column='1'/>
+        <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='67' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='38' column='1'/>
+        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='fv' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='38' column='1'/>
+        <var-decl name='fv' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='pf' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='38' column='1'/>
+        <var-decl name='pf' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='38' column='1'/>
+        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='38' column='1'/>
+        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='vn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='38' column='1'/>
+        <var-decl name='vn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='h' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='38' column='1'/>
+        <var-decl name='h' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='theta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='38' column='1'/>
+        <var-decl name='theta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='ex' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='39' column='1'/>
+        <var-decl name='ex' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='69' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='ey' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='39' column='1'/>
+        <var-decl name='ey' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='69' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='failing' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='41' column='1'/>
+        <var-decl name='failing' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='71' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_forces' size-in-bits='3456' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1' id='type-id-172'>
+    <class-decl name='ihi_forces' size-in-bits='3456' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1' id='type-id-174'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='167' column='1'/>
       </data-member>
@@ -2207,311 +2298,311 @@
         <var-decl name='ice_failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='197' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_commit_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='132' column='1' id='type-id-173'>
+    <class-decl name='ihi_ice_commit_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='141' column='1' id='type-id-175'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='133' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='142' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='134' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='143' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='crush_clears' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='135' column='1'/>
+        <var-decl name='crush_clears' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='144' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='broken_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='136' column='1'/>
+        <var-decl name='broken_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='145' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field' size-in-bits='25280' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='52' column='1' id='type-id-174'>
+    <class-decl name='ihi_ice_field' size-in-bits='25344' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='82' column='1' id='type-id-176'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='alloc' type-id='type-id-44' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='53' column='1'/>
+        <var-decl name='alloc' type-id='type-id-47' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='83' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='def' type-id='type-id-97' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='54' column='1'/>
+        <var-decl name='def' type-id='type-id-97' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='84' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3648'>
-        <var-decl name='channel_copy' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='55' column='1'/>
+        <var-decl name='channel_copy' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='85' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3712'>
-        <var-decl name='grid_copy' type-id='type-id-48' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='55' column='1'/>
+        <var-decl name='grid_copy' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='85' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3776'>
-        <var-decl name='channel_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='56' column='1'/>
+        <var-decl name='channel_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='86' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3840'>
-        <var-decl name='grid_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='56' column='1'/>
+        <var-decl name='grid_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='86' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3904'>
-        <var-decl name='ch' type-id='type-id-93' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='57' column='1'/>
+        <var-decl name='ch' type-id='type-id-93' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='87' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4992'>
-        <var-decl name='lc' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='58' column='1'/>
+        <var-decl name='lc' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='88' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5056'>
-        <var-decl name='rng' type-id='type-id-156' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='59' column='1'/>
+        <var-decl name='seed' type-id='type-id-158' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5120'>
-        <var-decl name='uid' type-id='type-id-156' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='60' column='1'/>
+        <var-decl name='uid' type-id='type-id-158' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5184'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='91' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5216'>
-        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1'/>
+        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='91' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5248'>
-        <var-decl name='version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='65' column='1'/>
+        <var-decl name='version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='95' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5312'>
-        <var-decl name='log' type-id='type-id-139' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='69' column='1'/>
+        <var-decl name='log' type-id='type-id-140' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22720'>
-        <var-decl name='locked' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='70' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='22784'>
-        <var-decl name='tmp' type-id='type-id-175' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='72' column='1'/>
+        <var-decl name='h' type-id='type-id-177' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22848'>
-        <var-decl name='flag' type-id='type-id-158' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='73' column='1'/>
+        <var-decl name='tmp' type-id='type-id-178' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22912'>
-        <var-decl name='clist' type-id='type-id-71' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='74' column='1'/>
+        <var-decl name='flag' type-id='type-id-160' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='104' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22976'>
-        <var-decl name='zones' type-id='type-id-176' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='75' column='1'/>
+        <var-decl name='clist' type-id='type-id-73' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='105' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23040'>
-        <var-decl name='shapes' type-id='type-id-177' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='76' column='1'/>
+        <var-decl name='zones' type-id='type-id-179' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='106' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23104'>
-        <var-decl name='nshapes' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='77' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='23136'>
-        <var-decl name='shapes_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='77' column='1'/>
+        <var-decl name='shapes' type-id='type-id-180' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23168'>
-        <var-decl name='scratch_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='78' column='1'/>
+        <var-decl name='nshapes' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='108' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23200'>
-        <var-decl name='err' type-id='type-id-141' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='79' column='1'/>
+        <var-decl name='shapes_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='108' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='23232'>
+        <var-decl name='scratch_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='109' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='23264'>
+        <var-decl name='err' type-id='type-id-142' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='110' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field_def' size-in-bits='3520' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='68' column='1' id='type-id-178'>
+    <class-decl name='ihi_ice_field_def' size-in-bits='3520' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='77' column='1' id='type-id-181'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='69' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='78' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-44' visibility='default' filepath='/work/main/include/ihi/ice.h' line='70' column='1'/>
+        <var-decl name='allocator' type-id='type-id-47' visibility='default' filepath='/work/main/include/ihi/ice.h' line='79' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='71' column='1'/>
+        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='80' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='flexural_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='72' column='1'/>
+        <var-decl name='flexural_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='81' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='crushing_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='73' column='1'/>
+        <var-decl name='crushing_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='82' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='youngs_modulus' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='74' column='1'/>
+        <var-decl name='youngs_modulus' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='83' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='poisson_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='75' column='1'/>
+        <var-decl name='poisson_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='84' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='ice_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='76' column='1'/>
+        <var-decl name='ice_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='85' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='water_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='77' column='1'/>
+        <var-decl name='water_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='86' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='friction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='78' column='1'/>
+        <var-decl name='friction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='87' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='extent' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='79' column='1'/>
+        <var-decl name='extent' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='88' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='edge_x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='80' column='1'/>
+        <var-decl name='edge_x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='edge_y' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='80' column='1'/>
+        <var-decl name='edge_y' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='edge_nx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='81' column='1'/>
+        <var-decl name='edge_nx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='edge_ny' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='81' column='1'/>
+        <var-decl name='edge_ny' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='channel_x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='82' column='1'/>
+        <var-decl name='channel_x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='91' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='channel_y' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='82' column='1'/>
+        <var-decl name='channel_y' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='91' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='channel_points' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='83' column='1'/>
+        <var-decl name='channel_points' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='92' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='channel_width' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='84' column='1'/>
+        <var-decl name='channel_width' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='93' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='thickness_fn' type-id='type-id-179' visibility='default' filepath='/work/main/include/ihi/ice.h' line='85' column='1'/>
+        <var-decl name='thickness_fn' type-id='type-id-182' visibility='default' filepath='/work/main/include/ihi/ice.h' line='94' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='strength_fn' type-id='type-id-179' visibility='default' filepath='/work/main/include/ihi/ice.h' line='86' column='1'/>
+        <var-decl name='strength_fn' type-id='type-id-182' visibility='default' filepath='/work/main/include/ihi/ice.h' line='95' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='variation_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ice.h' line='87' column='1'/>
+        <var-decl name='variation_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ice.h' line='96' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='thickness_grid' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='88' column='1'/>
+        <var-decl name='thickness_grid' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='97' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='grid_nx' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='90' column='1'/>
+        <var-decl name='grid_nx' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1568'>
-        <var-decl name='grid_ny' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='90' column='1'/>
+        <var-decl name='grid_ny' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1600'>
-        <var-decl name='grid_x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='91' column='1'/>
+        <var-decl name='grid_x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='grid_y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='91' column='1'/>
+        <var-decl name='grid_y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='grid_dx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='92' column='1'/>
+        <var-decl name='grid_dx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='grid_dy' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='92' column='1'/>
+        <var-decl name='grid_dy' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='seed' type-id='type-id-156' visibility='default' filepath='/work/main/include/ihi/ice.h' line='93' column='1'/>
+        <var-decl name='seed' type-id='type-id-158' visibility='default' filepath='/work/main/include/ihi/ice.h' line='102' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1920'>
-        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='94' column='1'/>
+        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='params' type-id='type-id-180' visibility='default' filepath='/work/main/include/ihi/ice.h' line='95' column='1'/>
+        <var-decl name='params' type-id='type-id-183' visibility='default' filepath='/work/main/include/ihi/ice.h' line='104' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_forces' size-in-bits='1280' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='114' column='1' id='type-id-181'>
+    <class-decl name='ihi_ice_forces' size-in-bits='1280' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='123' column='1' id='type-id-184'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='115' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='124' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='116' column='1'/>
+        <var-decl name='breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='125' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='117' column='1'/>
+        <var-decl name='buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='126' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='118' column='1'/>
+        <var-decl name='clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='127' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='119' column='1'/>
+        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='128' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='120' column='1'/>
+        <var-decl name='contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='129' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='864'>
-        <var-decl name='zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='121' column='1'/>
+        <var-decl name='zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='130' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='122' column='1'/>
+        <var-decl name='failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='131' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='928'>
-        <var-decl name='node_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='123' column='1'/>
+        <var-decl name='node_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='132' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='contact_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='124' column='1'/>
+        <var-decl name='contact_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='133' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='125' column='1'/>
+        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='134' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='vertical_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='126' column='1'/>
+        <var-decl name='vertical_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='135' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='coverage' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='127' column='1'/>
+        <var-decl name='coverage' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='136' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='cells_visited' type-id='type-id-80' visibility='default' filepath='/work/main/include/ihi/ice.h' line='128' column='1'/>
+        <var-decl name='cells_visited' type-id='type-id-80' visibility='default' filepath='/work/main/include/ihi/ice.h' line='137' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_params' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='35' column='1' id='type-id-182'>
+    <class-decl name='ihi_ice_params' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='38' column='1' id='type-id-185'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='bending_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='36' column='1'/>
+        <var-decl name='bending_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='39' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='cusp_length_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='37' column='1'/>
+        <var-decl name='cusp_length_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='40' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='cusp_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='38' column='1'/>
+        <var-decl name='cusp_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='41' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='cusp_min_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='39' column='1'/>
+        <var-decl name='cusp_min_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='42' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='cusp_max_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='40' column='1'/>
+        <var-decl name='cusp_max_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='43' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='cusp_scatter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='41' column='1'/>
+        <var-decl name='cusp_scatter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='44' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='pressure_area_exponent' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='42' column='1'/>
+        <var-decl name='pressure_area_exponent' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='45' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='pressure_area_reference' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='43' column='1'/>
+        <var-decl name='pressure_area_reference' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='46' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='min_opening_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='44' column='1'/>
+        <var-decl name='min_opening_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='47' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='friction_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='45' column='1'/>
+        <var-decl name='friction_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='48' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='crush_clearance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='46' column='1'/>
+        <var-decl name='crush_clearance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='49' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='buoyancy' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='47' column='1'/>
+        <var-decl name='buoyancy' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='50' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='coverage_distance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='48' column='1'/>
+        <var-decl name='coverage_distance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='51' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='clearing' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='49' column='1'/>
+        <var-decl name='clearing' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='52' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='clearing_added_mass' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='50' column='1'/>
+        <var-decl name='clearing_added_mass' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='53' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='clearing_drag' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='51' column='1'/>
+        <var-decl name='clearing_drag' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='54' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='clearing_wave' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='52' column='1'/>
+        <var-decl name='clearing_wave' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='55' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='clearing_ventilation' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='53' column='1'/>
+        <var-decl name='clearing_ventilation' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='56' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='clearing_max_stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='54' column='1'/>
+        <var-decl name='clearing_max_stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='57' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='bending_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='55' column='1'/>
+        <var-decl name='bending_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='58' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='crushing_gate_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='56' column='1'/>
+        <var-decl name='crushing_gate_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='59' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='opening_angle_radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='57' column='1'/>
+        <var-decl name='opening_angle_radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='60' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='steep_depth' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='58' column='1'/>
+        <var-decl name='steep_depth' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='61' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='steep_contact_tolerance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='59' column='1'/>
+        <var-decl name='steep_contact_tolerance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='62' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_rudder_def' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='100' column='1' id='type-id-183'>
+    <class-decl name='ihi_rudder_def' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='100' column='1' id='type-id-186'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='101' column='1'/>
       </data-member>
@@ -2564,119 +2655,119 @@
         <var-decl name='rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='116' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship' size-in-bits='26560' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='22' column='1' id='type-id-184'>
+    <class-decl name='ihi_ship' size-in-bits='26624' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='22' column='1' id='type-id-187'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='alloc' type-id='type-id-44' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='23' column='1'/>
+        <var-decl name='h' type-id='type-id-177' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='23' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='hull' type-id='type-id-66' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='24' column='1'/>
+      <data-member access='public' layout-offset-in-bits='64'>
+        <var-decl name='alloc' type-id='type-id-47' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='24' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='def' type-id='type-id-185' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='25' column='1'/>
+        <var-decl name='hull' type-id='type-id-26' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='25' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='6528'>
-        <var-decl name='tables' type-id='type-id-48' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
+      <data-member access='public' layout-offset-in-bits='256'>
+        <var-decl name='def' type-id='type-id-188' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6592'>
-        <var-decl name='tables_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='27' column='1'/>
+        <var-decl name='tables' type-id='type-id-51' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='27' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6656'>
-        <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+        <var-decl name='tables_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6720'>
-        <var-decl name='d' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+        <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6784'>
-        <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+        <var-decl name='d' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6848'>
-        <var-decl name='m' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+        <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6912'>
-        <var-decl name='xg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+        <var-decl name='m' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6976'>
-        <var-decl name='izg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+        <var-decl name='xg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='7040'>
-        <var-decl name='mx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+        <var-decl name='izg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='7104'>
-        <var-decl name='my' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+        <var-decl name='mx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='7168'>
-        <var-decl name='jz' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+        <var-decl name='my' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='7232'>
-        <var-decl name='u_floor' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+        <var-decl name='jz' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='7296'>
-        <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+        <var-decl name='u_floor' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='7360'>
-        <var-decl name='f_alpha' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+        <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='7424'>
-        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
+        <var-decl name='f_alpha' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='9024'>
-        <var-decl name='hin' type-id='type-id-186' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='31' column='1'/>
+      <data-member access='public' layout-offset-in-bits='7488'>
+        <var-decl name='hydro' type-id='type-id-76' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='31' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='15808'>
-        <var-decl name='prop' type-id='type-id-187' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='32' column='1'/>
+      <data-member access='public' layout-offset-in-bits='9088'>
+        <var-decl name='hin' type-id='type-id-189' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='32' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='18880'>
-        <var-decl name='stepper' type-id='type-id-188' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='33' column='1'/>
+      <data-member access='public' layout-offset-in-bits='15872'>
+        <var-decl name='prop' type-id='type-id-190' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='33' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='18944'>
-        <var-decl name='st' type-id='type-id-189' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='34' column='1'/>
+        <var-decl name='stepper' type-id='type-id-191' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='34' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='19520'>
-        <var-decl name='rudder_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='35' column='1'/>
+      <data-member access='public' layout-offset-in-bits='19008'>
+        <var-decl name='st' type-id='type-id-192' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='35' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='19584'>
-        <var-decl name='prop_mode' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
+        <var-decl name='rudder_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='19648'>
-        <var-decl name='prop_value' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='37' column='1'/>
+        <var-decl name='prop_mode' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='37' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='19712'>
-        <var-decl name='ext' type-id='type-id-9' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='38' column='1'/>
+        <var-decl name='prop_value' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='38' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='19904'>
-        <var-decl name='busy' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='39' column='1'/>
+      <data-member access='public' layout-offset-in-bits='19776'>
+        <var-decl name='ext' type-id='type-id-9' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='39' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='19968'>
-        <var-decl name='cache' type-id='type-id-190' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='40' column='1'/>
+        <var-decl name='cache' type-id='type-id-193' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='40' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='24256'>
-        <var-decl name='rps_memo' type-id='type-id-191' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='42' column='1'/>
+      <data-member access='public' layout-offset-in-bits='24320'>
+        <var-decl name='rps_memo' type-id='type-id-194' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='42' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='24512'>
-        <var-decl name='err' type-id='type-id-141' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='43' column='1'/>
+      <data-member access='public' layout-offset-in-bits='24576'>
+        <var-decl name='err' type-id='type-id-142' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='43' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship_def' size-in-bits='6336' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='142' column='1' id='type-id-192'>
+    <class-decl name='ihi_ship_def' size-in-bits='6336' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='142' column='1' id='type-id-195'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='143' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-44' visibility='default' filepath='/work/main/include/ihi/ship.h' line='144' column='1'/>
+        <var-decl name='allocator' type-id='type-id-47' visibility='default' filepath='/work/main/include/ihi/ship.h' line='144' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
         <var-decl name='hull' type-id='type-id-20' visibility='default' filepath='/work/main/include/ihi/ship.h' line='145' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/include/ihi/ship.h' line='146' column='1'/>
+        <var-decl name='hydro' type-id='type-id-76' visibility='default' filepath='/work/main/include/ihi/ship.h' line='146' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='resistance' type-id='type-id-193' visibility='default' filepath='/work/main/include/ihi/ship.h' line='147' column='1'/>
+        <var-decl name='resistance' type-id='type-id-196' visibility='default' filepath='/work/main/include/ihi/ship.h' line='147' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='propeller' type-id='type-id-161' visibility='default' filepath='/work/main/include/ihi/ship.h' line='148' column='1'/>
+        <var-decl name='propeller' type-id='type-id-163' visibility='default' filepath='/work/main/include/ihi/ship.h' line='148' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4352'>
-        <var-decl name='rudder' type-id='type-id-194' visibility='default' filepath='/work/main/include/ihi/ship.h' line='149' column='1'/>
+        <var-decl name='rudder' type-id='type-id-197' visibility='default' filepath='/work/main/include/ihi/ship.h' line='149' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5440'>
         <var-decl name='integrator' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='150' column='1'/>
@@ -2688,16 +2779,16 @@
         <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='152' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5632'>
-        <var-decl name='initial' type-id='type-id-189' visibility='default' filepath='/work/main/include/ihi/ship.h' line='153' column='1'/>
+        <var-decl name='initial' type-id='type-id-192' visibility='default' filepath='/work/main/include/ihi/ship.h' line='153' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6208'>
-        <var-decl name='external_force' type-id='type-id-195' visibility='default' filepath='/work/main/include/ihi/ship.h' line='154' column='1'/>
+        <var-decl name='external_force' type-id='type-id-198' visibility='default' filepath='/work/main/include/ihi/ship.h' line='154' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6272'>
         <var-decl name='external_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ship.h' line='155' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_state' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='120' column='1' id='type-id-196'>
+    <class-decl name='ihi_state' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='120' column='1' id='type-id-199'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='t' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='121' column='1'/>
       </data-member>
@@ -2726,110 +2817,98 @@
         <var-decl name='rps' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='126' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='__anonymous_struct__' size-in-bits='1088' is-struct='yes' is-anonymous='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='66' column='1' id='type-id-138'>
+    <class-decl name='__anonymous_struct__' size-in-bits='1088' is-struct='yes' is-anonymous='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='96' column='1' id='type-id-139'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='67' column='1'/>
+        <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='97' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='box' type-id='type-id-145' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
+        <var-decl name='box' type-id='type-id-146' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='98' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='__int16_t' type-id='type-id-148' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='39' column='1' id='type-id-197'/>
-    <typedef-decl name='__int64_t' type-id='type-id-87' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='44' column='1' id='type-id-198'/>
-    <typedef-decl name='__uint64_t' type-id='type-id-33' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='45' column='1' id='type-id-199'/>
-    <typedef-decl name='__uint8_t' type-id='type-id-200' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='38' column='1' id='type-id-201'/>
-    <typedef-decl name='ihi__box' type-id='type-id-149' filepath='/work/main/lib/channel_geometry/channel.h' line='79' column='1' id='type-id-168'/>
-    <typedef-decl name='ihi__channel' type-id='type-id-150' filepath='/work/main/lib/channel_geometry/channel.h' line='37' column='1' id='type-id-93'/>
-    <typedef-decl name='ihi__disc' type-id='type-id-153' filepath='/work/main/lib/channel_geometry/channel.h' line='76' column='1' id='type-id-167'/>
-    <typedef-decl name='ihi__node_tmp' type-id='type-id-154' filepath='/work/main/lib/ice_forces/ice_internal.h' line='34' column='1' id='type-id-202'/>
-    <typedef-decl name='ihi__panel_cache' type-id='type-id-155' filepath='/work/main/lib/ice_forces/ice_internal.h' line='149' column='1' id='type-id-190'/>
-    <typedef-decl name='ihi__prop' type-id='type-id-160' filepath='/work/main/lib/propulsion/propulsion.h' line='28' column='1' id='type-id-187'/>
-    <typedef-decl name='ihi__prop_out' type-id='type-id-162' filepath='/work/main/lib/propulsion/propulsion.h' line='48' column='1' id='type-id-203'/>
-    <typedef-decl name='ihi__rps_memo' type-id='type-id-163' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1' id='type-id-191'/>
-    <typedef-decl name='ihi__rudder_in' type-id='type-id-164' filepath='/work/main/lib/rudder/rudder.h' line='14' column='1' id='type-id-204'/>
-    <typedef-decl name='ihi__rudder_out' type-id='type-id-165' filepath='/work/main/lib/rudder/rudder.h' line='19' column='1' id='type-id-205'/>
-    <typedef-decl name='ihi__shape' type-id='type-id-166' filepath='/work/main/lib/ice_forces/ice_internal.h' line='50' column='1' id='type-id-206'/>
-    <typedef-decl name='ihi__tile' type-id='type-id-169' filepath='/work/main/lib/channel_geometry/channel.h' line='24' column='1' id='type-id-95'/>
-    <typedef-decl name='ihi__zone' type-id='type-id-171' filepath='/work/main/lib/ice_forces/ice_internal.h' line='42' column='1' id='type-id-207'/>
-    <typedef-decl name='ihi_external_force_fn' type-id='type-id-208' filepath='/work/main/include/ihi/ship.h' line='133' column='1' id='type-id-195'/>
-    <typedef-decl name='ihi_forces' type-id='type-id-172' filepath='/work/main/include/ihi/ship.h' line='198' column='1' id='type-id-209'/>
-    <typedef-decl name='ihi_ice_commit_result' type-id='type-id-173' filepath='/work/main/include/ihi/ice.h' line='137' column='1' id='type-id-210'/>
-    <typedef-decl name='ihi_ice_field' type-id='type-id-174' filepath='/work/main/include/ihi/ship.h' line='238' column='1' id='type-id-211'/>
-    <typedef-decl name='ihi_ice_field_def' type-id='type-id-178' filepath='/work/main/include/ihi/ice.h' line='96' column='1' id='type-id-97'/>
-    <typedef-decl name='ihi_ice_forces' type-id='type-id-181' filepath='/work/main/include/ihi/ice.h' line='129' column='1' id='type-id-159'/>
-    <typedef-decl name='ihi_ice_params' type-id='type-id-182' filepath='/work/main/include/ihi/ice.h' line='60' column='1' id='type-id-180'/>
-    <typedef-decl name='ihi_ice_variation_fn' type-id='type-id-89' filepath='/work/main/include/ihi/ice.h' line='66' column='1' id='type-id-179'/>
-    <typedef-decl name='ihi_rudder_def' type-id='type-id-183' filepath='/work/main/include/ihi/ship.h' line='117' column='1' id='type-id-194'/>
-    <typedef-decl name='ihi_ship' type-id='type-id-184' filepath='/work/main/include/ihi/ship.h' line='23' column='1' id='type-id-212'/>
-    <typedef-decl name='ihi_ship_def' type-id='type-id-192' filepath='/work/main/include/ihi/ship.h' line='156' column='1' id='type-id-185'/>
-    <typedef-decl name='ihi_state' type-id='type-id-196' filepath='/work/main/include/ihi/ship.h' line='127' column='1' id='type-id-189'/>
-    <typedef-decl name='int16_t' type-id='type-id-197' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='25' column='1' id='type-id-213'/>
-    <typedef-decl name='int64_t' type-id='type-id-198' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='27' column='1' id='type-id-80'/>
-    <typedef-decl name='uint64_t' type-id='type-id-199' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='27' column='1' id='type-id-156'/>
-    <typedef-decl name='uint8_t' type-id='type-id-201' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='24' column='1' id='type-id-214'/>
-    <type-decl name='unsigned char' size-in-bits='8' id='type-id-200'/>
-    <qualified-type-def type-id='type-id-187' const='yes' id='type-id-215'/>
-    <pointer-type-def type-id='type-id-215' size-in-bits='64' id='type-id-216'/>
-    <qualified-type-def type-id='type-id-204' const='yes' id='type-id-217'/>
-    <pointer-type-def type-id='type-id-217' size-in-bits='64' id='type-id-218'/>
-    <pointer-type-def type-id='type-id-115' size-in-bits='64' id='type-id-188'/>
-    <qualified-type-def type-id='type-id-75' const='yes' id='type-id-219'/>
-    <pointer-type-def type-id='type-id-219' size-in-bits='64' id='type-id-220'/>
-    <qualified-type-def type-id='type-id-211' const='yes' id='type-id-221'/>
-    <pointer-type-def type-id='type-id-221' size-in-bits='64' id='type-id-25'/>
-    <qualified-type-def type-id='type-id-194' const='yes' id='type-id-222'/>
+    <typedef-decl name='__int16_t' type-id='type-id-149' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='39' column='1' id='type-id-200'/>
+    <typedef-decl name='__int64_t' type-id='type-id-87' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='44' column='1' id='type-id-201'/>
+    <typedef-decl name='__uint64_t' type-id='type-id-36' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='45' column='1' id='type-id-202'/>
+    <typedef-decl name='__uint8_t' type-id='type-id-203' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='38' column='1' id='type-id-204'/>
+    <typedef-decl name='ihi__box' type-id='type-id-150' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1' id='type-id-170'/>
+    <typedef-decl name='ihi__channel' type-id='type-id-151' filepath='/work/main/lib/channel_geometry/channel.h' line='37' column='1' id='type-id-93'/>
+    <typedef-decl name='ihi__disc' type-id='type-id-154' filepath='/work/main/lib/channel_geometry/channel.h' line='82' column='1' id='type-id-169'/>
+    <typedef-decl name='ihi__handle' type-id='type-id-155' filepath='/work/main/lib/core/core.h' line='50' column='1' id='type-id-177'/>
+    <typedef-decl name='ihi__node_tmp' type-id='type-id-156' filepath='/work/main/lib/ice_forces/ice_internal.h' line='64' column='1' id='type-id-205'/>
+    <typedef-decl name='ihi__panel_cache' type-id='type-id-157' filepath='/work/main/lib/ice_forces/ice_internal.h' line='181' column='1' id='type-id-193'/>
+    <typedef-decl name='ihi__prop' type-id='type-id-162' filepath='/work/main/lib/propulsion/propulsion.h' line='28' column='1' id='type-id-190'/>
+    <typedef-decl name='ihi__prop_out' type-id='type-id-164' filepath='/work/main/lib/propulsion/propulsion.h' line='48' column='1' id='type-id-206'/>
+    <typedef-decl name='ihi__rps_memo' type-id='type-id-165' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1' id='type-id-194'/>
+    <typedef-decl name='ihi__rudder_in' type-id='type-id-166' filepath='/work/main/lib/rudder/rudder.h' line='14' column='1' id='type-id-207'/>
+    <typedef-decl name='ihi__rudder_out' type-id='type-id-167' filepath='/work/main/lib/rudder/rudder.h' line='19' column='1' id='type-id-208'/>
+    <typedef-decl name='ihi__shape' type-id='type-id-168' filepath='/work/main/lib/ice_forces/ice_internal.h' line='80' column='1' id='type-id-209'/>
+    <typedef-decl name='ihi__tile' type-id='type-id-171' filepath='/work/main/lib/channel_geometry/channel.h' line='24' column='1' id='type-id-95'/>
+    <typedef-decl name='ihi__zone' type-id='type-id-173' filepath='/work/main/lib/ice_forces/ice_internal.h' line='72' column='1' id='type-id-210'/>
+    <typedef-decl name='ihi_external_force_fn' type-id='type-id-211' filepath='/work/main/include/ihi/ship.h' line='133' column='1' id='type-id-198'/>
+    <typedef-decl name='ihi_forces' type-id='type-id-174' filepath='/work/main/include/ihi/ship.h' line='198' column='1' id='type-id-212'/>
+    <typedef-decl name='ihi_ice_commit_result' type-id='type-id-175' filepath='/work/main/include/ihi/ice.h' line='146' column='1' id='type-id-213'/>
+    <typedef-decl name='ihi_ice_field' type-id='type-id-176' filepath='/work/main/include/ihi/ship.h' line='242' column='1' id='type-id-214'/>
+    <typedef-decl name='ihi_ice_field_def' type-id='type-id-181' filepath='/work/main/include/ihi/ice.h' line='105' column='1' id='type-id-97'/>
+    <typedef-decl name='ihi_ice_forces' type-id='type-id-184' filepath='/work/main/include/ihi/ice.h' line='138' column='1' id='type-id-161'/>
+    <typedef-decl name='ihi_ice_params' type-id='type-id-185' filepath='/work/main/include/ihi/ice.h' line='63' column='1' id='type-id-183'/>
+    <typedef-decl name='ihi_ice_variation_fn' type-id='type-id-89' filepath='/work/main/include/ihi/ice.h' line='75' column='1' id='type-id-182'/>
+    <typedef-decl name='ihi_rudder_def' type-id='type-id-186' filepath='/work/main/include/ihi/ship.h' line='117' column='1' id='type-id-197'/>
+    <typedef-decl name='ihi_ship' type-id='type-id-187' filepath='/work/main/include/ihi/ship.h' line='23' column='1' id='type-id-215'/>
+    <typedef-decl name='ihi_ship_def' type-id='type-id-195' filepath='/work/main/include/ihi/ship.h' line='156' column='1' id='type-id-188'/>
+    <typedef-decl name='ihi_state' type-id='type-id-199' filepath='/work/main/include/ihi/ship.h' line='127' column='1' id='type-id-192'/>
+    <typedef-decl name='int16_t' type-id='type-id-200' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='25' column='1' id='type-id-216'/>
+    <typedef-decl name='int64_t' type-id='type-id-201' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='27' column='1' id='type-id-80'/>
+    <typedef-decl name='uint64_t' type-id='type-id-202' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='27' column='1' id='type-id-158'/>
+    <typedef-decl name='uint8_t' type-id='type-id-204' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='24' column='1' id='type-id-217'/>
+    <type-decl name='unsigned char' size-in-bits='8' id='type-id-203'/>
+    <qualified-type-def type-id='type-id-190' const='yes' id='type-id-218'/>
+    <pointer-type-def type-id='type-id-218' size-in-bits='64' id='type-id-219'/>
+    <qualified-type-def type-id='type-id-207' const='yes' id='type-id-220'/>
+    <pointer-type-def type-id='type-id-220' size-in-bits='64' id='type-id-221'/>
+    <pointer-type-def type-id='type-id-116' size-in-bits='64' id='type-id-191'/>
+    <qualified-type-def type-id='type-id-76' const='yes' id='type-id-222'/>
     <pointer-type-def type-id='type-id-222' size-in-bits='64' id='type-id-223'/>
-    <qualified-type-def type-id='type-id-212' const='yes' id='type-id-224'/>
-    <pointer-type-def type-id='type-id-224' size-in-bits='64' id='type-id-136'/>
-    <qualified-type-def type-id='type-id-185' const='yes' id='type-id-225'/>
+    <qualified-type-def type-id='type-id-214' const='yes' id='type-id-224'/>
+    <pointer-type-def type-id='type-id-224' size-in-bits='64' id='type-id-27'/>
+    <qualified-type-def type-id='type-id-197' const='yes' id='type-id-225'/>
     <pointer-type-def type-id='type-id-225' size-in-bits='64' id='type-id-226'/>
-    <qualified-type-def type-id='type-id-189' const='yes' id='type-id-227'/>
-    <pointer-type-def type-id='type-id-227' size-in-bits='64' id='type-id-26'/>
-    <pointer-type-def type-id='type-id-106' size-in-bits='64' id='type-id-89'/>
-    <pointer-type-def type-id='type-id-202' size-in-bits='64' id='type-id-175'/>
-    <pointer-type-def type-id='type-id-190' size-in-bits='64' id='type-id-27'/>
-    <pointer-type-def type-id='type-id-187' size-in-bits='64' id='type-id-228'/>
-    <pointer-type-def type-id='type-id-203' size-in-bits='64' id='type-id-229'/>
-    <pointer-type-def type-id='type-id-205' size-in-bits='64' id='type-id-230'/>
-    <pointer-type-def type-id='type-id-206' size-in-bits='64' id='type-id-177'/>
-    <pointer-type-def type-id='type-id-95' size-in-bits='64' id='type-id-151'/>
-    <pointer-type-def type-id='type-id-207' size-in-bits='64' id='type-id-176'/>
-    <pointer-type-def type-id='type-id-209' size-in-bits='64' id='type-id-231'/>
-    <pointer-type-def type-id='type-id-210' size-in-bits='64' id='type-id-28'/>
-    <pointer-type-def type-id='type-id-211' size-in-bits='64' id='type-id-21'/>
-    <pointer-type-def type-id='type-id-159' size-in-bits='64' id='type-id-7'/>
-    <pointer-type-def type-id='type-id-212' size-in-bits='64' id='type-id-137'/>
-    <qualified-type-def type-id='type-id-137' const='yes' id='type-id-232'/>
-    <pointer-type-def type-id='type-id-232' size-in-bits='64' id='type-id-233'/>
-    <pointer-type-def type-id='type-id-137' size-in-bits='64' id='type-id-234'/>
-    <pointer-type-def type-id='type-id-185' size-in-bits='64' id='type-id-235'/>
-    <pointer-type-def type-id='type-id-189' size-in-bits='64' id='type-id-121'/>
-    <pointer-type-def type-id='type-id-213' size-in-bits='64' id='type-id-170'/>
-    <pointer-type-def type-id='type-id-170' size-in-bits='64' id='type-id-152'/>
-    <pointer-type-def type-id='type-id-236' size-in-bits='64' id='type-id-208'/>
-    <pointer-type-def type-id='type-id-3' size-in-bits='64' id='type-id-157'/>
-    <pointer-type-def type-id='type-id-214' size-in-bits='64' id='type-id-158'/>
+    <qualified-type-def type-id='type-id-215' const='yes' id='type-id-227'/>
+    <pointer-type-def type-id='type-id-227' size-in-bits='64' id='type-id-137'/>
+    <qualified-type-def type-id='type-id-188' const='yes' id='type-id-228'/>
+    <pointer-type-def type-id='type-id-228' size-in-bits='64' id='type-id-229'/>
+    <qualified-type-def type-id='type-id-192' const='yes' id='type-id-230'/>
+    <pointer-type-def type-id='type-id-230' size-in-bits='64' id='type-id-28'/>
+    <pointer-type-def type-id='type-id-107' size-in-bits='64' id='type-id-89'/>
+    <pointer-type-def type-id='type-id-177' size-in-bits='64' id='type-id-106'/>
+    <pointer-type-def type-id='type-id-205' size-in-bits='64' id='type-id-178'/>
+    <pointer-type-def type-id='type-id-193' size-in-bits='64' id='type-id-29'/>
+    <pointer-type-def type-id='type-id-190' size-in-bits='64' id='type-id-231'/>
+    <pointer-type-def type-id='type-id-206' size-in-bits='64' id='type-id-232'/>
+    <pointer-type-def type-id='type-id-208' size-in-bits='64' id='type-id-233'/>
+    <pointer-type-def type-id='type-id-209' size-in-bits='64' id='type-id-180'/>
+    <pointer-type-def type-id='type-id-95' size-in-bits='64' id='type-id-152'/>
+    <pointer-type-def type-id='type-id-210' size-in-bits='64' id='type-id-179'/>
+    <pointer-type-def type-id='type-id-212' size-in-bits='64' id='type-id-234'/>
+    <pointer-type-def type-id='type-id-213' size-in-bits='64' id='type-id-30'/>
+    <pointer-type-def type-id='type-id-214' size-in-bits='64' id='type-id-21'/>
+    <pointer-type-def type-id='type-id-161' size-in-bits='64' id='type-id-7'/>
+    <pointer-type-def type-id='type-id-215' size-in-bits='64' id='type-id-138'/>
+    <qualified-type-def type-id='type-id-138' const='yes' id='type-id-235'/>
+    <pointer-type-def type-id='type-id-235' size-in-bits='64' id='type-id-236'/>
+    <pointer-type-def type-id='type-id-138' size-in-bits='64' id='type-id-237'/>
+    <pointer-type-def type-id='type-id-188' size-in-bits='64' id='type-id-238'/>
+    <pointer-type-def type-id='type-id-192' size-in-bits='64' id='type-id-122'/>
+    <pointer-type-def type-id='type-id-216' size-in-bits='64' id='type-id-172'/>
+    <pointer-type-def type-id='type-id-172' size-in-bits='64' id='type-id-153'/>
+    <pointer-type-def type-id='type-id-239' size-in-bits='64' id='type-id-211'/>
+    <pointer-type-def type-id='type-id-3' size-in-bits='64' id='type-id-159'/>
+    <pointer-type-def type-id='type-id-217' size-in-bits='64' id='type-id-160'/>
     <function-decl name='strcmp' filepath='/usr/include/string.h' line='156' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
-      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-24'/>
       <return type-id='type-id-17'/>
-    </function-decl>
-    <function-decl name='strncmp' filepath='/usr/include/string.h' line='159' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
-      <parameter type-id='type-id-23'/>
-      <parameter type-id='type-id-18'/>
-      <return type-id='type-id-17'/>
-    </function-decl>
-    <function-decl name='ihi__hull_retain' filepath='/work/main/lib/hull/hull_internal.h' line='36' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-66'/>
-      <return type-id='type-id-66'/>
-    </function-decl>
-    <function-decl name='ihi__hull_release' filepath='/work/main/lib/hull/hull_internal.h' line='37' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-66'/>
-      <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__hull_forces' filepath='/work/main/lib/hydrodynamics/hydrodynamics.h' line='13' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-220'/>
+      <parameter type-id='type-id-223'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -2837,11 +2916,11 @@
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__hydro_to_primes' filepath='/work/main/lib/hydrodynamics/hydrodynamics.h' line='17' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-76'/>
+      <parameter type-id='type-id-77'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -2849,220 +2928,220 @@
     </function-decl>
     <function-decl name='ihi__hydro_estimate' filepath='/work/main/lib/hydrodynamics/hydrodynamics.h' line='21' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-76'/>
+      <parameter type-id='type-id-77'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__panel_cache_init' filepath='/work/main/lib/ice_forces/ice_internal.h' line='153' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-27'/>
+    <function-decl name='ihi__panel_cache_init' filepath='/work/main/lib/ice_forces/ice_internal.h' line='185' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-29'/>
+      <parameter type-id='type-id-31'/>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__panel_cache_free' filepath='/work/main/lib/ice_forces/ice_internal.h' line='155' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-27'/>
+    <function-decl name='ihi__panel_cache_free' filepath='/work/main/lib/ice_forces/ice_internal.h' line='187' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-29'/>
+      <parameter type-id='type-id-31'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__panel_cache_bind' filepath='/work/main/lib/ice_forces/ice_internal.h' line='157' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__panel_cache_bind' filepath='/work/main/lib/ice_forces/ice_internal.h' line='189' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-29'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-25'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_collect' filepath='/work/main/lib/ice_forces/ice_internal.h' line='197' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_collect' filepath='/work/main/lib/ice_forces/ice_internal.h' line='229' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-26'/>
-      <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-28'/>
+      <parameter type-id='type-id-29'/>
+      <parameter type-id='type-id-30'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_apply' filepath='/work/main/lib/ice_forces/ice_internal.h' line='199' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_apply' filepath='/work/main/lib/ice_forces/ice_internal.h' line='231' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-21'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__stepper_by_id' filepath='/work/main/lib/integrators/integrator.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-4'/>
-      <return type-id='type-id-188'/>
+      <return type-id='type-id-191'/>
     </function-decl>
     <function-decl name='ihi_ship_def_init' mangled-name='ihi_ship_def_init' filepath='/work/main/lib/motion_solver/ship.c' line='13' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_init'>
-      <parameter type-id='type-id-235' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='13' column='1'/>
+      <parameter type-id='type-id-238' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='13' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ship_def_check' mangled-name='ihi_ship_def_check' filepath='/work/main/lib/motion_solver/ship.c' line='415' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_check'>
-      <parameter type-id='type-id-226' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='415' column='1'/>
-      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/motion_solver/ship.c' line='415' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/motion_solver/ship.c' line='415' column='1'/>
-      <return type-id='type-id-4'/>
-    </function-decl>
-    <function-decl name='ihi_ship_create' mangled-name='ihi_ship_create' filepath='/work/main/lib/motion_solver/ship.c' line='436' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_create'>
-      <parameter type-id='type-id-226' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='436' column='1'/>
-      <parameter type-id='type-id-234' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='436' column='1'/>
-      <return type-id='type-id-4'/>
-    </function-decl>
-    <function-decl name='ihi_ship_destroy' mangled-name='ihi_ship_destroy' filepath='/work/main/lib/motion_solver/ship.c' line='509' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_destroy'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='509' column='1'/>
+    <function-decl name='ihi_ship_destroy' mangled-name='ihi_ship_destroy' filepath='/work/main/lib/motion_solver/ship.c' line='531' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_destroy'>
+      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='531' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ship_last_error' mangled-name='ihi_ship_last_error' filepath='/work/main/lib/motion_solver/ship.c' line='520' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_last_error'>
-      <parameter type-id='type-id-136' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='520' column='1'/>
-      <return type-id='type-id-23'/>
+    <function-decl name='ihi_ship_last_error' mangled-name='ihi_ship_last_error' filepath='/work/main/lib/motion_solver/ship.c' line='560' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_last_error'>
+      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='560' column='1'/>
+      <return type-id='type-id-24'/>
     </function-decl>
-    <function-decl name='ihi_ship_get_hydro' mangled-name='ihi_ship_get_hydro' filepath='/work/main/lib/motion_solver/ship.c' line='522' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_hydro'>
-      <parameter type-id='type-id-136' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='522' column='1'/>
-      <parameter type-id='type-id-76' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='522' column='1'/>
+    <function-decl name='ihi_fleet_step' mangled-name='ihi_fleet_step' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_fleet_step'>
+      <parameter type-id='type-id-236' name='ships' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1'/>
+      <parameter type-id='type-id-4' name='count' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1'/>
+      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_get_state' mangled-name='ihi_ship_get_state' filepath='/work/main/lib/motion_solver/ship.c' line='530' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_state'>
-      <parameter type-id='type-id-136' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='530' column='1'/>
-      <parameter type-id='type-id-121' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='530' column='1'/>
+    <function-decl name='ihi_ship_def_check' mangled-name='ihi_ship_def_check' filepath='/work/main/lib/motion_solver/ship.c' line='1131' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_check'>
+      <parameter type-id='type-id-229' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='1131' column='1'/>
+      <parameter type-id='type-id-23' name='msg' filepath='/work/main/lib/motion_solver/ship.c' line='1131' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/motion_solver/ship.c' line='1131' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_state' mangled-name='ihi_ship_set_state' filepath='/work/main/lib/motion_solver/ship.c' line='547' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_state'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='547' column='1'/>
-      <parameter type-id='type-id-26' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='547' column='1'/>
+    <function-decl name='ihi_ship_create' mangled-name='ihi_ship_create' filepath='/work/main/lib/motion_solver/ship.c' line='1137' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_create'>
+      <parameter type-id='type-id-229' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='1137' column='1'/>
+      <parameter type-id='type-id-237' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1137' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_rudder_order' mangled-name='ihi_ship_set_rudder_order' filepath='/work/main/lib/motion_solver/ship.c' line='557' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_rudder_order'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='557' column='1'/>
-      <parameter type-id='type-id-5' name='order' filepath='/work/main/lib/motion_solver/ship.c' line='557' column='1'/>
+    <function-decl name='ihi_ship_get_hydro' mangled-name='ihi_ship_get_hydro' filepath='/work/main/lib/motion_solver/ship.c' line='1143' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_hydro'>
+      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1143' column='1'/>
+      <parameter type-id='type-id-77' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1143' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_propulsion' mangled-name='ihi_ship_set_propulsion' filepath='/work/main/lib/motion_solver/ship.c' line='571' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_propulsion'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='571' column='1'/>
-      <parameter type-id='type-id-4' name='mode' filepath='/work/main/lib/motion_solver/ship.c' line='571' column='1'/>
-      <parameter type-id='type-id-5' name='value' filepath='/work/main/lib/motion_solver/ship.c' line='571' column='1'/>
+    <function-decl name='ihi_ship_get_state' mangled-name='ihi_ship_get_state' filepath='/work/main/lib/motion_solver/ship.c' line='1148' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_state'>
+      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1148' column='1'/>
+      <parameter type-id='type-id-122' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1148' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_external_force' mangled-name='ihi_ship_set_external_force' filepath='/work/main/lib/motion_solver/ship.c' line='603' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_external_force'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='603' column='1'/>
-      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/motion_solver/ship.c' line='603' column='1'/>
-      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/motion_solver/ship.c' line='603' column='1'/>
-      <parameter type-id='type-id-5' name='n' filepath='/work/main/lib/motion_solver/ship.c' line='603' column='1'/>
+    <function-decl name='ihi_ship_set_state' mangled-name='ihi_ship_set_state' filepath='/work/main/lib/motion_solver/ship.c' line='1153' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_state'>
+      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1153' column='1'/>
+      <parameter type-id='type-id-28' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='1153' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_query_forces_in_ice' mangled-name='ihi_ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='783' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces_in_ice'>
-      <parameter type-id='type-id-136' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='783' column='1'/>
-      <parameter type-id='type-id-25' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='783' column='1'/>
-      <parameter type-id='type-id-26' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='784' column='1'/>
-      <parameter type-id='type-id-231' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='784' column='1'/>
+    <function-decl name='ihi_ship_set_rudder_order' mangled-name='ihi_ship_set_rudder_order' filepath='/work/main/lib/motion_solver/ship.c' line='1158' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_rudder_order'>
+      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1158' column='1'/>
+      <parameter type-id='type-id-5' name='order' filepath='/work/main/lib/motion_solver/ship.c' line='1158' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_query_forces' mangled-name='ihi_ship_query_forces' filepath='/work/main/lib/motion_solver/ship.c' line='799' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces'>
-      <parameter type-id='type-id-136' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='799' column='1'/>
-      <parameter type-id='type-id-26' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='799' column='1'/>
-      <parameter type-id='type-id-231' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='799' column='1'/>
+    <function-decl name='ihi_ship_set_propulsion' mangled-name='ihi_ship_set_propulsion' filepath='/work/main/lib/motion_solver/ship.c' line='1163' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_propulsion'>
+      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1163' column='1'/>
+      <parameter type-id='type-id-4' name='mode' filepath='/work/main/lib/motion_solver/ship.c' line='1163' column='1'/>
+      <parameter type-id='type-id-5' name='value' filepath='/work/main/lib/motion_solver/ship.c' line='1163' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_step_in_ice' mangled-name='ihi_ship_step_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='929' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step_in_ice'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='929' column='1'/>
-      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='929' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='929' column='1'/>
+    <function-decl name='ihi_ship_set_external_force' mangled-name='ihi_ship_set_external_force' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_external_force'>
+      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1'/>
+      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1'/>
+      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1'/>
+      <parameter type-id='type-id-5' name='n' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_step' mangled-name='ihi_ship_step' filepath='/work/main/lib/motion_solver/ship.c' line='935' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='935' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='935' column='1'/>
+    <function-decl name='ihi_ship_query_forces_in_ice' mangled-name='ihi_ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='1173' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces_in_ice'>
+      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1173' column='1'/>
+      <parameter type-id='type-id-27' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='1173' column='1'/>
+      <parameter type-id='type-id-28' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='1174' column='1'/>
+      <parameter type-id='type-id-234' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1174' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_fleet_step' mangled-name='ihi_fleet_step' filepath='/work/main/lib/motion_solver/ship.c' line='943' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_fleet_step'>
-      <parameter type-id='type-id-233' name='ships' filepath='/work/main/lib/motion_solver/ship.c' line='943' column='1'/>
-      <parameter type-id='type-id-4' name='count' filepath='/work/main/lib/motion_solver/ship.c' line='943' column='1'/>
-      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='943' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='943' column='1'/>
+    <function-decl name='ihi_ship_query_forces' mangled-name='ihi_ship_query_forces' filepath='/work/main/lib/motion_solver/ship.c' line='1179' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces'>
+      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1179' column='1'/>
+      <parameter type-id='type-id-28' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='1179' column='1'/>
+      <parameter type-id='type-id-234' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1179' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_self_propulsion_rps' mangled-name='ihi_ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship.c' line='997' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_self_propulsion_rps'>
-      <parameter type-id='type-id-136' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='997' column='1'/>
-      <parameter type-id='type-id-5' name='u' filepath='/work/main/lib/motion_solver/ship.c' line='997' column='1'/>
-      <parameter type-id='type-id-48' name='rps' filepath='/work/main/lib/motion_solver/ship.c' line='997' column='1'/>
+    <function-decl name='ihi_ship_step_in_ice' mangled-name='ihi_ship_step_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='1184' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step_in_ice'>
+      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1184' column='1'/>
+      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='1184' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='1184' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ship_step' mangled-name='ihi_ship_step' filepath='/work/main/lib/motion_solver/ship.c' line='1189' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step'>
+      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1189' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='1189' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ship_self_propulsion_rps' mangled-name='ihi_ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship.c' line='1191' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_self_propulsion_rps'>
+      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1191' column='1'/>
+      <parameter type-id='type-id-5' name='u' filepath='/work/main/lib/motion_solver/ship.c' line='1191' column='1'/>
+      <parameter type-id='type-id-51' name='rps' filepath='/work/main/lib/motion_solver/ship.c' line='1191' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__prop_prepare' filepath='/work/main/lib/propulsion/propulsion.h' line='32' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-228'/>
+      <parameter type-id='type-id-231'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_kt_kq' filepath='/work/main/lib/propulsion/propulsion.h' line='36' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-216'/>
+      <parameter type-id='type-id-219'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-48'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-51'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_wake' filepath='/work/main/lib/propulsion/propulsion.h' line='40' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-216'/>
+      <parameter type-id='type-id-219'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_eval' filepath='/work/main/lib/propulsion/propulsion.h' line='49' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-216'/>
+      <parameter type-id='type-id-219'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-229'/>
+      <parameter type-id='type-id-232'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_rps_for_power' filepath='/work/main/lib/propulsion/propulsion.h' line='54' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-216'/>
+      <parameter type-id='type-id-219'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_rps_for_thrust' filepath='/work/main/lib/propulsion/propulsion.h' line='55' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-216'/>
+      <parameter type-id='type-id-219'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__holtrop_inputs' filepath='/work/main/lib/resistance/resistance.h' line='18' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-237'/>
-      <parameter type-id='type-id-238'/>
-      <parameter type-id='type-id-239'/>
+      <parameter type-id='type-id-240'/>
+      <parameter type-id='type-id-241'/>
+      <parameter type-id='type-id-242'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_check' filepath='/work/main/lib/resistance/resistance.h' line='22' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-240'/>
-      <parameter type-id='type-id-22'/>
+      <parameter type-id='type-id-243'/>
+      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__holtrop' filepath='/work/main/lib/resistance/resistance.h' line='23' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-240'/>
+      <parameter type-id='type-id-243'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-241'/>
+      <parameter type-id='type-id-244'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_prepare' filepath='/work/main/lib/resistance/resistance.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-239'/>
+      <parameter type-id='type-id-242'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_total' filepath='/work/main/lib/resistance/resistance.h' line='31' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-240'/>
+      <parameter type-id='type-id-243'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__rudder_force' filepath='/work/main/lib/rudder/rudder.h' line='21' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-223'/>
+      <parameter type-id='type-id-226'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-218'/>
-      <parameter type-id='type-id-230'/>
+      <parameter type-id='type-id-221'/>
+      <parameter type-id='type-id-233'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-236'>
-      <parameter type-id='type-id-26'/>
-      <parameter type-id='type-id-48'/>
-      <parameter type-id='type-id-48'/>
-      <parameter type-id='type-id-48'/>
+    <function-type size-in-bits='64' id='type-id-239'>
+      <parameter type-id='type-id-28'/>
+      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-51'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <function-decl name='cbrt' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='152' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -3072,26 +3151,26 @@
     </function-decl>
     <function-decl name='ihi_preset_name' mangled-name='ihi_preset_name' filepath='/work/main/lib/presets/presets.c' line='254' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_name'>
       <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/presets/presets.c' line='254' column='1'/>
-      <return type-id='type-id-23'/>
+      <return type-id='type-id-24'/>
     </function-decl>
     <function-decl name='ihi_preset_notes' mangled-name='ihi_preset_notes' filepath='/work/main/lib/presets/presets.c' line='261' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_notes'>
-      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='261' column='1'/>
-      <return type-id='type-id-23'/>
+      <parameter type-id='type-id-24' name='name' filepath='/work/main/lib/presets/presets.c' line='261' column='1'/>
+      <return type-id='type-id-24'/>
     </function-decl>
-    <function-decl name='ihi_preset_hull_def' mangled-name='ihi_preset_hull_def' filepath='/work/main/lib/presets/presets.c' line='267' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_hull_def'>
-      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='267' column='1'/>
-      <parameter type-id='type-id-68' name='out' filepath='/work/main/lib/presets/presets.c' line='267' column='1'/>
+    <function-decl name='ihi_preset_hull_def' mangled-name='ihi_preset_hull_def' filepath='/work/main/lib/presets/presets.c' line='280' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_hull_def'>
+      <parameter type-id='type-id-24' name='name' filepath='/work/main/lib/presets/presets.c' line='280' column='1'/>
+      <parameter type-id='type-id-70' name='out' filepath='/work/main/lib/presets/presets.c' line='280' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_preset_ship_def' mangled-name='ihi_preset_ship_def' filepath='/work/main/lib/presets/presets.c' line='279' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_ship_def'>
-      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='279' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/presets/presets.c' line='279' column='1'/>
-      <parameter type-id='type-id-235' name='out' filepath='/work/main/lib/presets/presets.c' line='279' column='1'/>
+    <function-decl name='ihi_preset_ship_def' mangled-name='ihi_preset_ship_def' filepath='/work/main/lib/presets/presets.c' line='300' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_ship_def'>
+      <parameter type-id='type-id-24' name='name' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
+      <parameter type-id='type-id-238' name='out' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_preset_power' mangled-name='ihi_preset_power' filepath='/work/main/lib/presets/presets.c' line='292' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_power'>
-      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='292' column='1'/>
-      <parameter type-id='type-id-48' name='out' filepath='/work/main/lib/presets/presets.c' line='292' column='1'/>
+    <function-decl name='ihi_preset_power' mangled-name='ihi_preset_power' filepath='/work/main/lib/presets/presets.c' line='327' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_power'>
+      <parameter type-id='type-id-24' name='name' filepath='/work/main/lib/presets/presets.c' line='327' column='1'/>
+      <parameter type-id='type-id-51' name='out' filepath='/work/main/lib/presets/presets.c' line='327' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__bseries' filepath='/work/main/lib/propulsion/propulsion.h' line='11' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -3100,24 +3179,24 @@
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-17'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-48'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-51'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <function-decl name='log10' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='107' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <function-decl name='ihi__bseries_cubic' filepath='/work/main/lib/propulsion/propulsion.h' line='15' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-17'/>
-      <parameter type-id='type-id-48'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-51'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__bseries_reynolds' filepath='/work/main/lib/propulsion/propulsion.h' line='16' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -3126,21 +3205,21 @@
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-17'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-48'/>
-      <parameter type-id='type-id-48'/>
+      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-51'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
     <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='192' id='type-id-9'>
-      <subrange length='3' type-id='type-id-33' id='type-id-242'/>
+      <subrange length='3' type-id='type-id-36' id='type-id-245'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-243' size-in-bits='5120' id='type-id-244'>
-      <subrange length='2' type-id='type-id-33' id='type-id-245'/>
+    <array-type-def dimensions='1' type-id='type-id-246' size-in-bits='5120' id='type-id-247'>
+      <subrange length='2' type-id='type-id-36' id='type-id-248'/>
     </array-type-def>
-    <class-decl name='ihi__holtrop_in' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='9' column='1' id='type-id-246'>
+    <class-decl name='ihi__holtrop_in' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='9' column='1' id='type-id-249'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='10' column='1'/>
       </data-member>
@@ -3220,10 +3299,10 @@
         <var-decl name='nprop' type-id='type-id-4' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='14' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='pre' type-id='type-id-244' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='15' column='1'/>
+        <var-decl name='pre' type-id='type-id-247' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='15' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_holtrop_result' size-in-bits='2560' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/models.h' line='17' column='1' id='type-id-247'>
+    <class-decl name='ihi_holtrop_result' size-in-bits='2560' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/models.h' line='17' column='1' id='type-id-250'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/models.h' line='18' column='1'/>
       </data-member>
@@ -3345,7 +3424,7 @@
         <var-decl name='eta_r' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/models.h' line='36' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_propeller_def' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='74' column='1' id='type-id-248'>
+    <class-decl name='ihi_propeller_def' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='74' column='1' id='type-id-251'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='75' column='1'/>
       </data-member>
@@ -3431,7 +3510,7 @@
         <var-decl name='rps_rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='97' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_resistance_def' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='49' column='1' id='type-id-249'>
+    <class-decl name='ihi_resistance_def' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='49' column='1' id='type-id-252'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='model' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='50' column='1'/>
       </data-member>
@@ -3460,40 +3539,40 @@
         <var-decl name='kinematic_viscosity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='58' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__holtrop_in' type-id='type-id-246' filepath='/work/main/lib/resistance/resistance.h' line='16' column='1' id='type-id-186'/>
-    <typedef-decl name='ihi_holtrop_result' type-id='type-id-247' filepath='/work/main/include/ihi/models.h' line='37' column='1' id='type-id-243'/>
-    <typedef-decl name='ihi_propeller_def' type-id='type-id-248' filepath='/work/main/include/ihi/ship.h' line='98' column='1' id='type-id-161'/>
-    <typedef-decl name='ihi_resistance_def' type-id='type-id-249' filepath='/work/main/include/ihi/ship.h' line='59' column='1' id='type-id-193'/>
-    <qualified-type-def type-id='type-id-186' const='yes' id='type-id-250'/>
-    <pointer-type-def type-id='type-id-250' size-in-bits='64' id='type-id-240'/>
-    <qualified-type-def type-id='type-id-161' const='yes' id='type-id-251'/>
-    <pointer-type-def type-id='type-id-251' size-in-bits='64' id='type-id-238'/>
-    <qualified-type-def type-id='type-id-193' const='yes' id='type-id-252'/>
-    <pointer-type-def type-id='type-id-252' size-in-bits='64' id='type-id-237'/>
-    <pointer-type-def type-id='type-id-186' size-in-bits='64' id='type-id-239'/>
-    <pointer-type-def type-id='type-id-243' size-in-bits='64' id='type-id-241'/>
-    <function-decl name='ihi_holtrop_resistance' mangled-name='ihi_holtrop_resistance' filepath='/work/main/lib/resistance/models_api.c' line='8' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_holtrop_resistance'>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/resistance/models_api.c' line='8' column='1'/>
-      <parameter type-id='type-id-4' name='model' filepath='/work/main/lib/resistance/models_api.c' line='8' column='1'/>
-      <parameter type-id='type-id-237' name='opts' filepath='/work/main/lib/resistance/models_api.c' line='8' column='1'/>
-      <parameter type-id='type-id-238' name='propeller' filepath='/work/main/lib/resistance/models_api.c' line='9' column='1'/>
-      <parameter type-id='type-id-5' name='speed' filepath='/work/main/lib/resistance/models_api.c' line='9' column='1'/>
-      <parameter type-id='type-id-241' name='out' filepath='/work/main/lib/resistance/models_api.c' line='10' column='1'/>
+    <typedef-decl name='ihi__holtrop_in' type-id='type-id-249' filepath='/work/main/lib/resistance/resistance.h' line='16' column='1' id='type-id-189'/>
+    <typedef-decl name='ihi_holtrop_result' type-id='type-id-250' filepath='/work/main/include/ihi/models.h' line='37' column='1' id='type-id-246'/>
+    <typedef-decl name='ihi_propeller_def' type-id='type-id-251' filepath='/work/main/include/ihi/ship.h' line='98' column='1' id='type-id-163'/>
+    <typedef-decl name='ihi_resistance_def' type-id='type-id-252' filepath='/work/main/include/ihi/ship.h' line='59' column='1' id='type-id-196'/>
+    <qualified-type-def type-id='type-id-189' const='yes' id='type-id-253'/>
+    <pointer-type-def type-id='type-id-253' size-in-bits='64' id='type-id-243'/>
+    <qualified-type-def type-id='type-id-163' const='yes' id='type-id-254'/>
+    <pointer-type-def type-id='type-id-254' size-in-bits='64' id='type-id-241'/>
+    <qualified-type-def type-id='type-id-196' const='yes' id='type-id-255'/>
+    <pointer-type-def type-id='type-id-255' size-in-bits='64' id='type-id-240'/>
+    <pointer-type-def type-id='type-id-189' size-in-bits='64' id='type-id-242'/>
+    <pointer-type-def type-id='type-id-246' size-in-bits='64' id='type-id-244'/>
+    <function-decl name='ihi_holtrop_resistance' mangled-name='ihi_holtrop_resistance' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_holtrop_resistance'>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
+      <parameter type-id='type-id-4' name='model' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
+      <parameter type-id='type-id-240' name='opts' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
+      <parameter type-id='type-id-241' name='propeller' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
+      <parameter type-id='type-id-5' name='speed' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
+      <parameter type-id='type-id-244' name='out' filepath='/work/main/lib/resistance/models_api.c' line='39' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ittc57_cf' mangled-name='ihi_ittc57_cf' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ittc57_cf'>
-      <parameter type-id='type-id-5' name='reynolds' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
-      <parameter type-id='type-id-48' name='cf' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
+    <function-decl name='ihi_ittc57_cf' mangled-name='ihi_ittc57_cf' filepath='/work/main/lib/resistance/models_api.c' line='57' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ittc57_cf'>
+      <parameter type-id='type-id-5' name='reynolds' filepath='/work/main/lib/resistance/models_api.c' line='57' column='1'/>
+      <parameter type-id='type-id-51' name='cf' filepath='/work/main/lib/resistance/models_api.c' line='57' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_bseries' mangled-name='ihi_bseries' filepath='/work/main/lib/resistance/models_api.c' line='49' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_bseries'>
-      <parameter type-id='type-id-5' name='j' filepath='/work/main/lib/resistance/models_api.c' line='49' column='1'/>
-      <parameter type-id='type-id-5' name='pitch_ratio' filepath='/work/main/lib/resistance/models_api.c' line='49' column='1'/>
-      <parameter type-id='type-id-5' name='area_ratio' filepath='/work/main/lib/resistance/models_api.c' line='49' column='1'/>
-      <parameter type-id='type-id-4' name='blades' filepath='/work/main/lib/resistance/models_api.c' line='49' column='1'/>
-      <parameter type-id='type-id-5' name='reynolds' filepath='/work/main/lib/resistance/models_api.c' line='50' column='1'/>
-      <parameter type-id='type-id-48' name='kt' filepath='/work/main/lib/resistance/models_api.c' line='50' column='1'/>
-      <parameter type-id='type-id-48' name='kq' filepath='/work/main/lib/resistance/models_api.c' line='50' column='1'/>
+    <function-decl name='ihi_bseries' mangled-name='ihi_bseries' filepath='/work/main/lib/resistance/models_api.c' line='77' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_bseries'>
+      <parameter type-id='type-id-5' name='j' filepath='/work/main/lib/resistance/models_api.c' line='77' column='1'/>
+      <parameter type-id='type-id-5' name='pitch_ratio' filepath='/work/main/lib/resistance/models_api.c' line='77' column='1'/>
+      <parameter type-id='type-id-5' name='area_ratio' filepath='/work/main/lib/resistance/models_api.c' line='77' column='1'/>
+      <parameter type-id='type-id-4' name='blades' filepath='/work/main/lib/resistance/models_api.c' line='77' column='1'/>
+      <parameter type-id='type-id-5' name='reynolds' filepath='/work/main/lib/resistance/models_api.c' line='78' column='1'/>
+      <parameter type-id='type-id-51' name='kt' filepath='/work/main/lib/resistance/models_api.c' line='78' column='1'/>
+      <parameter type-id='type-id-51' name='kq' filepath='/work/main/lib/resistance/models_api.c' line='78' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__ittc57' filepath='/work/main/lib/resistance/resistance.h' line='27' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -3501,6 +3580,6 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.o3V1r27ALd/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
   </abi-instr>
 </abi-corpus>
