@@ -15,7 +15,7 @@
 #define IHI__PI 3.14159265358979323846
 /* gravity, m/s^2: 9.81, the value of the reference cases (Holtrop's worked example, l_c) */
 #define IHI__G 9.81
-#define IHI__MSG_CAP 256
+#define IHI__MSG_CAP 512
 
 /* Memory through the def's hook (or the C library). ihi__alloc zeroes. A hook's blocks must be
  * aligned to IHI__ALLOC_ALIGN bytes (doubles and 64-bit integers are stored in them); one that

@@ -327,15 +327,13 @@ static int32_t check_budget(const ihi_ice_field_def *def)
         area_tiles += (hypot(dx, dy) + w) * w / (T * T);
         box_tiles += ((dx + w) / T + 1.0) * ((dy + w) / T + 1.0);
     }
-    if (area_tiles > IHI__CHANNEL_TILE_BUDGET || box_tiles > 50.0 * IHI__CHANNEL_TILE_BUDGET)
+    if (area_tiles > IHI__CHANNEL_TILE_BUDGET || box_tiles > IHI__CHANNEL_VISIT_BUDGET)
         return ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE,
-                         "the pre-broken channel (channel_width %g m, %d points) covers about "
-                         "%.3g tiles of the channel grid (%.3g tile visits): the budget is %.3g "
-                         "(%.3g visits), about %.0f bytes each; at cell_size %g m a tile is %g m "
-                         "square: narrow or shorten the channel, or use a larger cell_size",
-                         def->channel_width, (int)def->channel_points, area_tiles, box_tiles,
-                         IHI__CHANNEL_TILE_BUDGET, 50.0 * IHI__CHANNEL_TILE_BUDGET,
-                         (double)(2 * sizeof(ihi__tile)), c, T);
+                         "the pre-broken channel (channel_width %g m) covers %.3g grid tiles in "
+                         "%.3g visits, beyond the budget of %.3g (%.3g): a tile is %g m square at "
+                         "cell_size %g m; narrow or shorten it, or use a larger cell",
+                         def->channel_width, area_tiles, box_tiles, IHI__CHANNEL_TILE_BUDGET,
+                         IHI__CHANNEL_VISIT_BUDGET, T, c);
     return IHI_OK;
 }
 

@@ -54,6 +54,7 @@ IHI__HIDDEN void ihi__field_put(ihi_ice_field *f);
 #define IHI__EDGE_CELL_BUDGET 4e8
 #define IHI__EDGE_TILE_BUDGET 4e6
 #define IHI__CHANNEL_TILE_BUDGET 2e6
+#define IHI__CHANNEL_VISIT_BUDGET 1e8
 /* ... and the grid cells one commit's unions may update */
 #define IHI__COMMIT_CELL_BUDGET 2e7
 
