@@ -481,7 +481,6 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             }
         }
     }
-#undef ADVANCING
     /* 2. contact zones: cyclic runs of panels in ice, in the order of a walk that starts after
      * the first panel in open water (a run through panel 0 comes last, joined to a run that
      * ends at panel n - 1) */
@@ -518,6 +517,34 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     for (int32_t z = 0; z < nz; z++) {
         ihi__zone *zn = &Z[z];
         double hsum = 0.0, area = 0.0, zlen = 0.0;
+        /* the zone's ends, to the edge: a panel counts in contact by its centre, so a run's
+         * contact length would move by whole panels as its ends cross centres; the end panels
+         * count instead from their centre to where the edge crosses the line to the next centre
+         * outside (linear in psi), which makes the contact length continuous and the forces
+         * converge with the panel length (docs/validation.md, convergence) */
+        double end_len[2] = {-1.0, -1.0};
+        if (zn->count < n) {
+            int32_t ends[2] = {zn->first, (zn->first + zn->count - 1) % n};
+            int32_t outs[2] = {(zn->first - 1 + n) % n, (zn->first + zn->count) % n};
+            for (int e = 0; e < 2; e++) {
+                int32_t i = ends[e], j = outs[e];
+                /* psi taken linear along the waterline, from centre to centre. Only towards a
+                 * neighbour that advances: one that does not takes no force whatever the edge
+                 * does, and the contact ends at the panel's own end (a corner, a side gliding
+                 * along the edge); it is not looked up */
+                end_len[e] = 0.5 * w[i].length;
+                if (!ADVANCING(j))
+                    continue;
+                double jx = s->x0 + w[j].x * c - w[j].y * sn, jy = s->y0 + w[j].x * sn + w[j].y * c;
+                double psj = ihi__channel_psi(&f->ch, jx, jy, &lk);
+                int steep = ihi__ice_steep(d->thickness, hull->trig[3 * i + 2], sdep);
+                double lvl = steep ? -touch : 0.0, psi_i = maxd(T[i].d, lvl);
+                double arc = 0.5 * (w[i].length + w[j].length);
+                end_len[e] = psj > lvl || !(psi_i - psj > 0.0)
+                                 ? arc
+                                 : arc * ihi__clampd((psi_i - lvl) / (psi_i - psj), 0.0, 1.0);
+            }
+        }
         /* the zone's panels, first .. first + count - 1 round the waterline (no % per panel) */
         for (int32_t k = 0, i = zn->first; k < zn->count; k++, i = i + 1 == n ? 0 : i + 1) {
             ihi__node_tmp *t = &T[i];
@@ -532,7 +559,11 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
              * thickness at once (its force is set by its normal speed, below) */
             double lc = ihi__ice_steep(h, tr[2], pr->steep_depth) || t->d * tr[2] >= h ? h / tr[1]
                                                                              : t->d / tr[0];
-            t->area = lc * w[i].length;
+            double len = w[i].length;
+            if (end_len[0] >= 0.0 && (k == 0 || k == zn->count - 1))
+                len = (k == 0 ? end_len[0] : 0.5 * w[i].length) +
+                      (k == zn->count - 1 ? end_len[1] : 0.5 * w[i].length);
+            t->area = lc * len;
             area += t->area;
             hsum += h * w[i].length;
             zlen += w[i].length;
@@ -654,6 +685,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         if (zn->failing)
             out->failing_zones++;
     }
+#undef ADVANCING
     out->breaking[0] = F[0], out->breaking[1] = F[1], out->breaking[2] = F[2];
     out->contact_nodes = ncontact;
     out->zones = nz;
