@@ -2,9 +2,10 @@
  * power in 1.0 m level ice all round (sigma_f 500 kPa, sigma_c 1.28 MPa, mu 0.1),
  * free running from a short pre-broken dock. Prints the IMO metrics, writes the track and the channel edges
  * after the full turn (plot: examples/plot_channel.py). Last line: JSON.
- *   usage: turning_in_ice [track.csv] [channel.csv] [seed] [cell_m] [panel_m]
+ *   usage: turning_in_ice [track.csv] [channel.csv] [seed] [cell_m] [panel_m] [h_m]
  *   (seed of the cusp draws, default 1; the channel cell and the panel length, default the
- *   library's: give them to check the convergence of the metrics)
+ *   library's: give them to check the convergence of the metrics; 0 keeps the default; the
+ *   ice thickness, default 1.0 m)
  * A result in ice is one draw of the random breaking: run several seeds for its spread. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,7 +38,8 @@ int main(int argc, char **argv)
     ihi_ship_set_propulsion(ship, IHI_PROPULSION_POWER, P);
     ihi_ice_field_def fd;
     ihi_ice_field_def_init(&fd);
-    fd.thickness = 1.0, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+    fd.thickness = argc > 6 ? atof(argv[6]) : 1.0;
+    fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
     fd.friction = 0.1, fd.seed = argc > 3 ? strtoull(argv[3], NULL, 10) : 1;
     fd.cell_size = argc > 4 ? atof(argv[4]) : 0.0;
     /* ice all round, the ship starting in a short pre-broken dock that holds its hull */
