@@ -6,8 +6,7 @@
  * - level ice never does work on a ship: the power of the ice force is never positive, a ship
  *   under ahead power is not pushed astern, and one at rest against the ice does not drift;
  * - the mean forces of a captive turn change by at most 5 % (beyond their uncertainty) when
- *   the channel cell or the panel length is halved (one known exception, bounded: see the
- *   last test). */
+ *   the channel cell or the panel length is halved. */
 #include "test_util.h"
 
 #define NSHIP 6
@@ -225,15 +224,13 @@ static void captive_turn_converges_in_cell_and_panel(void **state)
             ref[s][k] = fabs(a.mean);
         }
     }
-    /* within 5 % beyond two standard errors of the difference; but the Healy's flared (82 deg)
-     * sides still depend on the panel length, by about +11 % in X and +20 % in N when the panels
-     * are halved (docs/validation.md, convergence), bounded here at 15 and 25 % so that it cannot
-     * grow unseen while its cause is open. The Agulhas II's vertical sides converge */
+    /* within 5 % beyond two standard errors of the difference, for both hulls (until 0.3.0 the
+     * Healy's flared sides needed 15 and 25 % with half the panels: each contact run's ends
+     * counted to panel centres, docs/validation.md, convergence) */
     for (int s = 0; s < 2; s++)
         for (int k = 0; k < 3; k += 2) {
             assert_true(dev[s][k][0] <= 0.05 * ref[s][k]);
-            double panel_bound = s == 0 ? (k == 0 ? 0.15 : 0.25) : 0.05;
-            assert_true(dev[s][k][1] <= panel_bound * ref[s][k]);
+            assert_true(dev[s][k][1] <= 0.05 * ref[s][k]);
         }
 }
 
