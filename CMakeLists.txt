@@ -134,6 +134,28 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/ihiConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/ihiConfig.cmake ${PROJECT_BINARY_DIR}/ihiConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ihi)
+# The .pc finds its prefix from its own place (pkg-config's ${pcfiledir}), so that the package
+# works wherever it is installed, `cmake --install --prefix P` and a moved tree included; an
+# absolute libdir or includedir is written as given.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(IHI_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  set(IHI_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
+else()
+  set(IHI_PC_UP "")
+  string(REPLACE "/" ";" IHI_PC_PARTS "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+  foreach(part IN LISTS IHI_PC_PARTS)
+    if(part)
+      string(APPEND IHI_PC_UP "/..")
+    endif()
+  endforeach()
+  set(IHI_PC_PREFIX "\${pcfiledir}${IHI_PC_UP}")
+  set(IHI_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+endif()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(IHI_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+else()
+  set(IHI_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
 configure_file(pkgconfig/libihi.pc.in ${PROJECT_BINARY_DIR}/libihi.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/libihi.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
