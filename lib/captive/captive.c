@@ -163,9 +163,6 @@ static int32_t captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_cap
     int32_t st = check(d, NULL, 0);
     if (st)
         return st;
-    /* the start pose within the field's grid (the run's extent is the caller's to keep there:
-     * a step beyond it fails with a message) */
-    TRY(ihi__channel_check_reach(&f->ch, d->x0, d->y0));
     memset(out, 0, sizeof *out);
     out->struct_size = (uint32_t)sizeof *out;
     ihi_state s = {0};
@@ -200,9 +197,8 @@ static int32_t captive_run(const ihi_hull *hull, ihi_ice_field *f, const ihi_cap
         }
         s.t = t;
         ihi_ice_forces fr = {.struct_size = sizeof fr};
-        st = ihi__ice_query(f, hull, &s, NULL, 2, &fr); /* as ihi_ice_field_query */
-        if (st == IHI_OK)
-            st = ihi__channel_check_reach(&f->ch, s.x0, s.y0);
+        /* as ihi_ice_field_query (which also checks the grid's reach) */
+        st = ihi__ice_query(f, hull, &s, NULL, 2, &fr);
         if (st) {
             /* the steps before stay committed in the field; *out counts them */
             out->steps = (int32_t)k;

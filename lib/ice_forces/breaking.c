@@ -54,8 +54,8 @@ double ihi__ice_thickness(const ihi_ice_field *f, double x, double y)
         double h = f->def.thickness_fn(x, y, f->def.variation_user_data);
         if (isfinite(h) && h >= IHI__ICE_MIN_THICKNESS && h <= IHI__ICE_MAX_THICKNESS)
             return h;
-        /* the caller returns IHI_ERR_CALLBACK; the field is the caller's to write */
-        (void)ihi__fail(((ihi_ice_field *)f)->err, sizeof f->err, IHI_ERR_CALLBACK,
+        /* the caller returns IHI_ERR_CALLBACK, with this message */
+        (void)ihi__fail(NULL, 0, IHI_ERR_CALLBACK,
                         "thickness_fn returned %g m at (%g, %g) m: it must be finite and in "
                         "[%g, %g] m",
                         h, x, y, IHI__ICE_MIN_THICKNESS, IHI__ICE_MAX_THICKNESS);
@@ -76,7 +76,7 @@ double ihi__ice_strength_factor(const ihi_ice_field *f, double x, double y)
                        IHI__ICE_MAX_CRUSHING / f->def.crushing_strength);
     if (isfinite(k) && k > 0.0 && k <= kmax)
         return k;
-    (void)ihi__fail(((ihi_ice_field *)f)->err, sizeof f->err, IHI_ERR_CALLBACK,
+    (void)ihi__fail(NULL, 0, IHI_ERR_CALLBACK,
                     "strength_fn returned %g at (%g, %g) m: it must be finite, > 0 and at most "
                     "%g (the factor that takes flexural_strength to %g Pa or crushing_strength "
                     "to %g Pa)",

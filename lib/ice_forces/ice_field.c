@@ -513,20 +513,19 @@ int32_t ihi__ice_query(const ihi_ice_field *cf, const ihi_hull *hull, const ihi_
 {
     ihi_ice_field *f = (ihi_ice_field *)cf; /* scratch only: the geometry is not changed */
     TRY(check_pose(f->err, sizeof f->err, s));
+    /* the grid's reach, for every use of the field at a pose: queries, RK stages, commits,
+     * captive steps (the panels lie within a hull's length of it, far inside the 1e8 cells
+     * between the reach and where the lookups stop) */
+    TRY(ihi__channel_check_reach(&f->ch, s->x0, s->y0));
     if (ihi__ice_scratch(f, hull->n_nodes))
         return ihi__fail(NULL, 0, IHI_ERR_NOMEM, "out of memory for %d panels' scratch",
                          (int)hull->n_nodes);
     int32_t nz;
-    f->err[0] = '\0';
     int32_t st = ihi__ice_evaluate(f, hull, s, cache, failure, out, &nz);
-    if (st == IHI_ERR_CALLBACK && f->err[0]) /* the callback's value and position, said */
-        return ihi__fail(NULL, 0, st, "%s", f->err);
+    if (st == IHI_ERR_CALLBACK) /* its check said which callback, the value and the point */
+        return st;
     if (st)
-        return ihi__fail(f->err, sizeof f->err, st,
-                         st == IHI_ERR_CALLBACK ? "a thickness or strength function returned a "
-                                                  "value out of its range"
-                         : st == IHI_ERR_NOMEM  ? "out of memory"
-                                                : "the ice forces at (%g, %g) m are not finite",
+        return ihi__fail(f->err, sizeof f->err, st, "the ice forces at (%g, %g) m are not finite",
                          s->x0, s->y0);
     return IHI_OK;
 }

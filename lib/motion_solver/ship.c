@@ -183,8 +183,8 @@ static const ihi__field ship_fields[] = {
     IHI__FIELD_IN(ihi_ship_def, low_speed_floor, 0.0, 10.0),
     IHI__FIELD_IN(ihi_ship_def, max_dt, 0.0, 60.0),
     IHI__FIELD_IN(ihi_ship_def, initial.t, -IHI__MAX_TIME, IHI__MAX_TIME),
-    IHI__FIELD_IN(ihi_ship_def, initial.x0, -1e8, 1e8),
-    IHI__FIELD_IN(ihi_ship_def, initial.y0, -1e8, 1e8),
+    IHI__FIELD_IN(ihi_ship_def, initial.x0, -IHI__MAX_POSITION, IHI__MAX_POSITION),
+    IHI__FIELD_IN(ihi_ship_def, initial.y0, -IHI__MAX_POSITION, IHI__MAX_POSITION),
     IHI__FIELD_IN(ihi_ship_def, initial.psi, -1e6, 1e6),
     IHI__FIELD(ihi_ship_def, initial.u),
     IHI__FIELD(ihi_ship_def, initial.v),
@@ -900,20 +900,6 @@ static int32_t check_dt(ihi_ship *s, double dt)
     return IHI_OK;
 }
 
-/* Whether a ship at this state lies within the field's grid (its reach, less the ship's
- * length). */
-static int32_t check_reach(ihi_ship *s, const ihi_ice_field *ice)
-{
-    double R = ice->ch.c * IHI__REACH_CELLS - 2.0 * s->hull->part.lwl - ice->ch.W;
-    if (fabs(s->st.x0) < R && fabs(s->st.y0) < R)
-        return IHI_OK;
-    return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
-                     "the ship at (%g, %g) m is beyond the ice field's reach of +-%g m (%g grid "
-                     "cells of %g m, less the ship's length): keep within it, or use a larger "
-                     "cell_size",
-                     s->st.x0, s->st.y0, R, IHI__REACH_CELLS, ice->ch.c);
-}
-
 /* Integrate one step into *nst without changing the ship or the field. */
 static int32_t advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_state *nst)
 {
@@ -956,12 +942,9 @@ int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
         return IHI_OK;
     }
     TRY(ihi__field_enter(ice, IHI__FIELD_CHANGE, s->err));
-    int32_t rc = check_reach(s, ice);
+    ihi__panel_cache_bind(&s->cache, ice);
     ihi_state nst;
-    if (rc == IHI_OK) {
-        ihi__panel_cache_bind(&s->cache, ice);
-        rc = advance(s, ice, dt, &nst);
-    }
+    int32_t rc = advance(s, ice, dt, &nst);
     if (rc == IHI_OK) {
         /* the breaks found at the accepted state, committed once */
         ihi_ice_commit_result res = {.struct_size = sizeof res};
@@ -991,8 +974,6 @@ static int32_t fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *
     for (int32_t i = 0; i < count; i++) {
         ihi_ship *s = ships[i];
         int32_t st = check_dt(s, dt);
-        if (st == IHI_OK && ice)
-            st = check_reach(s, ice);
         if (st)
             return ihi__fail(NULL, 0, st, "ships[%d]: %s", (int)i, s->err);
     }
