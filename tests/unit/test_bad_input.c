@@ -12,6 +12,10 @@
  * (ihi_last_error()) that starts with the function's name, copied to the ship's
  * or field's own last_error when the call was on G.ship or G.field; a success
  * leaves both empty. */
+#include <stdint.h>
+
+static void check_message(const char *expr, int32_t status);
+#define ASSERT_STATUS_CHECK(text, status) check_message(text, status)
 #include "test_util.h"
 
 static struct {
@@ -49,17 +53,6 @@ static void check_message(const char *expr, int32_t status)
         fail_msg("%s: the handle's message \"%s\" is not the call's \"%s\"", expr, own, m);
 }
 
-#undef ASSERT_STATUS
-#define ASSERT_STATUS(expr, want)                                                            \
-    do {                                                                                     \
-        int32_t s_ = (expr), w_ = (want);                                                    \
-        if (s_ != w_)                                                                        \
-            fail_msg("%s returned %s, expected %s", #expr, ihi_status_name(s_),               \
-                     ihi_status_name(w_));                                                   \
-        check_message(#expr, s_);                                                            \
-    } while (0)
-#undef ASSERT_OK
-#define ASSERT_OK(expr) ASSERT_STATUS(expr, IHI_OK)
 
 
 static const double NaN_ = NAN, Inf_ = INFINITY;

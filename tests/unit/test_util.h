@@ -26,11 +26,17 @@
 
 #define ASSERT_REL(a, b, rel) ASSERT_NEAR((a), (b), fabs((double)(b)) * (rel))
 
+/* A test may define ASSERT_STATUS_CHECK(text, status) before including this header: every
+ * ASSERT_STATUS (and ASSERT_OK) then also calls it with the expression's text and its status. */
+#ifndef ASSERT_STATUS_CHECK
+#define ASSERT_STATUS_CHECK(text, status) ((void)0)
+#endif
 #define ASSERT_OK(expr)                                                                      \
     do {                                                                                     \
         int32_t s_ = (expr);                                                                 \
         if (s_ != IHI_OK)                                                                    \
             fail_msg("%s returned %d (%s)", #expr, (int)s_, ihi_status_name(s_));            \
+        ASSERT_STATUS_CHECK(#expr, s_);                                                      \
     } while (0)
 
 #define ASSERT_STATUS(expr, want)                                                            \
@@ -39,6 +45,7 @@
         if (s_ != w_)                                                                        \
             fail_msg("%s returned %s, expected %s", #expr, ihi_status_name(s_),               \
                      ihi_status_name(w_));                                                   \
+        ASSERT_STATUS_CHECK(#expr, s_);                                                      \
     } while (0)
 
 static inline double deg(double d) { return d * 3.14159265358979323846 / 180.0; }
