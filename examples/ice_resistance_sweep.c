@@ -3,7 +3,7 @@
  * level ice (sigma_f 500 kPa, sigma_c 1.28 MPa, E 5 GPa, nu 0.3, mu 0.15,
  * rho_i 900, rho_w 1025), the mean ice resistance of the geometric model
  * next to Lindqvist (1989) and Riska (1997). Last stdout line: JSON.
- *   usage: ice_resistance_sweep [cusp_length_coefficient]   (default: the library's, 0.35)
+ *   usage: ice_resistance_sweep [cusp_length_coefficient]   (default: the library's, 0.375)
  * One seed per case: examples/validate_ice gives the spread over seeds for every preset. */
 #include <math.h>
 #include <stdio.h>

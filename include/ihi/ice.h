@@ -33,23 +33,30 @@ enum {
     IHI_ICE_HALF_PLANE = 1  ///< ice where (p - edge_point) . edge_normal >= 0, open water elsewhere
 };
 
+/// How the buoyancy of the broken ice pushed under the hull is found (ihi_ice_params.buoyancy).
+enum {
+    IHI_ICE_BUOYANCY_OFF = 0,      ///< none
+    IHI_ICE_BUOYANCY_PANELS = 1,   ///< panel by panel from the hull's slopes and draft, the local thickness and where ice is around the hull (default)
+    IHI_ICE_BUOYANCY_LINDQVIST = 2 ///< Lindqvist's (1989) closed-form submersion term times the fraction of the hull with ice around
+};
+
 /// Empirical constants of the ice model, each with its default and source in
 /// docs/theory.md section 11. ihi_ice_field_def_init() writes the defaults.
 typedef struct ihi_ice_params {
     double bending_coefficient;   ///< C_f in P_f = C_f (theta/pi)^2 sigma_f h^2; default 3.0 [R]
-    double cusp_length_coefficient; ///< C_l in R = C_l l_c (1 + C_v v_n) (mean cusp radius); default 0.35 [D: calibrated on the Agulhas II against Lindqvist and Riska]
+    double cusp_length_coefficient; ///< C_l in R = C_l l_c (1 + C_v v_n) (mean cusp radius); default 0.375 [D: calibrated on the Agulhas II against Lindqvist and Riska]
     double cusp_speed_coefficient;  ///< C_v, s/m; default 0 (speed acts through bending_speed_coefficient; Wang 2001 and Su et al. 2010 use -0.1)
     double cusp_min_fraction;     ///< R >= this * l_c; default 0.05 [D]
     double cusp_max_fraction;     ///< R <= this * l_c; default 1.0 [D]
     double cusp_scatter;          ///< R *= 1 + scatter * U(-1, 1), seeded; default 0.5 [D]; 0 = every cusp alike
-    double pressure_area_exponent; ///< ex in p = sigma_c (A/A_0)^ex; 0 = constant pressure (default)
-    double pressure_area_reference; ///< A_0, m^2; default 0.05^2 [S: one public code]
+    double pressure_area_exponent; ///< ex in p = sigma_c (A/A_0)^ex over a contact zone's area A, in [-1, 0]; default -0.1 (the process pressure-area exponent of the IACS Polar Class rules, Daley) [R]; 0 = constant pressure
+    double pressure_area_reference; ///< A_0, m^2: the area at which p = sigma_c; default 1.0 [D]
     double min_opening_angle;     ///< lower bound of the edge opening angle theta, rad; default pi/6 [D]
     double friction_speed_floor;  ///< m/s, regularises the friction direction at rest; default 1e-3 [D]
     double crush_clearance;       ///< ice crushed through its thickness is cleared this much nearer the hull than d_sat, m; default 0 [D]
-    int32_t buoyancy;             ///< 1 = include the buoyancy term (default)
+    int32_t buoyancy;             ///< IHI_ICE_BUOYANCY_PANELS (default), _LINDQVIST or _OFF
     double coverage_distance;     ///< ice within this distance outward of a panel counts as around the hull, m; 0 = 0.25 B of the hull
-    int32_t clearing;             ///< 1 = include the clearing term (default)
+    int32_t clearing;             ///< 1 = include the clearing term (default), 0 = none
     double clearing_added_mass;   ///< C_a of a floe accelerated to V/cos(phi); default 1.0 [R]
     double clearing_drag;         ///< C_d of floes sliding along the hull; default 1.0 [R]
     double clearing_wave;         ///< added-water-mass coefficient of bow-wave pressure; default 0 [R]
@@ -60,6 +67,7 @@ typedef struct ihi_ice_params {
     double opening_angle_radius;  ///< the edge opening angle theta is measured on a circle of this fraction of l_c (or half the zone's chord if longer); default 0.075 [D]
     double steep_depth;           ///< m: a face whose full thickness comes into contact within a penetration h / tan(phi) below this is steep: it touches the full thickness at once, and a commit clears its whole overlap; default 0.5 [D]; 0 = none is
     double steep_contact_tolerance; ///< m: a steep face within this of the edge is in contact; default 0.01 [D]
+    double crushing_eccentricity; ///< eta: the horizontal crushing force acts eta h off the sheet's middle plane, and its moment bends the edge as a vertical load F_H eta h / (e^(-pi/4) l_c) would (Hetenyi), in [0, 0.5]; default 1/6 (the middle-third limit) [D]; 0 = only the vertical force bends
 } ihi_ice_params;
 
 /// Optional spatial variation of thickness and strength. It must be a function

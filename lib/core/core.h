@@ -13,6 +13,9 @@
 
 #define IHI__HIDDEN __attribute__((visibility("hidden")))
 #define IHI__PI 3.14159265358979323846
+/* e^(-pi/4): the largest bending moment in a floating strip under an edge load P is
+ * e^(-pi/4) l_c P (Hetenyi 1946) */
+#define IHI__HETENYI_K 0.45593812776599624
 /* gravity, m/s^2: 9.81, the value of the reference cases (Holtrop's worked example, l_c) */
 #define IHI__G 9.81
 #define IHI__MSG_CAP 512

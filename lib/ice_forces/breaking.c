@@ -92,19 +92,14 @@ static void *cache_array(const ihi_allocator *a, int32_t n, size_t size, int *fa
     return p;
 }
 
-/* The coverage samples: every second panel that does not face aft (behind the
- * ship is its own open channel). */
-static int is_sample(const ihi_waterline_node *w, int32_t i)
-{
-    return i % 2 == 0 && w[i].nx >= -0.5;
-}
+#define is_sample ihi__is_sample
 
 int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const ihi_hull *h)
 {
     memset(c, 0, sizeof *c);
     int32_t n = h->n_nodes, ns = 0;
     for (int32_t i = 0; i < n; i++)
-        ns += is_sample(h->nodes, i);
+        ns += is_sample(h->nodes, n, i);
     int fail = 0;
     c->n = n, c->ns = ns;
     c->nb = (n + IHI__BLOCK - 1) / IHI__BLOCK;
@@ -132,7 +127,7 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
         return IHI_ERR_NOMEM;
     }
     for (int32_t i = 0, j = 0; i < n; i++) {
-        c->sj[i] = is_sample(h->nodes, i) ? j : -1;
+        c->sj[i] = is_sample(h->nodes, n, i) ? j : -1;
         if (c->sj[i] >= 0)
             c->sp[j++] = i;
     }
@@ -356,6 +351,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     if (cache) {
         if (!cache->valid || cache->dc != Dc) { /* a new field (or params): all looked up */
             cache->blen = ihi__ice_buoyancy_length(hull);
+            cache->bottom = ihi__ice_bottom_length(hull);
             cache->ccos2 = ihi__ice_clearing_cos2(f, hull);
             cache->st = cache->sr = 0.0;
             cache->has_last = 0;
@@ -571,15 +567,18 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         zn->h = hsum / zlen;
         zn->area = area;
         double cx = 0.0, cy = 0.0, vn = 0.0, fv = 0.0, sf_sum = 0.0, ecx = 0.0, ecy = 0.0;
+        double fh_sum = 0.0; /* the horizontal normal forces, for the edge moment below */
+        /* the pressure-area law p = sigma_c (A / A_0)^ex over the zone's area (one pow a zone) */
+        double pa = pr->pressure_area_exponent != 0.0 && area > 0.0
+                        ? pow(area / pr->pressure_area_reference, pr->pressure_area_exponent)
+                        : 1.0;
         for (int32_t k = 0, i = zn->first; k < zn->count; k++, i = i + 1 == n ? 0 : i + 1) {
             ihi__node_tmp *t = &T[i];
             double sf = ihi__ice_strength_factor(f, t->px, t->py);
             if (!(sf > 0.0))
                 return IHI_ERR_CALLBACK;
             sf_sum += sf * t->area;
-            double p = d->crushing_strength * sf;
-            if (pr->pressure_area_exponent != 0.0 && area > 0.0)
-                p *= pow(area / pr->pressure_area_reference, pr->pressure_area_exponent);
+            double p = d->crushing_strength * sf * pa;
             /* relative velocity of the hull point against the (still) ice */
             double vx = s->u - s->r * w[i].y, vy = s->v + s->r * w[i].x;
             double vnorm = vx * w[i].nx + vy * w[i].ny, vt = vx * w[i].tx + vy * w[i].ty;
@@ -605,6 +604,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             t->fv = FV;
             t->vn = vnorm;
             fv += FV;
+            fh_sum += FH;
             cx += t->px * t->area;
             cy += t->py * t->area;
             if (failure) { /* where the panel's normal meets the edge, for the cusp's centre */
@@ -617,6 +617,15 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 out->max_penetration = t->d;
         }
         zn->fv = fv;
+        /* the load that bends the edge (docs/theory.md 11.3, "Steep and oblique contacts"): the
+         * vertical force, plus the moment of the horizontal crushing force about the sheet's
+         * middle plane, F_H e with e = eta h, as the edge load that gives the same largest
+         * bending moment in a floating strip (Hetenyi: M_max = e^(-pi/4) l_c P, so P = M / (e^(-pi/4) l_c)). A steep face,
+         * whose vertical force is nil, thereby fails once its zone is long enough */
+        double lcz = ihi__char_length(d->youngs_modulus, zn->h, d->poisson_ratio, d->water_density);
+        zn->fb = fv + (fh_sum > 0.0
+                           ? pr->crushing_eccentricity * zn->h / (IHI__HETENYI_K * lcz) * fh_sum
+                           : 0.0);
         if (area > 0.0) {
             zn->cx = cx / area, zn->cy = cy / area, zn->vn = vn / area;
             zn->ex = ecx / area, zn->ey = ecy / area;
@@ -638,7 +647,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         double pf_min = pf_pi * ihi__sq(pr->min_opening_angle / IHI__PI);
         /* theta decides only between the smallest and the largest capacity: a zone below the
          * smallest cannot fail, one above the largest fails whatever the angle */
-        if (failure == IHI__EVAL_QUERY || (failure && zn->fv >= pf_min && zn->fv < pf_pi)) {
+        if (failure == IHI__EVAL_QUERY || (failure && zn->fb >= pf_min && zn->fb < pf_pi)) {
             double gx, gy;
             double pc = ihi__channel_psi_grad(&f->ch, zn->cx, zn->cy, &gx, &gy, &lk);
             double gl = hypot(gx, gy);
@@ -651,15 +660,13 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
              * the cell (docs/validation.md, convergence) */
             int32_t ia = zn->first, ib = (zn->first + zn->count - 1) % n;
             double chx = T[ib].px - T[ia].px, chy = T[ib].py - T[ia].py;
-            double lcz = ihi__char_length(d->youngs_modulus, zn->h, d->poisson_ratio,
-                                          d->water_density);
             double rho = maxd(maxd(pr->opening_angle_radius * lcz, 1.5 * f->ch.c),
                               0.5 * sqrt(chx * chx + chy * chy));
             /* a commit needs only whether the zone fails: whether the count is at most the
              * largest that still fails, need - 1 (the capacity grows with the count) */
             int need = IHI__THETA_SAMPLES + 1; /* a query: the count itself */
             if (failure != IHI__EVAL_QUERY) {
-                double zf = zn->fv, amin = pr->min_opening_angle;
+                double zf = zn->fb, amin = pr->min_opening_angle;
                 int k = (int)(0.5 * IHI__THETA_SAMPLES * sqrt(zf / pf_pi)); /* a first guess */
                 k = k < 0 ? 0 : (k > IHI__THETA_SAMPLES ? IHI__THETA_SAMPLES : k);
                 while (k < IHI__THETA_SAMPLES && zf >= capacity_of(k + 1, pf_pi, amin))
@@ -680,7 +687,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             theta = pr->min_opening_angle;
         zn->theta = theta;
         zn->pf = pf_pi * ihi__sq(theta / IHI__PI);
-        zn->failing = decided >= 0 ? decided : failure && zn->fv >= zn->pf && zn->fv > 0.0;
+        zn->failing = decided >= 0 ? decided : failure && zn->fb >= zn->pf && zn->fb > 0.0;
         out->vertical_force += fv;
         if (zn->failing)
             out->failing_zones++;
@@ -695,17 +702,18 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
     int around = (pr->buoyancy || pr->clearing) && failure != IHI__EVAL_COMMIT; /* not needed */
     if (around && !cache) {
         for (int32_t i = 0; i < n; i++) {
-            if (!is_sample(w, i))
+            if (!is_sample(w, n, i))
                 continue;
             looked++;
             if (FL[i]) {
                 covered++; /* the panel itself is in ice */
+                FL[i] |= IHI__FL_COVERED;
                 continue;
             }
             double qx = w[i].x + Dc * w[i].nx, qy = w[i].y + Dc * w[i].ny;
             if (ihi__channel_psi(&f->ch, s->x0 + qx * c - qy * sn, s->y0 + qx * sn + qy * c,
                                  &lk) > 0.0)
-                covered++;
+                covered++, FL[i] |= IHI__FL_COVERED;
         }
     } else if (around) {
         looked = cache->ns;
@@ -730,6 +738,8 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                     /* every sample still where it was: inside ice, or in open water where only
                      * a panel in ice itself counts (added below from the contact list) */
                     covered += cache->nin[blk];
+                    for (unsigned m = cache->inm[blk]; m; m &= m - 1)
+                        FL[sp[blk * IHI__BLOCK + ihi__ctz64(m)]] |= IHI__FL_COVERED;
                     cache->qgb[blk] = now;
                     cache->skip[blk] = 1;
                 } else {
@@ -764,6 +774,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                     } else if (FL[i] || base_k < cache->kc[j]) {
                         /* in ice itself, or the sample still in open water */
                         covered += FL[i];
+                        FL[i] |= FL[i] ? IHI__FL_COVERED : 0;
                         if (base_k < cache->kc[j])
                             kmin = mind(kmin, cache->kc[j] + rs);
                         else
@@ -780,7 +791,9 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                         cache->ir[j] = psi > qslack ? mi : 0.0;
                         cache->qg[j] = now;
                         if (!(psi > qslack)) {
-                            covered += psi > 0.0 || FL[i];
+                            int cv = psi > 0.0 || FL[i];
+                            covered += cv;
+                            FL[i] |= cv ? IHI__FL_COVERED : 0;
                             if (psi < -qslack)
                                 kmin = mind(kmin, cache->kc[j] + rs);
                             else
@@ -789,6 +802,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                         }
                     }
                     covered++; /* inside ice */
+                    FL[i] |= IHI__FL_COVERED;
                     inm |= 1u << q, nin++;
                     kmin = mind(kmin, cache->ki[j] + rs);
                     double R = cache->ir[j];
@@ -810,7 +824,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             cache->flm[j / IHI__BLOCK] = 0;
             if (cache->skip[j / IHI__BLOCK] &&
                 !(cache->inm[j / IHI__BLOCK] >> (j % IHI__BLOCK) & 1u))
-                covered++;
+                covered++, FL[CL[k]] |= IHI__FL_COVERED;
         }
     }
     out->coverage = looked ? (double)covered / looked : 0.0;
@@ -820,9 +834,13 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
         hb = ihi__ice_thickness(f, bx, by);
         if (!(hb > 0.0))
             return IHI_ERR_CALLBACK;
-        if (pr->buoyancy) {
+        if (pr->buoyancy == IHI_ICE_BUOYANCY_LINDQVIST) {
             double blen = cache ? cache->blen : ihi__ice_buoyancy_length(hull);
             ihi__ice_buoyancy(f, hull, s, hb, out->coverage, blen, out->buoyancy);
+        } else if (pr->buoyancy == IHI_ICE_BUOYANCY_PANELS) {
+            double bl = cache ? cache->bottom : ihi__ice_bottom_length(hull);
+            if (ihi__ice_buoyancy_panels(f, hull, s, FL, bl, out->buoyancy) != IHI_OK)
+                return IHI_ERR_CALLBACK;
         }
         if (pr->clearing) {
             double ccos2 = cache ? cache->ccos2 : ihi__ice_clearing_cos2(f, hull);

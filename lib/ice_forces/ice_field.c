@@ -23,10 +23,10 @@ void ihi_ice_field_def_init(ihi_ice_field_def *d)
     ihi_ice_params *p = &d->params;
     p->bending_coefficient = 3.0;
     /* cusp radii drawn uniformly from +-50 % about C_l l_c: identical cusps lock the breaking
-     * pattern into resonant modes of the hull's panel layout; drawn ones do not. C_l = 0.35 puts
+     * pattern into resonant modes of the hull's panel layout; drawn ones do not. C_l = 0.375 puts
      * the Agulhas II preset, the one hull with published bow angles, halfway between Lindqvist
      * and Riska; the other presets are out of sample (docs/theory.md 11.3, validation.md 5) */
-    p->cusp_length_coefficient = 0.35;
+    p->cusp_length_coefficient = 0.375;
     p->cusp_speed_coefficient = 0.0;
     p->cusp_scatter = 0.5;
     p->bending_speed_coefficient = 1.4;
@@ -36,10 +36,14 @@ void ihi_ice_field_def_init(ihi_ice_field_def *d)
     p->steep_contact_tolerance = 0.01;
     p->cusp_min_fraction = 0.05;
     p->cusp_max_fraction = 1.0;
-    p->pressure_area_reference = 0.05 * 0.05;
+    /* the pressure-area law on a zone's area, p = sigma_c (A / 1 m^2)^-0.1 (docs/theory.md 11.2) */
+    p->pressure_area_exponent = -0.1;
+    p->pressure_area_reference = 1.0;
+    /* the crushing force's moment bends the edge: steep faces fail (docs/theory.md 11.3) */
+    p->crushing_eccentricity = 1.0 / 6.0;
     p->min_opening_angle = IHI__PI / 6.0;
     p->friction_speed_floor = 1e-3;
-    p->buoyancy = 1;
+    p->buoyancy = IHI_ICE_BUOYANCY_PANELS;
     p->clearing = 1;
     p->clearing_added_mass = 1.0;
     p->clearing_drag = 1.0;
@@ -89,6 +93,7 @@ static const ihi__field ice_fields[] = {
     IHI__FIELD_IN(ihi_ice_field_def, params.opening_angle_radius, 0.0, 1.0),
     IHI__FIELD_IN(ihi_ice_field_def, params.steep_depth, 0.0, 100.0),
     IHI__FIELD_IN(ihi_ice_field_def, params.steep_contact_tolerance, 0.0, 1.0),
+    IHI__FIELD_IN(ihi_ice_field_def, params.crushing_eccentricity, 0.0, 0.5),
 };
 
 static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
@@ -174,6 +179,14 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
                          "params.cusp_max_fraction %g is below cusp_min_fraction %g",
                          p->cusp_max_fraction, p->cusp_min_fraction);
     TRY(ihi__check_range(m, c, "params.cusp_scatter", p->cusp_scatter, 0.0, 1.0, 0, 1));
+    if (p->buoyancy < IHI_ICE_BUOYANCY_OFF || p->buoyancy > IHI_ICE_BUOYANCY_LINDQVIST)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                         "params.buoyancy %d is not IHI_ICE_BUOYANCY_OFF (0), _PANELS (1) or "
+                         "_LINDQVIST (2)",
+                         (int)p->buoyancy);
+    if (p->clearing != 0 && p->clearing != 1)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "params.clearing %d is not 0 (off) or 1 (on)",
+                         (int)p->clearing);
     TRY(ihi__check_range(m, c, "params.pressure_area_exponent", p->pressure_area_exponent, -1.0,
                          0.0, 0, 0));
     TRY(ihi__check_positive(m, c, "params.pressure_area_reference", p->pressure_area_reference));
@@ -573,7 +586,7 @@ static int32_t field_query(ihi_ice_field *f, const ihi_hull *hull, const ihi_sta
             ihi_ice_node *o = &nodes[i];
             memset(o, 0, sizeof *o);
             o->x0 = t->px, o->y0 = t->py;
-            o->contact = f->flag[i];
+            o->contact = f->flag[i] & 1;
             o->zone = t->zone;
             o->penetration = t->d;
             o->area = t->area;

@@ -64,9 +64,31 @@ typedef struct ihi__node_tmp {
     int32_t zone;
 } ihi__node_tmp;
 
+/* The coverage samples: every second panel that does not face aft (behind the ship is its own
+ * open channel), counted from the stern on either side, so that the samples are each other's
+ * mirror images (panel i mirrors panel n - 1 - i, waterline.c). */
+static inline int32_t ihi__sample_rank(int32_t n, int32_t i) { return i < n / 2 ? i : n - 1 - i; }
+static inline int ihi__is_sample(const ihi_waterline_node *w, int32_t n, int32_t i)
+{
+    return ihi__sample_rank(n, i) % 2 == 0 && w[i].nx >= -0.5;
+}
+/* The waterline length a sample stands for: its panel and the next one towards the stem, unless
+ * that one is a sample itself (at the stem) or faces aft. */
+static inline double ihi__sample_length(const ihi_waterline_node *w, int32_t n, int32_t i)
+{
+    int32_t p = i < n / 2 ? i + 1 : i - 1;
+    if (p < 0 || p >= n || ihi__sample_rank(n, p) % 2 == 0 || w[p].nx < -0.5)
+        return w[i].length;
+    return w[i].length + w[p].length;
+}
+
+/* a coverage sample with ice around it (bit of ihi_ice_field.flag) */
+#define IHI__FL_COVERED 2
+
 typedef struct ihi__zone {
     int32_t first, count; /* panels first .. first + count - 1 (mod n) */
     double area, fv, pf, cx, cy, vn, h, theta;
+    double fb; /* the load that bends the edge: fv and the edge moment of the crushing force */
     double ex, ey; /* the contact point on the edge: the area-weighted mean of the points where
                     * the panels' normals meet it (set when failure is decided) */
     int32_t failing;
@@ -102,7 +124,7 @@ struct ihi_ice_field {
     atomic_int frozen;      /* > 0 while a run's observer runs: no steps or commits */
     /* scratch of one evaluation (the field is used by one thread at a time) */
     ihi__node_tmp *tmp;
-    uint8_t *flag;          /* contact flag per panel (scratch) */
+    uint8_t *flag;          /* per panel (scratch): 1 in contact, | IHI__FL_COVERED with ice around */
     int32_t *clist;         /* the panels in contact, ascending (scratch) */
     ihi__zone *zones;
     ihi__shape *shapes;  /* pending shapes of a commit */
@@ -148,6 +170,7 @@ typedef struct ihi__panel_cache {
     double st, sr;        /* odometers: path length of midship, total heading change */
     double dc;            /* coverage distance the sample radii were made for */
     double blen, ccos2;   /* the hull's buoyancy length and clearing cos^2 (set per call) */
+    double bottom;        /* the length of flat bottom under the broken ice (Lindqvist) */
     double *r, *k;        /* panels: distance from midship, open-water deadline */
     int32_t nb;           /* blocks of IHI__BLOCK consecutive panels */
     double *kb, *br;      /* per block: smallest deadline, largest r */
@@ -256,6 +279,12 @@ IHI__HIDDEN double ihi__char_length(double E, double h, double nu, double rho_w)
  * Their terms of the hull alone (the buoyancy's friction length, and cos^2 of
  * the bounded stem angle the clearing uses) are computed once per call. */
 IHI__HIDDEN double ihi__ice_buoyancy_length(const ihi_hull *h);
+IHI__HIDDEN double ihi__ice_bottom_length(const ihi_hull *h);
+/* the buoyancy of the broken ice panel by panel, on the panels flagged IHI__FL_COVERED;
+ * IHI_ERR_CALLBACK when a thickness_fn value is refused */
+IHI__HIDDEN int32_t ihi__ice_buoyancy_panels(const ihi_ice_field *f, const ihi_hull *h,
+                                             const ihi_state *s, const uint8_t *flag,
+                                             double bottom, double out[3]);
 IHI__HIDDEN double ihi__ice_clearing_cos2(const ihi_ice_field *f, const ihi_hull *h);
 IHI__HIDDEN void ihi__ice_buoyancy(const ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
                                    double thickness, double coverage, double len, double out[3]);

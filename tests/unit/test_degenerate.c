@@ -104,7 +104,7 @@ static void stalls_in_ice_too_thick(void **state)
     assert_true(fabs(st.u) < 0.1);       /* stalled */
     assert_true(umin > -0.1);            /* crushing is plastic: the ice does not push it back */
     assert_true(st.x0 - x60 < 5.0);      /* the last 30 s get it nowhere (first, while it has way
-                                          * on, it may break a few cusps of 0.35 l_c = 14 m) */
+                                          * on, it may break a few cusps of 0.375 l_c = 15 m) */
     ihi_ice_field_destroy(f);
     ihi_ship_destroy(s);
     ihi_hull_destroy(h);

@@ -65,10 +65,9 @@ static void characteristic_length(void **state)
     ihi_ice_field_destroy(f);
 }
 
-static void straight_edge_vertical_face(void **state)
+/* a box hull, 100 x 20 m, draft 7 m, with a vertical bow face 20 m wide at x = 50 m */
+static ihi_hull *box_hull(void)
 {
-    (void)state;
-    /* a box hull: vertical bow face 20 m wide */
     double x[] = {-50.0, 50.0}, y[] = {10.0, 10.0}, s[] = {deg(90), deg(90)};
     ihi_hull_def hd;
     ihi_hull_def_init(&hd);
@@ -79,10 +78,23 @@ static void straight_edge_vertical_face(void **state)
     hd.node_spacing = 1.0;
     ihi_hull *h;
     ASSERT_OK(ihi_hull_create(&hd, &h));
+    return h;
+}
+
+/* ice of thickness h whose straight edge lies 0.3 m inside the box's bow face (x = 50 m) */
+static void box_ice_def(ihi_ice_field_def *fd, double h)
+{
+    ice_def(fd, h);
+    fd->extent = IHI_ICE_HALF_PLANE;
+    fd->edge_x = 49.7;
+}
+
+static void straight_edge_vertical_face(void **state)
+{
+    (void)state;
+    ihi_hull *h = box_hull(); /* a vertical bow face 20 m wide */
     ihi_ice_field_def fd;
-    ice_def(&fd, 0.5);
-    fd.extent = IHI_ICE_HALF_PLANE;
-    fd.edge_x = 49.7; /* the bow face at x = 50 is 0.3 m into the ice */
+    box_ice_def(&fd, 0.5);
     fd.params.buoyancy = 0, fd.params.clearing = 0;
     ihi_ice_field *f = field_from(&fd);
     ihi_state st = {.u = 1.0};
@@ -90,12 +102,17 @@ static void straight_edge_vertical_face(void **state)
     int32_t n = ihi_hull_waterline_count(h);
     ihi_ice_node *nodes = calloc((size_t)n, sizeof *nodes);
     ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, nodes, n));
-    /* pure crushing over the full thickness: X = -sigma_c h B, nothing else */
-    ASSERT_REL(fr.breaking[0], -1.28e6 * 0.5 * 20.0, 1e-9);
+    /* pure crushing over the full thickness: X = -p h B, nothing else, at the pressure of the
+     * pressure-area law over the zone's area h B */
+    const double A = 0.5 * 20.0;
+    const double p = 1.28e6 * pow(A / fd.params.pressure_area_reference,
+                                  fd.params.pressure_area_exponent);
+    ASSERT_REL(p, 1.28e6 * pow(10.0, -0.1), 1e-12); /* the defaults: (10 m^2 / 1 m^2)^-0.1 */
+    ASSERT_REL(fr.breaking[0], -p * A, 1e-9);
     ASSERT_NEAR(fr.breaking[1], 0.0, 1e-6);
     ASSERT_NEAR(fr.breaking[2], 0.0, 1e-4);
     ASSERT_NEAR(fr.vertical_force, 0.0, 1e-6 * 1.28e6 * 10.0); /* F_V = F_cr cos(90 deg) */
-    assert_int_equal(fr.failing_zones, 0);                   /* so no bending failure */
+    assert_int_equal(fr.failing_zones, 0); /* its edge moment is below the capacity */
     assert_int_equal(fr.zones, 1);
     ASSERT_NEAR(fr.max_penetration, 0.3, 1e-3);
     ASSERT_REL(fr.contact_area, 0.5 * 20.0, 1e-9);
@@ -112,10 +129,10 @@ static void straight_edge_vertical_face(void **state)
     ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, nodes, n));
     assert_int_equal(fr.contact_nodes, 20);
     ASSERT_NEAR(fr.max_penetration, 0.0, 2e-3);
-    ASSERT_REL(fr.breaking[0], -1.28e6 * 0.5 * 20.0, 1e-9);
+    ASSERT_REL(fr.breaking[0], -p * A, 1e-9);
     st.u = 0.5 * fd.params.crushing_gate_speed; /* below the gate speed: half of it */
     ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, NULL, 0));
-    ASSERT_REL(fr.breaking[0], -0.5 * 1.28e6 * 0.5 * 20.0, 1e-9);
+    ASSERT_REL(fr.breaking[0], -0.5 * p * A, 1e-9);
     const double us[2] = {0.0, -1.0};
     for (int k = 0; k < 2; k++) {
         st.u = us[k];
@@ -148,8 +165,11 @@ static void symmetric_straight_run(void **state)
     ASSERT_OK(ihi_captive_run(h, f, &cd, &r));
     assert_true(r.breaks > 100);
     assert_true(r.mean[0] < -1e5);
-    ASSERT_NEAR(r.mean[1], 0.0, 1e-6 * fabs(r.mean[0]));
-    ASSERT_NEAR(r.mean[2], 0.0, 1e-6 * fabs(r.mean[0]) * 121.6);
+    /* to 2e-5: the pressure-area law acts on a zone's area, and a panel at the very edge of the
+     * ice (psi within rounding of 0) can join two zones on one side and not on the other, as
+     * the mirrored lookups round; a mirrored panel missing would give 1e-2 */
+    ASSERT_NEAR(r.mean[1], 0.0, 2e-5 * fabs(r.mean[0]));
+    ASSERT_NEAR(r.mean[2], 0.0, 2e-5 * fabs(r.mean[0]) * 121.6);
     ihi_ice_field_destroy(f);
     /* drawn cusps (the default): no mean sway force or yaw moment within the reported
      * uncertainty. The 95 % interval holds 0 for most seeds, and is a small part of the
@@ -383,6 +403,113 @@ static void regressions_hand_computed(void **state)
                   IHI_ERR_NOT_FINITE);
 }
 
+/* A vertical face has no vertical force, but its crushing force, eta h off the middle plane,
+ * bends the edge as the vertical edge load F_H eta h / (e^(-pi/4) l_c) would (Hetenyi's floating
+ * strip): the zone fails once that reaches the capacity, and only then. */
+static void steep_face_fails_by_its_edge_moment(void **state)
+{
+    (void)state;
+    ihi_hull *h = box_hull();
+    const double hi = 0.5;
+    ihi_ice_field_def fd;
+    box_ice_def(&fd, hi);
+    fd.params.buoyancy = 0, fd.params.clearing = 0;
+    fd.params.crushing_eccentricity = 0.0;
+    ihi_ice_field *f = field_from(&fd);
+    ihi_state st = {.u = 1.0};
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    int32_t n = ihi_hull_waterline_count(h);
+    ihi_ice_node *nodes = calloc((size_t)n, sizeof *nodes);
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, nodes, n));
+    assert_int_equal(fr.zones, 1);
+    assert_int_equal(fr.failing_zones, 0); /* eta = 0: only the vertical force, nil, bends */
+    double pf = 0.0;
+    for (int32_t i = 0; i < n; i++)
+        if (nodes[i].contact)
+            pf = nodes[i].capacity;
+    /* the capacity of a straight edge: C_f sigma_f h^2 (1 + C_dyn v_n / sqrt(g h)) */
+    ASSERT_REL(pf, 3.0 * 500e3 * hi * hi * (1.0 + 1.4 * 1.0 / sqrt(9.81 * hi)), 1e-9);
+    double lc;
+    ASSERT_OK(ihi_ice_characteristic_length(5e9, hi, 0.3, 1025.0, &lc));
+    const double FH = -fr.breaking[0]; /* all of it normal to the face */
+    const double eta_fail = pf * exp(-3.14159265358979323846 / 4.0) * lc / (FH * hi);
+    assert_true(eta_fail > 0.1 && eta_fail < 0.5);
+    ihi_ice_field_destroy(f);
+    const double etas[2] = {0.98 * eta_fail, 1.02 * eta_fail};
+    for (int k = 0; k < 2; k++) {
+        fd.params.crushing_eccentricity = etas[k];
+        f = field_from(&fd);
+        ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, NULL, 0));
+        assert_int_equal(fr.failing_zones, k);
+        ASSERT_REL(-fr.breaking[0], FH, 1e-12); /* the moment bends; it adds no force */
+        ihi_ice_field_destroy(f);
+    }
+    free(nodes);
+    ihi_hull_destroy(h);
+}
+
+/* Buoyancy by panel on the box: the advancing bow face, its ice around it, takes
+ * p_b = (rho_w - rho_i) g h over its projection B T and the friction on it; the ice it sends
+ * under the flat bottom (B wide, over 0.7 L less the bow) rubs there. Nothing in
+ * sway or yaw, nothing at rest, and nothing astern, where the bow pushes no ice down. */
+static void buoyancy_by_panel_on_a_box_bow(void **state)
+{
+    (void)state;
+    ihi_hull *h = box_hull();
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    const double hi = 0.5, mu = 0.15;
+    ihi_ice_field_def fd;
+    box_ice_def(&fd, hi);
+    fd.params.clearing = 0;
+    ihi_ice_field *f = field_from(&fd);
+    ihi_state st = {.u = 1.0};
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, NULL, 0));
+    const double pb = (1025.0 - 900.0) * 9.81 * hi;
+    const double face = pb * 20.0 * 7.0;                 /* p_b B T */
+    /* the bottom length is Lindqvist's: 0.7 L less the bow, T / tan(phi) + B / (4 tan(alpha)) */
+    const double lb = 0.7 * p.lwl - p.draft_mean / tan(p.stem_angle) -
+                      p.beam / (4.0 * tan(p.half_entrance_angle));
+    assert_true(lb > 0.65 * p.lwl); /* a box: almost no bow */
+    const double bottom = mu * pb * 20.0 * lb; /* mu p_b B L_b */
+    const double vf = fd.params.friction_speed_floor, dir = 1.0 / sqrt(1.0 + vf * vf);
+    ASSERT_REL(-fr.buoyancy[0], (face * (1.0 + mu) + bottom) * dir, 1e-6);
+    ASSERT_NEAR(fr.buoyancy[1], 0.0, 1e-9 * face);
+    ASSERT_NEAR(fr.buoyancy[2], 0.0, 1e-9 * face * 50.0);
+    /* twice the thickness, twice the term */
+    ihi_ice_field_destroy(f);
+    box_ice_def(&fd, 2.0 * hi);
+    fd.params.clearing = 0;
+    f = field_from(&fd);
+    ihi_ice_forces f2 = {.struct_size = sizeof f2};
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &f2, NULL, 0));
+    ASSERT_REL(f2.buoyancy[0], 2.0 * fr.buoyancy[0], 1e-9);
+    /* at rest and astern: none */
+    const double us[2] = {0.0, -1.0};
+    for (int k = 0; k < 2; k++) {
+        st.u = us[k];
+        ASSERT_OK(ihi_ice_field_query(f, h, &st, &f2, NULL, 0));
+        ASSERT_NEAR(f2.buoyancy[0], 0.0, 1e-12);
+        ASSERT_NEAR(f2.buoyancy[1], 0.0, 1e-12);
+    }
+    /* Lindqvist's regression instead: his closed form times the coverage */
+    ihi_ice_field_destroy(f);
+    box_ice_def(&fd, hi);
+    fd.params.clearing = 0;
+    fd.params.buoyancy = IHI_ICE_BUOYANCY_LINDQVIST;
+    f = field_from(&fd);
+    st.u = 1.0;
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &f2, NULL, 0));
+    assert_true(f2.buoyancy[0] < 0.0 && f2.buoyancy[0] != fr.buoyancy[0]);
+    fd.params.buoyancy = 3;
+    ihi_ice_field *bad = NULL;
+    ASSERT_STATUS(ihi_ice_field_create(&fd, &bad), IHI_ERR_OUT_OF_RANGE);
+    assert_null(bad);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
 static void buoyancy_reproduces_lindqvist_submersion(void **state)
 {
     (void)state;
@@ -392,6 +519,7 @@ static void buoyancy_reproduces_lindqvist_submersion(void **state)
     ihi_ice_field_def fd;
     ice_def(&fd, 0.5);
     fd.params.clearing = 0;
+    fd.params.buoyancy = IHI_ICE_BUOYANCY_LINDQVIST;
     /* a pre-broken channel exactly as wide as the hull plus a little: ice all around, no contact */
     double cx[] = {-500.0, 500.0}, cy[] = {0.0, 0.0};
     fd.channel_x = cx, fd.channel_y = cy, fd.channel_points = 2, fd.channel_width = 22.6;
@@ -550,6 +678,8 @@ int main(void)
         cmocka_unit_test(cost_independent_of_channel_length),
         cmocka_unit_test(regressions_hand_computed),
         cmocka_unit_test(buoyancy_reproduces_lindqvist_submersion),
+        cmocka_unit_test(steep_face_fails_by_its_edge_moment),
+        cmocka_unit_test(buoyancy_by_panel_on_a_box_bow),
         cmocka_unit_test(determinism_and_variation),
         cmocka_unit_test(field_def_validation),
     };
