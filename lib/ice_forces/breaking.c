@@ -108,6 +108,7 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
     c->r = cache_array(a, n, D, &fail), c->k = cache_array(a, n, D, &fail);
     c->kb = cache_array(a, c->nb, D, &fail), c->br = cache_array(a, c->nb, D, &fail);
     c->sp = cache_array(a, ns, sizeof(int32_t), &fail);
+    c->sab = cache_array(a, 2 * ns, D, &fail);
     c->rc = cache_array(a, ns, D, &fail), c->kc = cache_array(a, ns, D, &fail);
     c->ki = cache_array(a, ns, D, &fail), c->ix = cache_array(a, ns, D, &fail);
     c->iy = cache_array(a, ns, D, &fail), c->ir = cache_array(a, ns, D, &fail);
@@ -122,14 +123,27 @@ int32_t ihi__panel_cache_init(ihi__panel_cache *c, const ihi_allocator *a, const
     c->sj = cache_array(a, n, sizeof(int32_t), &fail);
     c->qgb = cache_array(a, c->nsb, sizeof(uint32_t), &fail);
     c->ext = cache_array(a, 6 * c->nb, D, &fail);
+    c->sext = cache_array(a, 6 * c->nsb, D, &fail);
+    c->bco = cache_array(a, IHI__BUOY_COEFS * c->nsb, D, &fail);
+    c->cvm = cache_array(a, c->nsb, sizeof(uint32_t), &fail);
+    c->swt = cache_array(a, IHI__BUOY_WEIGHTS * ns, D, &fail);
+    c->bsm = cache_array(a, c->nsb, sizeof(uint32_t), &fail);
     if (fail) {
         ihi__panel_cache_free(c, a);
         return IHI_ERR_NOMEM;
     }
     for (int32_t i = 0, j = 0; i < n; i++) {
         c->sj[i] = is_sample(h->nodes, n, i) ? j : -1;
-        if (c->sj[i] >= 0)
+        if (c->sj[i] >= 0) {
+            ihi__ice_sample_areas(h, i, &c->sab[2 * j]);
+            ihi__ice_sample_weights(h, i, &c->swt[IHI__BUOY_WEIGHTS * j]);
             c->sp[j++] = i;
+        }
+    }
+    for (int32_t b = 0; b < c->nsb; b++) {
+        int32_t j0 = b * IHI__BLOCK, m = ns - j0 < IHI__BLOCK ? ns - j0 : IHI__BLOCK;
+        ihi__block_extremes(h->nodes, c->sp + j0, m, &c->sext[6 * b]);
+        c->cvm[b] = 0, c->bsm[b] = UINT32_MAX; /* no sums formed yet */
     }
     for (int32_t i = 0; i < n; i++)
         c->r[i] = sqrt(h->nodes[i].x * h->nodes[i].x + h->nodes[i].y * h->nodes[i].y);
@@ -168,6 +182,7 @@ void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
     ihi__free(a, c->r, bn * D), ihi__free(a, c->k, bn * D);
     ihi__free(a, c->kb, bb * D), ihi__free(a, c->br, bb * D);
     ihi__free(a, c->sp, bs * sizeof(int32_t));
+    ihi__free(a, c->sab, 2 * bs * D);
     ihi__free(a, c->rc, bs * D), ihi__free(a, c->kc, bs * D), ihi__free(a, c->ki, bs * D);
     ihi__free(a, c->ix, bs * D), ihi__free(a, c->iy, bs * D), ihi__free(a, c->ir, bs * D);
     ihi__free(a, c->qg, bs * sizeof(uint32_t));
@@ -178,7 +193,22 @@ void ihi__panel_cache_free(ihi__panel_cache *c, const ihi_allocator *a)
     ihi__free(a, c->nin, bsb * sizeof(int32_t)), ihi__free(a, c->skip, bsb);
     ihi__free(a, c->sj, bn * sizeof(int32_t));
     ihi__free(a, c->ext, 6 * bb * D);
+    ihi__free(a, c->sext, 6 * bsb * D), ihi__free(a, c->bco, IHI__BUOY_COEFS * bsb * D);
+    ihi__free(a, c->cvm, bsb * sizeof(uint32_t)), ihi__free(a, c->bsm, bsb * sizeof(uint32_t));
+    ihi__free(a, c->swt, IHI__BUOY_WEIGHTS * bs * D);
     memset(c, 0, sizeof *c);
+}
+
+void ihi__block_extremes(const ihi_waterline_node *w, const int32_t *idx, int32_t m, double e[6])
+{
+    e[0] = e[2] = e[4] = INFINITY, e[1] = e[3] = e[5] = -INFINITY;
+    for (int32_t k = 0; k < m; k++) {
+        const ihi_waterline_node *wi = &w[idx[k]];
+        double arm = wi->x * wi->ny - wi->y * wi->nx;
+        e[0] = fmin(e[0], wi->nx), e[1] = fmax(e[1], wi->nx);
+        e[2] = fmin(e[2], wi->ny), e[3] = fmax(e[3], wi->ny);
+        e[4] = fmin(e[4], arm), e[5] = fmax(e[5], arm);
+    }
 }
 
 static inline double mind(double a, double b) { return a < b ? a : b; }
@@ -564,7 +594,9 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             hsum += h * w[i].length;
             zlen += w[i].length;
         }
-        zn->h = hsum / zlen;
+        /* a uniform sheet's zones are at its thickness exactly (and its l_c is the field's) */
+        const int uniform = !d->thickness_fn && !f->grid_copy;
+        zn->h = uniform ? d->thickness : hsum / zlen;
         zn->area = area;
         double cx = 0.0, cy = 0.0, vn = 0.0, fv = 0.0, sf_sum = 0.0, ecx = 0.0, ecy = 0.0;
         double fh_sum = 0.0; /* the horizontal normal forces, for the edge moment below */
@@ -622,7 +654,9 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
          * middle plane, F_H e with e = eta h, as the edge load that gives the same largest
          * bending moment in a floating strip (Hetenyi: M_max = e^(-pi/4) l_c P, so P = M / (e^(-pi/4) l_c)). A steep face,
          * whose vertical force is nil, thereby fails once its zone is long enough */
-        double lcz = ihi__char_length(d->youngs_modulus, zn->h, d->poisson_ratio, d->water_density);
+        double lcz = uniform ? f->lc
+                             : ihi__char_length(d->youngs_modulus, zn->h, d->poisson_ratio,
+                                                d->water_density);
         zn->fb = fv + (fh_sum > 0.0
                            ? pr->crushing_eccentricity * zn->h / (IHI__HETENYI_K * lcz) * fh_sum
                            : 0.0);
@@ -738,8 +772,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                     /* every sample still where it was: inside ice, or in open water where only
                      * a panel in ice itself counts (added below from the contact list) */
                     covered += cache->nin[blk];
-                    for (unsigned m = cache->inm[blk]; m; m &= m - 1)
-                        FL[sp[blk * IHI__BLOCK + ihi__ctz64(m)]] |= IHI__FL_COVERED;
+                    cache->cvm[blk] = cache->inm[blk] | cache->flm[blk];
                     cache->qgb[blk] = now;
                     cache->skip[blk] = 1;
                 } else {
@@ -751,7 +784,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                 cache->skip[blk] = 0;
                 int32_t nq = j0 + IHI__BLOCK < cache->ns ? IHI__BLOCK : cache->ns - j0;
                 double kmin = INFINITY, bb[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
-                unsigned inm_was = cache->inm[blk], inm = 0, unk = 0;
+                unsigned inm_was = cache->inm[blk], inm = 0, unk = 0, cvm = 0;
                 uint32_t qgb = cache->qgb[blk];
                 int32_t nin = 0;
                 for (int32_t q = 0; q < nq; q++) {
@@ -774,7 +807,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                     } else if (FL[i] || base_k < cache->kc[j]) {
                         /* in ice itself, or the sample still in open water */
                         covered += FL[i];
-                        FL[i] |= FL[i] ? IHI__FL_COVERED : 0;
+                        cvm |= (unsigned)FL[i] << q;
                         if (base_k < cache->kc[j])
                             kmin = mind(kmin, cache->kc[j] + rs);
                         else
@@ -793,7 +826,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                         if (!(psi > qslack)) {
                             int cv = psi > 0.0 || FL[i];
                             covered += cv;
-                            FL[i] |= cv ? IHI__FL_COVERED : 0;
+                            cvm |= (unsigned)cv << q;
                             if (psi < -qslack)
                                 kmin = mind(kmin, cache->kc[j] + rs);
                             else
@@ -802,7 +835,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                         }
                     }
                     covered++; /* inside ice */
-                    FL[i] |= IHI__FL_COVERED;
+                    cvm |= 1u << q;
                     inm |= 1u << q, nin++;
                     kmin = mind(kmin, cache->ki[j] + rs);
                     double R = cache->ir[j];
@@ -810,6 +843,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
                     bb[2] = maxd(bb[2], cache->ix[j] + R), bb[3] = maxd(bb[3], cache->iy[j] + R);
                 }
                 cache->kbs[blk] = kmin;
+                cache->cvm[blk] = cvm;
                 cache->inm[blk] = inm;
                 cache->unk[blk] = unk;
                 cache->nin[blk] = nin;
@@ -824,7 +858,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             cache->flm[j / IHI__BLOCK] = 0;
             if (cache->skip[j / IHI__BLOCK] &&
                 !(cache->inm[j / IHI__BLOCK] >> (j % IHI__BLOCK) & 1u))
-                covered++, FL[CL[k]] |= IHI__FL_COVERED;
+                covered++;
         }
     }
     out->coverage = looked ? (double)covered / looked : 0.0;
@@ -839,7 +873,7 @@ int32_t ihi__ice_evaluate(const ihi_ice_field *f, const ihi_hull *hull, const ih
             ihi__ice_buoyancy(f, hull, s, hb, out->coverage, blen, out->buoyancy);
         } else if (pr->buoyancy == IHI_ICE_BUOYANCY_PANELS) {
             double bl = cache ? cache->bottom : ihi__ice_bottom_length(hull);
-            if (ihi__ice_buoyancy_panels(f, hull, s, FL, bl, out->buoyancy) != IHI_OK)
+            if (ihi__ice_buoyancy_panels(f, hull, s, cache, FL, bl, out->buoyancy) != IHI_OK)
                 return IHI_ERR_CALLBACK;
         }
         if (pr->clearing) {

@@ -176,6 +176,8 @@ typedef struct ihi__panel_cache {
     double *kb, *br;      /* per block: smallest deadline, largest r */
     int32_t ns, nsb;      /* coverage samples, and their blocks */
     int32_t *sp;          /* the panel of each sample */
+    double *sab;          /* per sample: its face's projected and wetted areas per metre of
+                           * draft over T, l and l / max(sin(phi), sin 10 deg) (buoyancy) */
     double *rc, *kc, *ki; /* samples: distance from midship, open-water and in-ice deadlines */
     double *ix, *iy, *ir; /* the disc an in-ice sample can reach before its deadline */
     uint32_t *qg;         /* the field's version when the sample was looked up */
@@ -191,6 +193,12 @@ typedef struct ihi__panel_cache {
     uint8_t *skip;        /* ... skipped in this evaluation (scratch) */
     int32_t *sj;          /* per panel: its sample, or -1 */
     double *ext;          /* per block of panels: min and max of n_x, n_y and x n_y - y n_x */
+    /* buoyancy by panel, per block of samples: the same extremes over its samples, which are
+     * covered now (set by the coverage, a bit each), and the sums of the covered weights
+     * (IHI__BUOY_COEFS, ihi__ice_buoyancy_panels) for the mask bsm they were formed for */
+    double *sext, *bco;
+    uint32_t *cvm, *bsm;
+    double *swt; /* per sample: its weights (IHI__BUOY_WEIGHTS) */
     /* cos and sin of the last heading asked for (a stage's derivative, its ice forces and a
      * commit's shapes all want them at the same heading) */
     int32_t trig_ok;
@@ -280,11 +288,22 @@ IHI__HIDDEN double ihi__char_length(double E, double h, double nu, double rho_w)
  * the bounded stem angle the clearing uses) are computed once per call. */
 IHI__HIDDEN double ihi__ice_buoyancy_length(const ihi_hull *h);
 IHI__HIDDEN double ihi__ice_bottom_length(const ihi_hull *h);
-/* the buoyancy of the broken ice panel by panel, on the panels flagged IHI__FL_COVERED;
- * IHI_ERR_CALLBACK when a thickness_fn value is refused */
+/* the buoyancy of the broken ice panel by panel, on the covered samples: with a cache its
+ * blocks' masks (cvm), without one the samples flagged IHI__FL_COVERED, which give the same
+ * bits; IHI_ERR_CALLBACK when a thickness_fn value is refused */
+struct ihi__panel_cache;
 IHI__HIDDEN int32_t ihi__ice_buoyancy_panels(const ihi_ice_field *f, const ihi_hull *h,
-                                             const ihi_state *s, const uint8_t *flag,
-                                             double bottom, double out[3]);
+                                             const ihi_state *s, struct ihi__panel_cache *c,
+                                             const uint8_t *flag, double bottom, double out[3]);
+/* a sample's l and l / max(sin(phi), sin 10 deg) (see ihi__ice_buoyancy_panels) */
+IHI__HIDDEN void ihi__ice_sample_areas(const ihi_hull *h, int32_t i, double ab[2]);
+/* min and max of n_x, n_y and x n_y - y n_x over the panels idx[0 .. m) */
+IHI__HIDDEN void ihi__block_extremes(const ihi_waterline_node *w, const int32_t *idx, int32_t m,
+                                     double e[6]);
+#define IHI__BUOY_COEFS 32 /* 8 sums when every sample is past the gate, 3 x 8 below it */
+#define IHI__BUOY_WEIGHTS 8 /* a sample's weights in those sums */
+IHI__HIDDEN void ihi__ice_sample_weights(const ihi_hull *h, int32_t i,
+                                         double wt[IHI__BUOY_WEIGHTS]);
 IHI__HIDDEN double ihi__ice_clearing_cos2(const ihi_ice_field *f, const ihi_hull *h);
 IHI__HIDDEN void ihi__ice_buoyancy(const ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
                                    double thickness, double coverage, double len, double out[3]);
