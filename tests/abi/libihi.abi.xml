@@ -1,4 +1,4 @@
-<abi-corpus version='2.1' architecture='elf-amd-x86_64' soname='libihi.so.1'>
+<abi-corpus version='2.1' architecture='elf-amd-x86_64' soname='libihi.so.2'>
   <elf-needed>
     <dependency name='libm.so.6'/>
     <dependency name='libc.so.6'/>
@@ -63,110 +63,110 @@
     <elf-symbol name='ihi_version_number' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_version_string' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
   </elf-function-symbols>
-  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <type-decl name='long long int' size-in-bits='64' id='type-id-1'/>
-    <class-decl name='ihi_captive_def' size-in-bits='1216' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='240' column='1' id='type-id-2'>
+    <class-decl name='ihi_captive_def' size-in-bits='1216' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='248' column='1' id='type-id-2'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='241' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='249' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='242' column='1'/>
+        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='250' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='243' column='1'/>
+        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='251' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='244' column='1'/>
+        <var-decl name='amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='252' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='yaw_amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='245' column='1'/>
+        <var-decl name='yaw_amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='period' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='246' column='1'/>
+        <var-decl name='period' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='254' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='247' column='1'/>
+        <var-decl name='radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='255' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='248' column='1'/>
+        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='256' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='248' column='1'/>
+        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='256' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='psi0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='248' column='1'/>
+        <var-decl name='psi0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='256' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='249' column='1'/>
+        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='257' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='duration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='250' column='1'/>
+        <var-decl name='duration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='258' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='window_start' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='251' column='1'/>
+        <var-decl name='window_start' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='259' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='series_t' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='252' column='1'/>
+        <var-decl name='series_t' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='260' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='series_a' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
+        <var-decl name='series_a' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='261' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='series_b' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
+        <var-decl name='series_b' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='261' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='series_c' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='253' column='1'/>
+        <var-decl name='series_c' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='261' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='series_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='254' column='1'/>
+        <var-decl name='series_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='262' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='record' type-id='type-id-7' visibility='default' filepath='/work/main/include/ihi/ice.h' line='255' column='1'/>
+        <var-decl name='record' type-id='type-id-7' visibility='default' filepath='/work/main/include/ihi/ice.h' line='263' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='record_capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='256' column='1'/>
+        <var-decl name='record_capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='264' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_captive_result' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='259' column='1' id='type-id-8'>
+    <class-decl name='ihi_captive_result' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='267' column='1' id='type-id-8'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='260' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='268' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='261' column='1'/>
+        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='269' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='recorded' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='261' column='1'/>
+        <var-decl name='recorded' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='269' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='96'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='261' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='269' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='mean' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='262' column='1'/>
+        <var-decl name='mean' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='270' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='peak' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='263' column='1'/>
+        <var-decl name='peak' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='271' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='mean_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='264' column='1'/>
+        <var-decl name='mean_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='272' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='mean_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='264' column='1'/>
+        <var-decl name='mean_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='272' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='mean_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='264' column='1'/>
+        <var-decl name='mean_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='272' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='std' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='265' column='1'/>
+        <var-decl name='std' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='273' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='ci95' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='266' column='1'/>
+        <var-decl name='ci95' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='274' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='batches' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='267' column='1'/>
+        <var-decl name='batches' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='275' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_captive_def' type-id='type-id-2' filepath='/work/main/include/ihi/ice.h' line='257' column='1' id='type-id-10'/>
-    <typedef-decl name='ihi_captive_result' type-id='type-id-8' filepath='/work/main/include/ihi/ice.h' line='268' column='1' id='type-id-11'/>
+    <typedef-decl name='ihi_captive_def' type-id='type-id-2' filepath='/work/main/include/ihi/ice.h' line='265' column='1' id='type-id-10'/>
+    <typedef-decl name='ihi_captive_result' type-id='type-id-8' filepath='/work/main/include/ihi/ice.h' line='276' column='1' id='type-id-11'/>
     <qualified-type-def type-id='type-id-10' const='yes' id='type-id-12'/>
     <pointer-type-def type-id='type-id-12' size-in-bits='64' id='type-id-13'/>
     <pointer-type-def type-id='type-id-10' size-in-bits='64' id='type-id-14'/>
@@ -214,43 +214,37 @@
       <parameter type-id='type-id-15' name='out' filepath='/work/main/lib/captive/captive.c' line='138' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__channel_check_reach' filepath='/work/main/lib/channel_geometry/channel.h' line='43' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__fail' filepath='/work/main/lib/core/core.h' line='33' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-22'/>
-      <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-5'/>
-      <return type-id='type-id-4'/>
-    </function-decl>
-    <function-decl name='ihi__fail' filepath='/work/main/lib/core/core.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-4'/>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-23'/>
       <parameter is-variadic='yes'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__begin' filepath='/work/main/lib/core/core.h' line='38' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__begin' filepath='/work/main/lib/core/core.h' line='41' column='1' visibility='default' binding='global' size-in-bits='64'>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__end' filepath='/work/main/lib/core/core.h' line='39' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-24'/>
+    <function-decl name='ihi__end' filepath='/work/main/lib/core/core.h' line='42' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-4'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__thread_msg' filepath='/work/main/lib/core/core.h' line='40' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <return type-id='type-id-24'/>
+    <function-decl name='ihi__thread_msg' filepath='/work/main/lib/core/core.h' line='43' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi__check_positive' filepath='/work/main/lib/core/core.h' line='89' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
+    <function-decl name='ihi__check_positive' filepath='/work/main/lib/core/core.h' line='92' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__check_range' filepath='/work/main/lib/core/core.h' line='91' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
+    <function-decl name='ihi__check_range' filepath='/work/main/lib/core/core.h' line='94' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -258,83 +252,83 @@
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__check_fields' filepath='/work/main/lib/core/core.h' line='108' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
+    <function-decl name='ihi__check_fields' filepath='/work/main/lib/core/core.h' line='111' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-16'/>
-      <parameter type-id='type-id-25'/>
+      <parameter type-id='type-id-24'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__hull_retain' filepath='/work/main/lib/hull/hull_internal.h' line='36' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-26'/>
-      <return type-id='type-id-26'/>
+      <parameter type-id='type-id-25'/>
+      <return type-id='type-id-25'/>
     </function-decl>
     <function-decl name='ihi__hull_release' filepath='/work/main/lib/hull/hull_internal.h' line='37' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-26'/>
+      <parameter type-id='type-id-25'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__field_enter' filepath='/work/main/lib/ice_forces/ice_internal.h' line='48' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-17'/>
-      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-22'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__field_leave' filepath='/work/main/lib/ice_forces/ice_internal.h' line='49' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_query' filepath='/work/main/lib/ice_forces/ice_internal.h' line='222' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-27'/>
+    <function-decl name='ihi__ice_query' filepath='/work/main/lib/ice_forces/ice_internal.h' line='254' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
+      <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-28'/>
-      <parameter type-id='type-id-29'/>
       <parameter type-id='type-id-17'/>
       <parameter type-id='type-id-7'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_commit' filepath='/work/main/lib/ice_forces/ice_internal.h' line='248' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_commit' filepath='/work/main/lib/ice_forces/ice_internal.h' line='280' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-28'/>
-      <parameter type-id='type-id-30'/>
+      <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-29'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <function-decl name='floor' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='165' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__alloc' filepath='/work/main/lib/core/core.h' line='24' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-31'/>
+    <function-decl name='ihi__alloc' filepath='/work/main/lib/core/core.h' line='27' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-30'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-16'/>
     </function-decl>
-    <function-decl name='ihi__realloc' filepath='/work/main/lib/core/core.h' line='25' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-31'/>
+    <function-decl name='ihi__realloc' filepath='/work/main/lib/core/core.h' line='28' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-30'/>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-16'/>
     </function-decl>
-    <function-decl name='ihi__free' filepath='/work/main/lib/core/core.h' line='26' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-31'/>
+    <function-decl name='ihi__free' filepath='/work/main/lib/core/core.h' line='29' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-30'/>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
-    <type-decl name='char' size-in-bits='8' id='type-id-32'/>
+  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <type-decl name='char' size-in-bits='8' id='type-id-31'/>
     <type-decl name='int' size-in-bits='32' id='type-id-17'/>
-    <class-decl name='__va_list_tag' size-in-bits='192' is-struct='yes' visibility='default' id='type-id-33'>
+    <class-decl name='__va_list_tag' size-in-bits='192' is-struct='yes' visibility='default' id='type-id-32'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='gp_offset' type-id='type-id-34' visibility='default'/>
+        <var-decl name='gp_offset' type-id='type-id-33' visibility='default'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='fp_offset' type-id='type-id-34' visibility='default'/>
+        <var-decl name='fp_offset' type-id='type-id-33' visibility='default'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
         <var-decl name='overflow_arg_area' type-id='type-id-16' visibility='default'/>
@@ -343,33 +337,33 @@
         <var-decl name='reg_save_area' type-id='type-id-16' visibility='default'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='__int32_t' type-id='type-id-17' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='41' column='1' id='type-id-35'/>
-    <typedef-decl name='int32_t' type-id='type-id-35' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='26' column='1' id='type-id-4'/>
-    <typedef-decl name='size_t' type-id='type-id-36' filepath='/usr/lib/gcc/x86_64-linux-gnu/12/include/stddef.h' line='214' column='1' id='type-id-18'/>
-    <type-decl name='unsigned int' size-in-bits='32' id='type-id-34'/>
-    <type-decl name='unsigned long int' size-in-bits='64' id='type-id-36'/>
-    <pointer-type-def type-id='type-id-33' size-in-bits='64' id='type-id-37'/>
-    <pointer-type-def type-id='type-id-32' size-in-bits='64' id='type-id-23'/>
-    <qualified-type-def type-id='type-id-32' const='yes' id='type-id-38'/>
-    <pointer-type-def type-id='type-id-38' size-in-bits='64' id='type-id-24'/>
+    <typedef-decl name='__int32_t' type-id='type-id-17' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='41' column='1' id='type-id-34'/>
+    <typedef-decl name='int32_t' type-id='type-id-34' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='26' column='1' id='type-id-4'/>
+    <typedef-decl name='size_t' type-id='type-id-35' filepath='/usr/lib/gcc/x86_64-linux-gnu/12/include/stddef.h' line='214' column='1' id='type-id-18'/>
+    <type-decl name='unsigned int' size-in-bits='32' id='type-id-33'/>
+    <type-decl name='unsigned long int' size-in-bits='64' id='type-id-35'/>
+    <pointer-type-def type-id='type-id-32' size-in-bits='64' id='type-id-36'/>
+    <pointer-type-def type-id='type-id-31' size-in-bits='64' id='type-id-22'/>
+    <qualified-type-def type-id='type-id-31' const='yes' id='type-id-37'/>
+    <pointer-type-def type-id='type-id-37' size-in-bits='64' id='type-id-23'/>
     <pointer-type-def type-id='type-id-19' size-in-bits='64' id='type-id-16'/>
-    <type-decl name='variadic parameter type' id='type-id-39'/>
+    <type-decl name='variadic parameter type' id='type-id-38'/>
     <type-decl name='void' id='type-id-19'/>
     <function-decl name='sched_yield' filepath='/usr/include/sched.h' line='68' column='1' visibility='default' binding='global' size-in-bits='64'>
       <return type-id='type-id-17'/>
     </function-decl>
     <function-decl name='snprintf' filepath='/usr/include/stdio.h' line='378' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-23'/>
       <parameter is-variadic='yes'/>
       <return type-id='type-id-17'/>
     </function-decl>
     <function-decl name='vsnprintf' filepath='/usr/include/stdio.h' line='382' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
-      <parameter type-id='type-id-24'/>
-      <parameter type-id='type-id-37'/>
+      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-36'/>
       <return type-id='type-id-17'/>
     </function-decl>
     <function-decl name='realloc' filepath='/usr/include/stdlib.h' line='564' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -388,56 +382,56 @@
       <return type-id='type-id-16'/>
     </function-decl>
     <function-decl name='strncmp' filepath='/usr/include/string.h' line='159' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-24'/>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-17'/>
     </function-decl>
     <function-decl name='strlen' filepath='/usr/include/string.h' line='407' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-23'/>
       <return type-id='type-id-18'/>
     </function-decl>
     <function-decl name='ihi_status_string' filepath='/work/main/include/ihi/common.h' line='75' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-4'/>
-      <return type-id='type-id-24'/>
+      <return type-id='type-id-23'/>
     </function-decl>
     <function-decl name='ihi_last_error' mangled-name='ihi_last_error' filepath='/work/main/lib/core/core.c' line='58' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_last_error'>
-      <return type-id='type-id-24'/>
+      <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <function-decl name='ihi_status_name' mangled-name='ihi_status_name' filepath='/work/main/lib/core/status.c' line='17' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_status_name'>
       <parameter type-id='type-id-4' name='status' filepath='/work/main/lib/core/status.c' line='17' column='1'/>
-      <return type-id='type-id-24'/>
+      <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
-    <typedef-decl name='__uint32_t' type-id='type-id-34' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='42' column='1' id='type-id-40'/>
-    <typedef-decl name='uint32_t' type-id='type-id-40' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='26' column='1' id='type-id-3'/>
+  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <typedef-decl name='__uint32_t' type-id='type-id-33' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='42' column='1' id='type-id-39'/>
+    <typedef-decl name='uint32_t' type-id='type-id-39' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='26' column='1' id='type-id-3'/>
     <function-decl name='ihi_version_number' mangled-name='ihi_version_number' filepath='/work/main/lib/core/version.c' line='5' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_version_number'>
       <return type-id='type-id-3'/>
     </function-decl>
     <function-decl name='ihi_version_string' mangled-name='ihi_version_string' filepath='/work/main/lib/core/version.c' line='7' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_version_string'>
-      <return type-id='type-id-24'/>
+      <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <type-decl name='double' size-in-bits='64' id='type-id-5'/>
-    <class-decl name='ihi__field' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='100' column='1' id='type-id-41'>
+    <class-decl name='ihi__field' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='103' column='1' id='type-id-40'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='name' type-id='type-id-24' visibility='default' filepath='/work/main/lib/core/core.h' line='101' column='1'/>
+        <var-decl name='name' type-id='type-id-23' visibility='default' filepath='/work/main/lib/core/core.h' line='104' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='offset' type-id='type-id-18' visibility='default' filepath='/work/main/lib/core/core.h' line='102' column='1'/>
+        <var-decl name='offset' type-id='type-id-18' visibility='default' filepath='/work/main/lib/core/core.h' line='105' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='lo' type-id='type-id-5' visibility='default' filepath='/work/main/lib/core/core.h' line='103' column='1'/>
+        <var-decl name='lo' type-id='type-id-5' visibility='default' filepath='/work/main/lib/core/core.h' line='106' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='hi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/core/core.h' line='103' column='1'/>
+        <var-decl name='hi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/core/core.h' line='106' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__wl_info' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='9' column='1' id='type-id-42'>
+    <class-decl name='ihi__wl_info' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='9' column='1' id='type-id-41'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='10' column='1'/>
       </data-member>
@@ -460,15 +454,15 @@
         <var-decl name='stem_slope' type-id='type-id-5' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='14' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_allocator' size-in-bits='128' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/common.h' line='106' column='1' id='type-id-43'>
+    <class-decl name='ihi_allocator' size-in-bits='128' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/common.h' line='106' column='1' id='type-id-42'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='realloc_fn' type-id='type-id-44' visibility='default' filepath='/work/main/include/ihi/common.h' line='107' column='1'/>
+        <var-decl name='realloc_fn' type-id='type-id-43' visibility='default' filepath='/work/main/include/ihi/common.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
         <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/common.h' line='108' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_bow_def' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='41' column='1' id='type-id-45'>
+    <class-decl name='ihi_bow_def' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='41' column='1' id='type-id-44'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='42' column='1'/>
       </data-member>
@@ -491,32 +485,32 @@
         <var-decl name='transom_breadth_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='48' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_hull' size-in-bits='4608' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='17' column='1' id='type-id-46'>
+    <class-decl name='ihi_hull' size-in-bits='4608' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='17' column='1' id='type-id-45'>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='alloc' type-id='type-id-47' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='19' column='1'/>
+        <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='19' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='def' type-id='type-id-48' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='20' column='1'/>
+        <var-decl name='def' type-id='type-id-47' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='20' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2496'>
-        <var-decl name='part' type-id='type-id-49' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='21' column='1'/>
+        <var-decl name='part' type-id='type-id-48' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='21' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4416'>
-        <var-decl name='nodes' type-id='type-id-50' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='22' column='1'/>
+        <var-decl name='nodes' type-id='type-id-49' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='22' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4480'>
         <var-decl name='n_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='23' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4544'>
-        <var-decl name='trig' type-id='type-id-51' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='24' column='1'/>
+        <var-decl name='trig' type-id='type-id-50' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='24' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_hull_def' size-in-bits='2304' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='54' column='1' id='type-id-52'>
+    <class-decl name='ihi_hull_def' size-in-bits='2304' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='54' column='1' id='type-id-51'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/hull.h' line='55' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-47' visibility='default' filepath='/work/main/include/ihi/hull.h' line='56' column='1'/>
+        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/hull.h' line='56' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
         <var-decl name='lpp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='57' column='1'/>
@@ -582,16 +576,16 @@
         <var-decl name='waterline_kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='77' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='bow' type-id='type-id-53' visibility='default' filepath='/work/main/include/ihi/hull.h' line='78' column='1'/>
+        <var-decl name='bow' type-id='type-id-52' visibility='default' filepath='/work/main/include/ihi/hull.h' line='78' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='offsets' type-id='type-id-54' visibility='default' filepath='/work/main/include/ihi/hull.h' line='79' column='1'/>
+        <var-decl name='offsets' type-id='type-id-53' visibility='default' filepath='/work/main/include/ihi/hull.h' line='79' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2240'>
         <var-decl name='node_spacing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='80' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_hull_particulars' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='95' column='1' id='type-id-55'>
+    <class-decl name='ihi_hull_particulars' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='95' column='1' id='type-id-54'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/hull.h' line='96' column='1'/>
       </data-member>
@@ -689,7 +683,7 @@
         <var-decl name='entrance_angle_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='120' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_offsets_table' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='30' column='1' id='type-id-56'>
+    <class-decl name='ihi_offsets_table' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='30' column='1' id='type-id-55'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/hull.h' line='31' column='1'/>
       </data-member>
@@ -703,7 +697,7 @@
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='34' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_waterline_node' size-in-bits='512' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='86' column='1' id='type-id-57'>
+    <class-decl name='ihi_waterline_node' size-in-bits='512' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='86' column='1' id='type-id-56'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='87' column='1'/>
       </data-member>
@@ -729,35 +723,35 @@
         <var-decl name='slope' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='91' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__field' type-id='type-id-41' filepath='/work/main/lib/core/core.h' line='104' column='1' id='type-id-58'/>
-    <typedef-decl name='ihi__wl_info' type-id='type-id-42' filepath='/work/main/lib/hull/hull_internal.h' line='15' column='1' id='type-id-59'/>
-    <typedef-decl name='ihi_allocator' type-id='type-id-43' filepath='/work/main/include/ihi/common.h' line='109' column='1' id='type-id-47'/>
-    <typedef-decl name='ihi_bow_def' type-id='type-id-45' filepath='/work/main/include/ihi/hull.h' line='49' column='1' id='type-id-53'/>
-    <typedef-decl name='ihi_hull' type-id='type-id-46' filepath='/work/main/include/ihi/hull.h' line='20' column='1' id='type-id-60'/>
-    <typedef-decl name='ihi_hull_def' type-id='type-id-52' filepath='/work/main/include/ihi/hull.h' line='81' column='1' id='type-id-48'/>
-    <typedef-decl name='ihi_hull_particulars' type-id='type-id-55' filepath='/work/main/include/ihi/hull.h' line='121' column='1' id='type-id-49'/>
-    <typedef-decl name='ihi_offsets_table' type-id='type-id-56' filepath='/work/main/include/ihi/hull.h' line='35' column='1' id='type-id-54'/>
-    <typedef-decl name='ihi_waterline_node' type-id='type-id-57' filepath='/work/main/include/ihi/hull.h' line='92' column='1' id='type-id-61'/>
-    <qualified-type-def type-id='type-id-5' const='yes' id='type-id-62'/>
-    <pointer-type-def type-id='type-id-62' size-in-bits='64' id='type-id-6'/>
-    <qualified-type-def type-id='type-id-58' const='yes' id='type-id-63'/>
-    <pointer-type-def type-id='type-id-63' size-in-bits='64' id='type-id-25'/>
-    <qualified-type-def type-id='type-id-47' const='yes' id='type-id-64'/>
-    <pointer-type-def type-id='type-id-64' size-in-bits='64' id='type-id-31'/>
-    <qualified-type-def type-id='type-id-60' const='yes' id='type-id-65'/>
-    <pointer-type-def type-id='type-id-65' size-in-bits='64' id='type-id-20'/>
-    <qualified-type-def type-id='type-id-48' const='yes' id='type-id-66'/>
-    <pointer-type-def type-id='type-id-66' size-in-bits='64' id='type-id-67'/>
-    <pointer-type-def type-id='type-id-5' size-in-bits='64' id='type-id-51'/>
-    <pointer-type-def type-id='type-id-59' size-in-bits='64' id='type-id-68'/>
-    <pointer-type-def type-id='type-id-60' size-in-bits='64' id='type-id-26'/>
-    <pointer-type-def type-id='type-id-26' size-in-bits='64' id='type-id-69'/>
+    <typedef-decl name='ihi__field' type-id='type-id-40' filepath='/work/main/lib/core/core.h' line='107' column='1' id='type-id-57'/>
+    <typedef-decl name='ihi__wl_info' type-id='type-id-41' filepath='/work/main/lib/hull/hull_internal.h' line='15' column='1' id='type-id-58'/>
+    <typedef-decl name='ihi_allocator' type-id='type-id-42' filepath='/work/main/include/ihi/common.h' line='109' column='1' id='type-id-46'/>
+    <typedef-decl name='ihi_bow_def' type-id='type-id-44' filepath='/work/main/include/ihi/hull.h' line='49' column='1' id='type-id-52'/>
+    <typedef-decl name='ihi_hull' type-id='type-id-45' filepath='/work/main/include/ihi/hull.h' line='20' column='1' id='type-id-59'/>
+    <typedef-decl name='ihi_hull_def' type-id='type-id-51' filepath='/work/main/include/ihi/hull.h' line='81' column='1' id='type-id-47'/>
+    <typedef-decl name='ihi_hull_particulars' type-id='type-id-54' filepath='/work/main/include/ihi/hull.h' line='121' column='1' id='type-id-48'/>
+    <typedef-decl name='ihi_offsets_table' type-id='type-id-55' filepath='/work/main/include/ihi/hull.h' line='35' column='1' id='type-id-53'/>
+    <typedef-decl name='ihi_waterline_node' type-id='type-id-56' filepath='/work/main/include/ihi/hull.h' line='92' column='1' id='type-id-60'/>
+    <qualified-type-def type-id='type-id-5' const='yes' id='type-id-61'/>
+    <pointer-type-def type-id='type-id-61' size-in-bits='64' id='type-id-6'/>
+    <qualified-type-def type-id='type-id-57' const='yes' id='type-id-62'/>
+    <pointer-type-def type-id='type-id-62' size-in-bits='64' id='type-id-24'/>
+    <qualified-type-def type-id='type-id-46' const='yes' id='type-id-63'/>
+    <pointer-type-def type-id='type-id-63' size-in-bits='64' id='type-id-30'/>
+    <qualified-type-def type-id='type-id-59' const='yes' id='type-id-64'/>
+    <pointer-type-def type-id='type-id-64' size-in-bits='64' id='type-id-20'/>
+    <qualified-type-def type-id='type-id-47' const='yes' id='type-id-65'/>
+    <pointer-type-def type-id='type-id-65' size-in-bits='64' id='type-id-66'/>
+    <pointer-type-def type-id='type-id-5' size-in-bits='64' id='type-id-50'/>
+    <pointer-type-def type-id='type-id-58' size-in-bits='64' id='type-id-67'/>
+    <pointer-type-def type-id='type-id-59' size-in-bits='64' id='type-id-25'/>
+    <pointer-type-def type-id='type-id-25' size-in-bits='64' id='type-id-68'/>
+    <pointer-type-def type-id='type-id-47' size-in-bits='64' id='type-id-69'/>
     <pointer-type-def type-id='type-id-48' size-in-bits='64' id='type-id-70'/>
+    <pointer-type-def type-id='type-id-60' size-in-bits='64' id='type-id-49'/>
     <pointer-type-def type-id='type-id-49' size-in-bits='64' id='type-id-71'/>
-    <pointer-type-def type-id='type-id-61' size-in-bits='64' id='type-id-50'/>
-    <pointer-type-def type-id='type-id-50' size-in-bits='64' id='type-id-72'/>
-    <pointer-type-def type-id='type-id-4' size-in-bits='64' id='type-id-73'/>
-    <pointer-type-def type-id='type-id-74' size-in-bits='64' id='type-id-44'/>
+    <pointer-type-def type-id='type-id-4' size-in-bits='64' id='type-id-72'/>
+    <pointer-type-def type-id='type-id-73' size-in-bits='64' id='type-id-43'/>
     <function-decl name='tan' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='66' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -776,42 +770,42 @@
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__check_finite' filepath='/work/main/lib/core/core.h' line='88' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
+    <function-decl name='ihi__check_finite' filepath='/work/main/lib/core/core.h' line='91' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__check_nonneg' filepath='/work/main/lib/core/core.h' line='90' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-23'/>
+    <function-decl name='ihi__check_nonneg' filepath='/work/main/lib/core/core.h' line='93' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_hull_def_init' mangled-name='ihi_hull_def_init' filepath='/work/main/lib/hull/hull.c' line='9' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_def_init'>
-      <parameter type-id='type-id-70' name='def' filepath='/work/main/lib/hull/hull.c' line='9' column='1'/>
+      <parameter type-id='type-id-69' name='def' filepath='/work/main/lib/hull/hull.c' line='9' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_hull_def_check' mangled-name='ihi_hull_def_check' filepath='/work/main/lib/hull/hull.c' line='304' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_def_check'>
-      <parameter type-id='type-id-67' name='def' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
-      <parameter type-id='type-id-23' name='msg' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
+      <parameter type-id='type-id-66' name='def' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
+      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
       <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_hull_create' mangled-name='ihi_hull_create' filepath='/work/main/lib/hull/hull.c' line='312' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_create'>
-      <parameter type-id='type-id-67' name='def' filepath='/work/main/lib/hull/hull.c' line='312' column='1'/>
-      <parameter type-id='type-id-69' name='out' filepath='/work/main/lib/hull/hull.c' line='312' column='1'/>
+      <parameter type-id='type-id-66' name='def' filepath='/work/main/lib/hull/hull.c' line='312' column='1'/>
+      <parameter type-id='type-id-68' name='out' filepath='/work/main/lib/hull/hull.c' line='312' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_hull_destroy' mangled-name='ihi_hull_destroy' filepath='/work/main/lib/hull/hull.c' line='390' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_destroy'>
-      <parameter type-id='type-id-26' name='hull' filepath='/work/main/lib/hull/hull.c' line='390' column='1'/>
+      <parameter type-id='type-id-25' name='hull' filepath='/work/main/lib/hull/hull.c' line='390' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_hull_get_particulars' mangled-name='ihi_hull_get_particulars' filepath='/work/main/lib/hull/hull.c' line='392' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_particulars'>
       <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='392' column='1'/>
-      <parameter type-id='type-id-71' name='out' filepath='/work/main/lib/hull/hull.c' line='392' column='1'/>
+      <parameter type-id='type-id-70' name='out' filepath='/work/main/lib/hull/hull.c' line='392' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_hull_waterline_count' mangled-name='ihi_hull_waterline_count' filepath='/work/main/lib/hull/hull.c' line='408' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_waterline_count'>
@@ -820,24 +814,24 @@
     </function-decl>
     <function-decl name='ihi_hull_get_waterline' mangled-name='ihi_hull_get_waterline' filepath='/work/main/lib/hull/hull.c' line='436' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_waterline'>
       <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
-      <parameter type-id='type-id-50' name='nodes' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
+      <parameter type-id='type-id-49' name='nodes' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
       <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
-      <parameter type-id='type-id-73' name='count' filepath='/work/main/lib/hull/hull.c' line='437' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/hull/hull.c' line='437' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__waterline_build' filepath='/work/main/lib/hull/hull_internal.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-67'/>
+      <parameter type-id='type-id-66'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-31'/>
+      <parameter type-id='type-id-30'/>
+      <parameter type-id='type-id-71'/>
       <parameter type-id='type-id-72'/>
-      <parameter type-id='type-id-73'/>
-      <parameter type-id='type-id-68'/>
-      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-67'/>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-74'>
+    <function-type size-in-bits='64' id='type-id-73'>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-18'/>
@@ -845,7 +839,7 @@
       <return type-id='type-id-16'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <function-decl name='atan' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -856,8 +850,8 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
-    <class-decl name='ihi_hydro_def' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='31' column='1' id='type-id-75'>
+  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <class-decl name='ihi_hydro_def' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='31' column='1' id='type-id-74'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='dimensional' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='32' column='1'/>
       </data-member>
@@ -937,15 +931,18 @@
         <var-decl name='nrar' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='38' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_hydro_def' type-id='type-id-75' filepath='/work/main/include/ihi/ship.h' line='39' column='1' id='type-id-76'/>
-    <pointer-type-def type-id='type-id-76' size-in-bits='64' id='type-id-77'/>
+    <typedef-decl name='ihi_hydro_def' type-id='type-id-74' filepath='/work/main/include/ihi/ship.h' line='39' column='1' id='type-id-75'/>
+    <pointer-type-def type-id='type-id-75' size-in-bits='64' id='type-id-76'/>
     <function-decl name='ihi_estimate_hydro' mangled-name='ihi_estimate_hydro' filepath='/work/main/lib/hydrodynamics/estimate.c' line='55' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_estimate_hydro'>
       <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hydrodynamics/estimate.c' line='55' column='1'/>
-      <parameter type-id='type-id-77' name='out' filepath='/work/main/lib/hydrodynamics/estimate.c' line='55' column='1'/>
+      <parameter type-id='type-id-76' name='out' filepath='/work/main/lib/hydrodynamics/estimate.c' line='55' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <qualified-type-def type-id='type-id-77' const='yes' id='type-id-78'/>
+    <pointer-type-def type-id='type-id-78' size-in-bits='64' id='type-id-79'/>
+    <pointer-type-def type-id='type-id-80' size-in-bits='64' id='type-id-81'/>
     <function-decl name='memcmp' filepath='/usr/include/string.h' line='64' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-16'/>
@@ -953,59 +950,102 @@
       <return type-id='type-id-17'/>
     </function-decl>
     <function-decl name='ihi__channel_psi' filepath='/work/main/lib/channel_geometry/channel.h' line='69' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
+      <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-78'/>
+      <parameter type-id='type-id-83'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__channel_psi_grad' filepath='/work/main/lib/channel_geometry/channel.h' line='71' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
+      <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-51'/>
-      <parameter type-id='type-id-51'/>
-      <parameter type-id='type-id-78'/>
+      <parameter type-id='type-id-50'/>
+      <parameter type-id='type-id-50'/>
+      <parameter type-id='type-id-83'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='257' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_buoyancy_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='289' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_clearing_cos2' filepath='/work/main/lib/ice_forces/ice_internal.h' line='258' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_bottom_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='290' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-20'/>
+      <return type-id='type-id-5'/>
+    </function-decl>
+    <function-decl name='ihi__ice_buoyancy_panels' filepath='/work/main/lib/ice_forces/ice_internal.h' line='295' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
+      <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-20'/>
-      <return type-id='type-id-5'/>
+      <parameter type-id='type-id-81'/>
+      <parameter type-id='type-id-79'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-50'/>
+      <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy' filepath='/work/main/lib/ice_forces/ice_internal.h' line='259' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-27'/>
+    <function-decl name='ihi__ice_sample_areas' filepath='/work/main/lib/ice_forces/ice_internal.h' line='299' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-28'/>
-      <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-4'/>
+      <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_clearing' filepath='/work/main/lib/ice_forces/ice_internal.h' line='261' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-27'/>
+    <function-decl name='ihi__ice_sample_weights' filepath='/work/main/lib/ice_forces/ice_internal.h' line='305' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-28'/>
+      <parameter type-id='type-id-4'/>
+      <parameter type-id='type-id-50'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__ice_clearing_cos2' filepath='/work/main/lib/ice_forces/ice_internal.h' line='307' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
+      <parameter type-id='type-id-20'/>
+      <return type-id='type-id-5'/>
+    </function-decl>
+    <function-decl name='ihi__ice_buoyancy' filepath='/work/main/lib/ice_forces/ice_internal.h' line='308' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
+      <parameter type-id='type-id-20'/>
+      <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__ice_clearing' filepath='/work/main/lib/ice_forces/ice_internal.h' line='310' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
+      <parameter type-id='type-id-20'/>
+      <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <qualified-type-def type-id='type-id-60' const='yes' id='type-id-84'/>
+    <pointer-type-def type-id='type-id-84' size-in-bits='64' id='type-id-85'/>
+    <qualified-type-def type-id='type-id-4' const='yes' id='type-id-86'/>
+    <pointer-type-def type-id='type-id-86' size-in-bits='64' id='type-id-87'/>
+    <function-decl name='ihi__ice_thickness' filepath='/work/main/lib/ice_forces/ice_internal.h' line='282' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <return type-id='type-id-5'/>
+    </function-decl>
+    <function-decl name='ihi__block_extremes' filepath='/work/main/lib/ice_forces/ice_internal.h' line='301' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-85'/>
+      <parameter type-id='type-id-87'/>
+      <parameter type-id='type-id-4'/>
+      <parameter type-id='type-id-50'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
-    <class-decl name='ihi__lookup' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='62' column='1' id='type-id-79'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <class-decl name='ihi__lookup' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='62' column='1' id='type-id-88'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='work' type-id='type-id-80' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='63' column='1'/>
+        <var-decl name='work' type-id='type-id-89' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
         <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
@@ -1017,138 +1057,144 @@
         <var-decl name='has' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='t' type-id='type-id-81' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1'/>
+        <var-decl name='t' type-id='type-id-90' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field_stats' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='149' column='1' id='type-id-82'>
+    <class-decl name='ihi_ice_field_stats' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='157' column='1' id='type-id-91'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='150' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='158' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='bytes' type-id='type-id-80' visibility='default' filepath='/work/main/include/ihi/ice.h' line='151' column='1'/>
+        <var-decl name='bytes' type-id='type-id-89' visibility='default' filepath='/work/main/include/ihi/ice.h' line='159' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='152' column='1'/>
+        <var-decl name='tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='160' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='160'>
-        <var-decl name='broken_tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='153' column='1'/>
+        <var-decl name='broken_tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='161' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='154' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='162' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='224'>
-        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='155' column='1'/>
+        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='163' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='156' column='1'/>
+        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='164' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='characteristic_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='157' column='1'/>
+        <var-decl name='characteristic_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='165' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_node' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='108' column='1' id='type-id-83'>
+    <class-decl name='ihi_ice_node' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='116' column='1' id='type-id-92'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
+        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='117' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
+        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='117' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='contact' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='110' column='1'/>
+        <var-decl name='contact' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='118' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='160'>
-        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='111' column='1'/>
+        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='119' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='broken' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='112' column='1'/>
+        <var-decl name='broken' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='120' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='224'>
-        <var-decl name='reserved' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='113' column='1'/>
+        <var-decl name='reserved' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='121' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='114' column='1'/>
+        <var-decl name='penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='122' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='115' column='1'/>
+        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='123' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='116' column='1'/>
+        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='124' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='vertical' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='117' column='1'/>
+        <var-decl name='vertical' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='125' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='capacity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='118' column='1'/>
+        <var-decl name='capacity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='126' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='119' column='1'/>
+        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='127' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='timespec' size-in-bits='128' is-struct='yes' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='11' column='1' id='type-id-84'>
+    <class-decl name='timespec' size-in-bits='128' is-struct='yes' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='11' column='1' id='type-id-93'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='tv_sec' type-id='type-id-85' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='16' column='1'/>
+        <var-decl name='tv_sec' type-id='type-id-94' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='16' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='tv_nsec' type-id='type-id-86' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='21' column='1'/>
+        <var-decl name='tv_nsec' type-id='type-id-95' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='21' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='__syscall_slong_t' type-id='type-id-87' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='197' column='1' id='type-id-86'/>
-    <typedef-decl name='__time_t' type-id='type-id-87' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='160' column='1' id='type-id-85'/>
-    <typedef-decl name='ihi__lookup' type-id='type-id-79' filepath='/work/main/lib/channel_geometry/channel.h' line='66' column='1' id='type-id-88'/>
-    <typedef-decl name='ihi__sd_fn' type-id='type-id-89' filepath='/work/main/lib/channel_geometry/channel.h' line='46' column='1' id='type-id-90'/>
-    <typedef-decl name='ihi_ice_field_stats' type-id='type-id-82' filepath='/work/main/include/ihi/ice.h' line='158' column='1' id='type-id-91'/>
-    <typedef-decl name='ihi_ice_node' type-id='type-id-83' filepath='/work/main/include/ihi/ice.h' line='120' column='1' id='type-id-92'/>
-    <qualified-type-def type-id='type-id-93' const='yes' id='type-id-94'/>
-    <pointer-type-def type-id='type-id-94' size-in-bits='64' id='type-id-22'/>
-    <qualified-type-def type-id='type-id-95' const='yes' id='type-id-96'/>
-    <pointer-type-def type-id='type-id-96' size-in-bits='64' id='type-id-81'/>
-    <qualified-type-def type-id='type-id-97' const='yes' id='type-id-98'/>
-    <pointer-type-def type-id='type-id-98' size-in-bits='64' id='type-id-99'/>
-    <pointer-type-def type-id='type-id-93' size-in-bits='64' id='type-id-100'/>
-    <pointer-type-def type-id='type-id-88' size-in-bits='64' id='type-id-78'/>
-    <pointer-type-def type-id='type-id-21' size-in-bits='64' id='type-id-101'/>
-    <pointer-type-def type-id='type-id-97' size-in-bits='64' id='type-id-102'/>
-    <pointer-type-def type-id='type-id-91' size-in-bits='64' id='type-id-103'/>
-    <pointer-type-def type-id='type-id-92' size-in-bits='64' id='type-id-104'/>
-    <pointer-type-def type-id='type-id-84' size-in-bits='64' id='type-id-105'/>
+    <typedef-decl name='__syscall_slong_t' type-id='type-id-96' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='197' column='1' id='type-id-95'/>
+    <typedef-decl name='__time_t' type-id='type-id-96' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='160' column='1' id='type-id-94'/>
+    <typedef-decl name='ihi__lookup' type-id='type-id-88' filepath='/work/main/lib/channel_geometry/channel.h' line='66' column='1' id='type-id-97'/>
+    <typedef-decl name='ihi__sd_fn' type-id='type-id-98' filepath='/work/main/lib/channel_geometry/channel.h' line='46' column='1' id='type-id-99'/>
+    <typedef-decl name='ihi_ice_field_stats' type-id='type-id-91' filepath='/work/main/include/ihi/ice.h' line='166' column='1' id='type-id-100'/>
+    <typedef-decl name='ihi_ice_node' type-id='type-id-92' filepath='/work/main/include/ihi/ice.h' line='128' column='1' id='type-id-101'/>
+    <qualified-type-def type-id='type-id-102' const='yes' id='type-id-103'/>
+    <pointer-type-def type-id='type-id-103' size-in-bits='64' id='type-id-82'/>
+    <qualified-type-def type-id='type-id-104' const='yes' id='type-id-105'/>
+    <pointer-type-def type-id='type-id-105' size-in-bits='64' id='type-id-90'/>
+    <qualified-type-def type-id='type-id-106' const='yes' id='type-id-107'/>
+    <pointer-type-def type-id='type-id-107' size-in-bits='64' id='type-id-108'/>
+    <pointer-type-def type-id='type-id-102' size-in-bits='64' id='type-id-109'/>
+    <pointer-type-def type-id='type-id-97' size-in-bits='64' id='type-id-83'/>
+    <pointer-type-def type-id='type-id-21' size-in-bits='64' id='type-id-110'/>
+    <pointer-type-def type-id='type-id-106' size-in-bits='64' id='type-id-111'/>
+    <pointer-type-def type-id='type-id-100' size-in-bits='64' id='type-id-112'/>
+    <pointer-type-def type-id='type-id-101' size-in-bits='64' id='type-id-113'/>
+    <pointer-type-def type-id='type-id-93' size-in-bits='64' id='type-id-114'/>
     <function-decl name='timespec_get' filepath='/usr/include/time.h' line='383' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-105'/>
+      <parameter type-id='type-id-114'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-17'/>
     </function-decl>
+    <function-decl name='ihi__channel_check_reach' filepath='/work/main/lib/channel_geometry/channel.h' line='43' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-82'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
     <function-decl name='ihi__channel_init' filepath='/work/main/lib/channel_geometry/channel.h' line='48' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-100'/>
-      <parameter type-id='type-id-31'/>
+      <parameter type-id='type-id-109'/>
+      <parameter type-id='type-id-30'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__channel_free' filepath='/work/main/lib/channel_geometry/channel.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-100'/>
+      <parameter type-id='type-id-109'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__channel_new_tiles' filepath='/work/main/lib/channel_geometry/channel.h' line='53' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
+      <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-90'/>
+      <parameter type-id='type-id-99'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__channel_reserve' filepath='/work/main/lib/channel_geometry/channel.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-100'/>
+      <parameter type-id='type-id-109'/>
       <parameter type-id='type-id-4'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__channel_union' filepath='/work/main/lib/channel_geometry/channel.h' line='76' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-100'/>
+      <parameter type-id='type-id-109'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-90'/>
+      <parameter type-id='type-id-99'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-decl>
@@ -1171,146 +1217,146 @@
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__channel_edges' filepath='/work/main/lib/channel_geometry/channel.h' line='95' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-22'/>
+      <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
       <parameter type-id='type-id-4'/>
-      <parameter type-id='type-id-73'/>
+      <parameter type-id='type-id-72'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__acquire' filepath='/work/main/lib/core/core.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-106'/>
+    <function-decl name='ihi__acquire' filepath='/work/main/lib/core/core.h' line='60' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-115'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-17'/>
     </function-decl>
-    <function-decl name='ihi__release' filepath='/work/main/lib/core/core.h' line='58' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-106'/>
+    <function-decl name='ihi__release' filepath='/work/main/lib/core/core.h' line='61' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-115'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_ice_field_def_init' mangled-name='ihi_ice_field_def_init' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_init'>
-      <parameter type-id='type-id-102' name='d' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1'/>
+      <parameter type-id='type-id-111' name='d' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_def_check' mangled-name='ihi_ice_field_def_check' filepath='/work/main/lib/ice_forces/ice_field.c' line='196' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_check'>
-      <parameter type-id='type-id-99' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='196' column='1'/>
-      <parameter type-id='type-id-23' name='msg' filepath='/work/main/lib/ice_forces/ice_field.c' line='196' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='196' column='1'/>
+    <function-decl name='ihi_ice_field_def_check' mangled-name='ihi_ice_field_def_check' filepath='/work/main/lib/ice_forces/ice_field.c' line='209' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_check'>
+      <parameter type-id='type-id-108' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='209' column='1'/>
+      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/ice_forces/ice_field.c' line='209' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='209' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_characteristic_length' mangled-name='ihi_ice_characteristic_length' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_characteristic_length'>
-      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
-      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
-      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
-      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
-      <parameter type-id='type-id-51' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='206' column='1'/>
+    <function-decl name='ihi_ice_characteristic_length' mangled-name='ihi_ice_characteristic_length' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_characteristic_length'>
+      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
+      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
+      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
+      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
+      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_destroy' mangled-name='ihi_ice_field_destroy' filepath='/work/main/lib/ice_forces/ice_field.c' line='240' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_destroy'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='240' column='1'/>
+    <function-decl name='ihi_ice_field_destroy' mangled-name='ihi_ice_field_destroy' filepath='/work/main/lib/ice_forces/ice_field.c' line='253' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_destroy'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='253' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_create' mangled-name='ihi_ice_field_create' filepath='/work/main/lib/ice_forces/ice_field.c' line='299' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_create'>
-      <parameter type-id='type-id-99' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='299' column='1'/>
-      <parameter type-id='type-id-101' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='299' column='1'/>
+    <function-decl name='ihi_ice_field_create' mangled-name='ihi_ice_field_create' filepath='/work/main/lib/ice_forces/ice_field.c' line='312' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_create'>
+      <parameter type-id='type-id-108' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='312' column='1'/>
+      <parameter type-id='type-id-110' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='312' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_last_error' mangled-name='ihi_ice_field_last_error' filepath='/work/main/lib/ice_forces/ice_field.c' line='410' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_last_error'>
-      <parameter type-id='type-id-27' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='410' column='1'/>
-      <return type-id='type-id-24'/>
+    <function-decl name='ihi_ice_field_last_error' mangled-name='ihi_ice_field_last_error' filepath='/work/main/lib/ice_forces/ice_field.c' line='421' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_last_error'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='421' column='1'/>
+      <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='433' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
-      <parameter type-id='type-id-27' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='433' column='1'/>
-      <parameter type-id='type-id-103' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='433' column='1'/>
+    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='444' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='444' column='1'/>
+      <parameter type-id='type-id-112' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='444' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='539' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
-      <parameter type-id='type-id-27' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='539' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='539' column='1'/>
-      <parameter type-id='type-id-28' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='539' column='1'/>
-      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='540' column='1'/>
-      <parameter type-id='type-id-104' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='540' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='540' column='1'/>
+    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='549' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
+      <parameter type-id='type-id-26' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='549' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='549' column='1'/>
+      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='549' column='1'/>
+      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='550' column='1'/>
+      <parameter type-id='type-id-113' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='550' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='550' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='800' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='800' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='800' column='1'/>
-      <parameter type-id='type-id-28' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='800' column='1'/>
-      <parameter type-id='type-id-30' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='801' column='1'/>
+    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='810' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='810' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='810' column='1'/>
+      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='810' column='1'/>
+      <parameter type-id='type-id-29' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='811' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
-      <parameter type-id='type-id-27' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1'/>
-      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1'/>
-      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1'/>
-      <parameter type-id='type-id-51' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='852' column='1'/>
+    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='862' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='862' column='1'/>
+      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='862' column='1'/>
+      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='862' column='1'/>
+      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='862' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
-      <parameter type-id='type-id-27' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1'/>
-      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1'/>
-      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1'/>
-      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='895' column='1'/>
-      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='896' column='1'/>
-      <parameter type-id='type-id-51' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='896' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='896' column='1'/>
-      <parameter type-id='type-id-73' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='896' column='1'/>
+    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
+      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
+      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
+      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
+      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='906' column='1'/>
+      <parameter type-id='type-id-50' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='906' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='906' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='906' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_evaluate' filepath='/work/main/lib/ice_forces/ice_internal.h' line='214' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-27'/>
+    <function-decl name='ihi__ice_evaluate' filepath='/work/main/lib/ice_forces/ice_internal.h' line='246' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
+      <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-28'/>
-      <parameter type-id='type-id-29'/>
       <parameter type-id='type-id-17'/>
       <parameter type-id='type-id-7'/>
-      <parameter type-id='type-id-73'/>
+      <parameter type-id='type-id-72'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__char_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='252' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__char_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='284' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-107'>
+    <function-type size-in-bits='64' id='type-id-116'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
-    <class-decl name='ihi_ice_resistance' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='201' column='1' id='type-id-108'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <class-decl name='ihi_ice_resistance' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='209' column='1' id='type-id-117'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='202' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='210' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='203' column='1'/>
+        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='211' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='bending' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='204' column='1'/>
+        <var-decl name='bending' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='212' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='submersion' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='205' column='1'/>
+        <var-decl name='submersion' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='213' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='206' column='1'/>
+        <var-decl name='total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='214' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='c1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='207' column='1'/>
+        <var-decl name='c1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='215' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='c2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='207' column='1'/>
+        <var-decl name='c2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='215' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_ice_resistance' type-id='type-id-108' filepath='/work/main/include/ihi/ice.h' line='208' column='1' id='type-id-109'/>
-    <pointer-type-def type-id='type-id-109' size-in-bits='64' id='type-id-110'/>
+    <typedef-decl name='ihi_ice_resistance' type-id='type-id-117' filepath='/work/main/include/ihi/ice.h' line='216' column='1' id='type-id-118'/>
+    <pointer-type-def type-id='type-id-118' size-in-bits='64' id='type-id-119'/>
     <function-decl name='ihi_lindqvist_resistance' mangled-name='ihi_lindqvist_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_lindqvist_resistance'>
       <parameter type-id='type-id-5' name='L' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
       <parameter type-id='type-id-5' name='B' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
@@ -1325,7 +1371,7 @@
       <parameter type-id='type-id-5' name='rho_i' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
       <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
       <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
-      <parameter type-id='type-id-110' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
+      <parameter type-id='type-id-119' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_riska_resistance' mangled-name='ihi_riska_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_riska_resistance'>
@@ -1337,14 +1383,14 @@
       <parameter type-id='type-id-5' name='phi' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1'/>
       <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
       <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
-      <parameter type-id='type-id-110' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
+      <parameter type-id='type-id-119' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
-    <class-decl name='ihi__stepper' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='15' column='1' id='type-id-111'>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <class-decl name='ihi__stepper' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='15' column='1' id='type-id-120'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='name' type-id='type-id-24' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='16' column='1'/>
+        <var-decl name='name' type-id='type-id-23' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='16' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
         <var-decl name='id' type-id='type-id-4' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='17' column='1'/>
@@ -1356,38 +1402,38 @@
         <var-decl name='evals' type-id='type-id-4' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='19' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='step' type-id='type-id-112' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='22' column='1'/>
+        <var-decl name='step' type-id='type-id-121' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='22' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__deriv_fn' type-id='type-id-113' filepath='/work/main/lib/integrators/integrator.h' line='13' column='1' id='type-id-114'/>
-    <typedef-decl name='ihi__stepper' type-id='type-id-111' filepath='/work/main/lib/integrators/integrator.h' line='24' column='1' id='type-id-115'/>
-    <qualified-type-def type-id='type-id-115' const='yes' id='type-id-116'/>
-    <pointer-type-def type-id='type-id-117' size-in-bits='64' id='type-id-113'/>
-    <pointer-type-def type-id='type-id-118' size-in-bits='64' id='type-id-112'/>
-    <var-decl name='ihi__stepper_rk4' type-id='type-id-116' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='26' column='1'/>
-    <function-type size-in-bits='64' id='type-id-117'>
+    <typedef-decl name='ihi__deriv_fn' type-id='type-id-122' filepath='/work/main/lib/integrators/integrator.h' line='13' column='1' id='type-id-123'/>
+    <typedef-decl name='ihi__stepper' type-id='type-id-120' filepath='/work/main/lib/integrators/integrator.h' line='24' column='1' id='type-id-124'/>
+    <qualified-type-def type-id='type-id-124' const='yes' id='type-id-125'/>
+    <pointer-type-def type-id='type-id-126' size-in-bits='64' id='type-id-122'/>
+    <pointer-type-def type-id='type-id-127' size-in-bits='64' id='type-id-121'/>
+    <var-decl name='ihi__stepper_rk4' type-id='type-id-125' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='26' column='1'/>
+    <function-type size-in-bits='64' id='type-id-126'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-6'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-118'>
-      <parameter type-id='type-id-114'/>
+    <function-type size-in-bits='64' id='type-id-127'>
+      <parameter type-id='type-id-123'/>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-6'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
-    <var-decl name='ihi__stepper_semi_implicit_euler' type-id='type-id-116' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='27' column='1'/>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <var-decl name='ihi__stepper_semi_implicit_euler' type-id='type-id-125' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='27' column='1'/>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <function-decl name='atan2' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='59' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1399,8 +1445,8 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
-    <class-decl name='ihi__los' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='17' column='1' id='type-id-119'>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <class-decl name='ihi__los' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='17' column='1' id='type-id-128'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='wx' type-id='type-id-6' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='18' column='1'/>
       </data-member>
@@ -1423,7 +1469,7 @@
         <var-decl name='done' type-id='type-id-4' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='21' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__pid' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='10' column='1' id='type-id-120'>
+    <class-decl name='ihi__pid' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='10' column='1' id='type-id-129'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='kp' type-id='type-id-5' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='11' column='1'/>
       </data-member>
@@ -1440,7 +1486,7 @@
         <var-decl name='limit' type-id='type-id-5' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='11' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_run_def' size-in-bits='1984' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='51' column='1' id='type-id-121'>
+    <class-decl name='ihi_run_def' size-in-bits='1984' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='51' column='1' id='type-id-130'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='52' column='1'/>
       </data-member>
@@ -1475,7 +1521,7 @@
         <var-decl name='spiral_hold_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='spiral_yaw_rate' type-id='type-id-51' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='63' column='1'/>
+        <var-decl name='spiral_yaw_rate' type-id='type-id-50' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
         <var-decl name='pullout_hold_time' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='64' column='1'/>
@@ -1523,7 +1569,7 @@
         <var-decl name='steady_window' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='75' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='buffer' type-id='type-id-122' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='77' column='1'/>
+        <var-decl name='buffer' type-id='type-id-131' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='77' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
         <var-decl name='capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='78' column='1'/>
@@ -1532,7 +1578,7 @@
         <var-decl name='stride' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='79' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='observer' type-id='type-id-123' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='80' column='1'/>
+        <var-decl name='observer' type-id='type-id-132' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='80' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
         <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='81' column='1'/>
@@ -1541,7 +1587,7 @@
         <var-decl name='ice' type-id='type-id-21' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='82' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_run_result' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='85' column='1' id='type-id-124'>
+    <class-decl name='ihi_run_result' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='85' column='1' id='type-id-133'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='86' column='1'/>
       </data-member>
@@ -1627,24 +1673,24 @@
         <var-decl name='final_cross_track' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='109' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__los' type-id='type-id-119' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='22' column='1' id='type-id-125'/>
-    <typedef-decl name='ihi__pid' type-id='type-id-120' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='12' column='1' id='type-id-126'/>
-    <typedef-decl name='ihi_observer_fn' type-id='type-id-127' filepath='/work/main/include/ihi/manoeuvre.h' line='49' column='1' id='type-id-123'/>
-    <typedef-decl name='ihi_run_def' type-id='type-id-121' filepath='/work/main/include/ihi/manoeuvre.h' line='83' column='1' id='type-id-128'/>
-    <typedef-decl name='ihi_run_result' type-id='type-id-124' filepath='/work/main/include/ihi/manoeuvre.h' line='110' column='1' id='type-id-129'/>
-    <qualified-type-def type-id='type-id-128' const='yes' id='type-id-130'/>
-    <pointer-type-def type-id='type-id-130' size-in-bits='64' id='type-id-131'/>
-    <pointer-type-def type-id='type-id-125' size-in-bits='64' id='type-id-132'/>
-    <pointer-type-def type-id='type-id-126' size-in-bits='64' id='type-id-133'/>
-    <pointer-type-def type-id='type-id-128' size-in-bits='64' id='type-id-134'/>
-    <pointer-type-def type-id='type-id-129' size-in-bits='64' id='type-id-135'/>
-    <pointer-type-def type-id='type-id-136' size-in-bits='64' id='type-id-127'/>
-    <function-decl name='ihi__downgrade' filepath='/work/main/lib/core/core.h' line='61' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-106'/>
+    <typedef-decl name='ihi__los' type-id='type-id-128' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='22' column='1' id='type-id-134'/>
+    <typedef-decl name='ihi__pid' type-id='type-id-129' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='12' column='1' id='type-id-135'/>
+    <typedef-decl name='ihi_observer_fn' type-id='type-id-136' filepath='/work/main/include/ihi/manoeuvre.h' line='49' column='1' id='type-id-132'/>
+    <typedef-decl name='ihi_run_def' type-id='type-id-130' filepath='/work/main/include/ihi/manoeuvre.h' line='83' column='1' id='type-id-137'/>
+    <typedef-decl name='ihi_run_result' type-id='type-id-133' filepath='/work/main/include/ihi/manoeuvre.h' line='110' column='1' id='type-id-138'/>
+    <qualified-type-def type-id='type-id-137' const='yes' id='type-id-139'/>
+    <pointer-type-def type-id='type-id-139' size-in-bits='64' id='type-id-140'/>
+    <pointer-type-def type-id='type-id-134' size-in-bits='64' id='type-id-141'/>
+    <pointer-type-def type-id='type-id-135' size-in-bits='64' id='type-id-142'/>
+    <pointer-type-def type-id='type-id-137' size-in-bits='64' id='type-id-143'/>
+    <pointer-type-def type-id='type-id-138' size-in-bits='64' id='type-id-144'/>
+    <pointer-type-def type-id='type-id-145' size-in-bits='64' id='type-id-136'/>
+    <function-decl name='ihi__downgrade' filepath='/work/main/lib/core/core.h' line='64' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-115'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__upgrade' filepath='/work/main/lib/core/core.h' line='62' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-106'/>
+    <function-decl name='ihi__upgrade' filepath='/work/main/lib/core/core.h' line='65' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-115'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__field_put' filepath='/work/main/lib/ice_forces/ice_internal.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -1652,17 +1698,17 @@
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__pid_rudder' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='13' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-133'/>
+      <parameter type-id='type-id-142'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__los_heading' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='23' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-132'/>
+      <parameter type-id='type-id-141'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__wrap_pi' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='26' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -1670,66 +1716,66 @@
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi_run_def_init' mangled-name='ihi_run_def_init' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_init'>
-      <parameter type-id='type-id-134' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
+      <parameter type-id='type-id-143' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
       <parameter type-id='type-id-4' name='kind' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_run_def_check' mangled-name='ihi_run_def_check' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_check'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
-      <parameter type-id='type-id-131' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
-      <parameter type-id='type-id-23' name='m' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
+      <parameter type-id='type-id-146' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
+      <parameter type-id='type-id-140' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
+      <parameter type-id='type-id-22' name='m' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
       <parameter type-id='type-id-18' name='c' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_ship_run' mangled-name='ihi_ship_run' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_run'>
-      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
-      <parameter type-id='type-id-131' name='def' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
-      <parameter type-id='type-id-135' name='res' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
+      <parameter type-id='type-id-147' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
+      <parameter type-id='type-id-140' name='def' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
+      <parameter type-id='type-id-144' name='res' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__ship_enter' filepath='/work/main/lib/motion_solver/ship_internal.h' line='55' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-138'/>
+      <parameter type-id='type-id-147'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__ship_leave' filepath='/work/main/lib/motion_solver/ship_internal.h' line='56' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-138'/>
+      <parameter type-id='type-id-147'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__ship_step' filepath='/work/main/lib/motion_solver/ship_internal.h' line='67' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-138'/>
+      <parameter type-id='type-id-147'/>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-136'>
-      <parameter type-id='type-id-137'/>
-      <parameter type-id='type-id-28'/>
+    <function-type size-in-bits='64' id='type-id-145'>
+      <parameter type-id='type-id-146'/>
+      <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
-    <array-type-def dimensions='1' type-id='type-id-139' size-in-bits='17408' id='type-id-140'>
-      <subrange length='16' type-id='type-id-36' id='type-id-141'/>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
+    <array-type-def dimensions='1' type-id='type-id-148' size-in-bits='17408' id='type-id-149'>
+      <subrange length='16' type-id='type-id-35' id='type-id-150'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-32' size-in-bits='2048' id='type-id-142'>
-      <subrange length='256' type-id='type-id-36' id='type-id-143'/>
+    <array-type-def dimensions='1' type-id='type-id-31' size-in-bits='4096' id='type-id-151'>
+      <subrange length='512' type-id='type-id-35' id='type-id-152'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='256' id='type-id-144'>
-      <subrange length='4' type-id='type-id-36' id='type-id-145'/>
+    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='256' id='type-id-153'>
+      <subrange length='4' type-id='type-id-35' id='type-id-154'/>
     </array-type-def>
-    <array-type-def dimensions='2' type-id='type-id-5' size-in-bits='1024' id='type-id-146'>
-      <subrange length='4' type-id='type-id-36' id='type-id-145'/>
-      <subrange length='4' type-id='type-id-36' id='type-id-145'/>
+    <array-type-def dimensions='2' type-id='type-id-5' size-in-bits='1024' id='type-id-155'>
+      <subrange length='4' type-id='type-id-35' id='type-id-154'/>
+      <subrange length='4' type-id='type-id-35' id='type-id-154'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='384' id='type-id-147'>
-      <subrange length='6' type-id='type-id-36' id='type-id-148'/>
+    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='384' id='type-id-156'>
+      <subrange length='6' type-id='type-id-35' id='type-id-157'/>
     </array-type-def>
-    <type-decl name='long int' size-in-bits='64' id='type-id-87'/>
-    <type-decl name='short int' size-in-bits='16' id='type-id-149'/>
-    <class-decl name='ihi__box' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='83' column='1' id='type-id-150'>
+    <type-decl name='long int' size-in-bits='64' id='type-id-96'/>
+    <type-decl name='short int' size-in-bits='16' id='type-id-158'/>
+    <class-decl name='ihi__box' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='83' column='1' id='type-id-159'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
@@ -1749,9 +1795,9 @@
         <var-decl name='hw' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__channel' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='26' column='1' id='type-id-151'>
+    <class-decl name='ihi__channel' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='26' column='1' id='type-id-160'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='alloc' type-id='type-id-47' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='27' column='1'/>
+        <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='27' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
         <var-decl name='c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='28' column='1'/>
@@ -1781,7 +1827,7 @@
         <var-decl name='eny' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='30' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='slots' type-id='type-id-152' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
+        <var-decl name='slots' type-id='type-id-161' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
         <var-decl name='cap' type-id='type-id-3' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='32' column='1'/>
@@ -1796,10 +1842,10 @@
         <var-decl name='collapsed' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='33' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='bytes' type-id='type-id-80' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='34' column='1'/>
+        <var-decl name='bytes' type-id='type-id-89' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='34' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='pool' type-id='type-id-153' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='35' column='1'/>
+        <var-decl name='pool' type-id='type-id-162' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='35' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
         <var-decl name='pool_n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='36' column='1'/>
@@ -1808,7 +1854,7 @@
         <var-decl name='pool_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='36' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__disc' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='80' column='1' id='type-id-154'>
+    <class-decl name='ihi__disc' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='80' column='1' id='type-id-163'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
       </data-member>
@@ -1819,182 +1865,203 @@
         <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__handle' size-in-bits='64' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='47' column='1' id='type-id-155'/>
-    <class-decl name='ihi__node_tmp' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='60' column='1' id='type-id-156'>
+    <class-decl name='ihi__handle' size-in-bits='64' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='50' column='1' id='type-id-164'/>
+    <class-decl name='ihi__node_tmp' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1' id='type-id-165'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='px' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1'/>
+        <var-decl name='px' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='py' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1'/>
+        <var-decl name='py' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='d' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
+        <var-decl name='d' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='h' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
+        <var-decl name='h' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
+        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='fcr' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
+        <var-decl name='fcr' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='fv' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
+        <var-decl name='fv' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='vn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
+        <var-decl name='vn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='63' column='1'/>
+        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='64' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__panel_cache' size-in-bits='4352' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='141' column='1' id='type-id-157'>
+    <class-decl name='ihi__panel_cache' size-in-bits='4800' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='164' column='1' id='type-id-80'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='142' column='1'/>
+        <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='165' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='valid' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='142' column='1'/>
+        <var-decl name='valid' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='165' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='field' type-id='type-id-27' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='143' column='1'/>
+        <var-decl name='field' type-id='type-id-26' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='166' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='field_uid' type-id='type-id-158' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='144' column='1'/>
+        <var-decl name='field_uid' type-id='type-id-166' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='167' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='has_last' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='145' column='1'/>
+        <var-decl name='has_last' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='168' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='lx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='146' column='1'/>
+        <var-decl name='lx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='169' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='ly' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='146' column='1'/>
+        <var-decl name='ly' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='169' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='lpsi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='146' column='1'/>
+        <var-decl name='lpsi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='169' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='st' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='147' column='1'/>
+        <var-decl name='st' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='170' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='sr' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='147' column='1'/>
+        <var-decl name='sr' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='170' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='dc' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='148' column='1'/>
+        <var-decl name='dc' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='171' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='blen' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='149' column='1'/>
+        <var-decl name='blen' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='172' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='ccos2' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='149' column='1'/>
+        <var-decl name='ccos2' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='172' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='r' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='150' column='1'/>
+        <var-decl name='bottom' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='173' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='k' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='150' column='1'/>
+        <var-decl name='r' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='174' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='nb' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='151' column='1'/>
+        <var-decl name='k' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='174' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='kb' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='152' column='1'/>
+        <var-decl name='nb' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='175' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='br' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='152' column='1'/>
+        <var-decl name='kb' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='176' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='ns' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='153' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1120'>
-        <var-decl name='nsb' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='153' column='1'/>
+        <var-decl name='br' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='176' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='sp' type-id='type-id-73' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='154' column='1'/>
+        <var-decl name='ns' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='177' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1184'>
+        <var-decl name='nsb' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='177' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='rc' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='155' column='1'/>
+        <var-decl name='sp' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='178' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='kc' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='155' column='1'/>
+        <var-decl name='sab' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='179' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='ki' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='155' column='1'/>
+        <var-decl name='rc' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='181' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='ix' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='156' column='1'/>
+        <var-decl name='kc' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='181' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='iy' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='156' column='1'/>
+        <var-decl name='ki' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='181' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='ir' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='156' column='1'/>
+        <var-decl name='ix' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='182' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1600'>
-        <var-decl name='qg' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='157' column='1'/>
+        <var-decl name='iy' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='182' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='brc' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='161' column='1'/>
+        <var-decl name='ir' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='182' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='kbs' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='161' column='1'/>
+        <var-decl name='qg' type-id='type-id-167' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='183' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='bbs' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='161' column='1'/>
+        <var-decl name='brc' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='187' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='inm' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='162' column='1'/>
+        <var-decl name='kbs' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='187' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1920'>
-        <var-decl name='qgb' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='162' column='1'/>
+        <var-decl name='bbs' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='187' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='unk' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='163' column='1'/>
+        <var-decl name='inm' type-id='type-id-167' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='188' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2048'>
-        <var-decl name='flm' type-id='type-id-159' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='165' column='1'/>
+        <var-decl name='qgb' type-id='type-id-167' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='188' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2112'>
-        <var-decl name='nin' type-id='type-id-73' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='166' column='1'/>
+        <var-decl name='unk' type-id='type-id-167' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='189' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2176'>
-        <var-decl name='skip' type-id='type-id-160' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='167' column='1'/>
+        <var-decl name='flm' type-id='type-id-167' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='191' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2240'>
-        <var-decl name='sj' type-id='type-id-73' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='168' column='1'/>
+        <var-decl name='nin' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='192' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2304'>
-        <var-decl name='ext' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='169' column='1'/>
+        <var-decl name='skip' type-id='type-id-168' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='193' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2368'>
-        <var-decl name='trig_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='172' column='1'/>
+        <var-decl name='sj' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='194' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='trig_psi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='173' column='1'/>
+        <var-decl name='ext' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='195' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2496'>
-        <var-decl name='trig_c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='173' column='1'/>
+        <var-decl name='sext' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='199' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2560'>
-        <var-decl name='trig_s' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='173' column='1'/>
+        <var-decl name='bco' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='199' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2624'>
-        <var-decl name='memo_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='177' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2656'>
-        <var-decl name='memo_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='178' column='1'/>
+        <var-decl name='cvm' type-id='type-id-167' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='200' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2688'>
-        <var-decl name='memo_pose' type-id='type-id-147' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='179' column='1'/>
+        <var-decl name='bsm' type-id='type-id-167' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='200' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2752'>
+        <var-decl name='swt' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='201' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2816'>
+        <var-decl name='trig_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='204' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2880'>
+        <var-decl name='trig_psi' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='205' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2944'>
+        <var-decl name='trig_c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='205' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3008'>
+        <var-decl name='trig_s' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='205' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3072'>
-        <var-decl name='memo' type-id='type-id-161' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='180' column='1'/>
+        <var-decl name='memo_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='209' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3104'>
+        <var-decl name='memo_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='210' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3136'>
+        <var-decl name='memo_pose' type-id='type-id-156' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='211' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3520'>
+        <var-decl name='memo' type-id='type-id-169' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='212' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__prop' size-in-bits='3072' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='20' column='1' id='type-id-162'>
+    <class-decl name='ihi__prop' size-in-bits='3072' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='20' column='1' id='type-id-170'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='d' type-id='type-id-163' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='21' column='1'/>
+        <var-decl name='d' type-id='type-id-171' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='21' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1920'>
         <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='22' column='1'/>
@@ -2021,10 +2088,10 @@
         <var-decl name='kq0' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='24' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='ktc' type-id='type-id-144' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
+        <var-decl name='ktc' type-id='type-id-153' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2688'>
-        <var-decl name='kqc' type-id='type-id-144' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
+        <var-decl name='kqc' type-id='type-id-153' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2944'>
         <var-decl name='j0t' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
@@ -2033,7 +2100,7 @@
         <var-decl name='j0q' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__prop_out' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='46' column='1' id='type-id-164'>
+    <class-decl name='ihi__prop_out' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='46' column='1' id='type-id-172'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='j' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
       </data-member>
@@ -2050,7 +2117,7 @@
         <var-decl name='torque' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rps_memo' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='17' column='1' id='type-id-165'>
+    <class-decl name='ihi__rps_memo' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='17' column='1' id='type-id-173'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='18' column='1'/>
       </data-member>
@@ -2067,7 +2134,7 @@
         <var-decl name='n' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='19' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rudder_in' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='8' column='1' id='type-id-166'>
+    <class-decl name='ihi__rudder_in' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='8' column='1' id='type-id-174'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='u' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='9' column='1'/>
       </data-member>
@@ -2105,7 +2172,7 @@
         <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='13' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rudder_out' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='16' column='1' id='type-id-167'>
+    <class-decl name='ihi__rudder_out' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='16' column='1' id='type-id-175'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='17' column='1'/>
       </data-member>
@@ -2128,21 +2195,21 @@
         <var-decl name='fn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='18' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__shape' size-in-bits='704' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='75' column='1' id='type-id-168'>
+    <class-decl name='ihi__shape' size-in-bits='704' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='98' column='1' id='type-id-176'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='is_box' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='76' column='1'/>
+        <var-decl name='is_box' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='disc' type-id='type-id-169' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='77' column='1'/>
+        <var-decl name='disc' type-id='type-id-177' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='box' type-id='type-id-170' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='78' column='1'/>
+        <var-decl name='box' type-id='type-id-178' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='79' column='1'/>
+        <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='102' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__tile' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='20' column='1' id='type-id-171'>
+    <class-decl name='ihi__tile' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='20' column='1' id='type-id-179'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='21' column='1'/>
       </data-member>
@@ -2153,51 +2220,54 @@
         <var-decl name='state' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='22' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='v' type-id='type-id-172' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='23' column='1'/>
+        <var-decl name='v' type-id='type-id-180' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='23' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__zone' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='66' column='1' id='type-id-173'>
+    <class-decl name='ihi__zone' size-in-bits='832' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='88' column='1' id='type-id-181'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='first' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='67' column='1'/>
+        <var-decl name='first' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='67' column='1'/>
+        <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
+        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='fv' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
+        <var-decl name='fv' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='pf' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
+        <var-decl name='pf' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
+        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
+        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='vn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
+        <var-decl name='vn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='h' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
+        <var-decl name='h' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='theta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='68' column='1'/>
+        <var-decl name='theta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='ex' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='69' column='1'/>
+        <var-decl name='fb' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='91' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='ey' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='69' column='1'/>
+        <var-decl name='ex' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='92' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='failing' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='71' column='1'/>
+        <var-decl name='ey' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='92' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='768'>
+        <var-decl name='failing' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='94' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_forces' size-in-bits='3456' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1' id='type-id-174'>
+    <class-decl name='ihi_forces' size-in-bits='3456' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1' id='type-id-182'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='167' column='1'/>
       </data-member>
@@ -2298,311 +2368,314 @@
         <var-decl name='ice_failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='197' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_commit_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='141' column='1' id='type-id-175'>
+    <class-decl name='ihi_ice_commit_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='149' column='1' id='type-id-183'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='142' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='150' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='143' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='151' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='crush_clears' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='144' column='1'/>
+        <var-decl name='crush_clears' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='152' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='broken_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='145' column='1'/>
+        <var-decl name='broken_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='153' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field' size-in-bits='25344' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='82' column='1' id='type-id-176'>
+    <class-decl name='ihi_ice_field' size-in-bits='27456' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='105' column='1' id='type-id-184'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='alloc' type-id='type-id-47' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='83' column='1'/>
+        <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='106' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='def' type-id='type-id-97' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='84' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='3648'>
-        <var-decl name='channel_copy' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='85' column='1'/>
+        <var-decl name='def' type-id='type-id-106' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3712'>
-        <var-decl name='grid_copy' type-id='type-id-51' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='85' column='1'/>
+        <var-decl name='channel_copy' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='108' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3776'>
-        <var-decl name='channel_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='86' column='1'/>
+        <var-decl name='grid_copy' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='108' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3840'>
-        <var-decl name='grid_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='86' column='1'/>
+        <var-decl name='channel_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='109' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3904'>
-        <var-decl name='ch' type-id='type-id-93' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='87' column='1'/>
+        <var-decl name='grid_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='109' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='4992'>
-        <var-decl name='lc' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='88' column='1'/>
+      <data-member access='public' layout-offset-in-bits='3968'>
+        <var-decl name='ch' type-id='type-id-102' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='110' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5056'>
-        <var-decl name='seed' type-id='type-id-158' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='89' column='1'/>
+        <var-decl name='lc' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='111' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5120'>
-        <var-decl name='uid' type-id='type-id-158' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='90' column='1'/>
+        <var-decl name='seed' type-id='type-id-166' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='112' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5184'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='91' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='5216'>
-        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='91' column='1'/>
+        <var-decl name='uid' type-id='type-id-166' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='113' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5248'>
-        <var-decl name='version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='95' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='114' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='5280'>
+        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='114' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5312'>
-        <var-decl name='log' type-id='type-id-140' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='99' column='1'/>
+        <var-decl name='version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='118' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='22720'>
-        <var-decl name='h' type-id='type-id-177' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='100' column='1'/>
+      <data-member access='public' layout-offset-in-bits='5376'>
+        <var-decl name='log' type-id='type-id-149' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='122' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='22848'>
-        <var-decl name='tmp' type-id='type-id-178' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='103' column='1'/>
+      <data-member access='public' layout-offset-in-bits='22784'>
+        <var-decl name='h' type-id='type-id-185' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='123' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22912'>
-        <var-decl name='flag' type-id='type-id-160' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='104' column='1'/>
+        <var-decl name='tmp' type-id='type-id-186' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='126' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22976'>
-        <var-decl name='clist' type-id='type-id-73' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='105' column='1'/>
+        <var-decl name='flag' type-id='type-id-168' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='127' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23040'>
-        <var-decl name='zones' type-id='type-id-179' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='106' column='1'/>
+        <var-decl name='clist' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='128' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23104'>
-        <var-decl name='shapes' type-id='type-id-180' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='107' column='1'/>
+        <var-decl name='zones' type-id='type-id-187' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='129' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23168'>
-        <var-decl name='nshapes' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='108' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='23200'>
-        <var-decl name='shapes_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='108' column='1'/>
+        <var-decl name='shapes' type-id='type-id-188' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='130' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23232'>
-        <var-decl name='scratch_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='109' column='1'/>
+        <var-decl name='nshapes' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='131' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23264'>
-        <var-decl name='err' type-id='type-id-142' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='110' column='1'/>
+        <var-decl name='shapes_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='131' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='23296'>
+        <var-decl name='scratch_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='132' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='23328'>
+        <var-decl name='err' type-id='type-id-151' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='133' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field_def' size-in-bits='3520' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='77' column='1' id='type-id-181'>
+    <class-decl name='ihi_ice_field_def' size-in-bits='3584' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='85' column='1' id='type-id-189'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='78' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='86' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-47' visibility='default' filepath='/work/main/include/ihi/ice.h' line='79' column='1'/>
+        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/ice.h' line='87' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='80' column='1'/>
+        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='88' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='flexural_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='81' column='1'/>
+        <var-decl name='flexural_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='crushing_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='82' column='1'/>
+        <var-decl name='crushing_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='youngs_modulus' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='83' column='1'/>
+        <var-decl name='youngs_modulus' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='91' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='poisson_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='84' column='1'/>
+        <var-decl name='poisson_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='92' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='ice_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='85' column='1'/>
+        <var-decl name='ice_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='93' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='water_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='86' column='1'/>
+        <var-decl name='water_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='94' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='friction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='87' column='1'/>
+        <var-decl name='friction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='95' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='extent' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='88' column='1'/>
+        <var-decl name='extent' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='96' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='edge_x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='89' column='1'/>
+        <var-decl name='edge_x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='97' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='edge_y' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='89' column='1'/>
+        <var-decl name='edge_y' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='97' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='edge_nx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='90' column='1'/>
+        <var-decl name='edge_nx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='98' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='edge_ny' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='90' column='1'/>
+        <var-decl name='edge_ny' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='98' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='channel_x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='91' column='1'/>
+        <var-decl name='channel_x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='channel_y' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='91' column='1'/>
+        <var-decl name='channel_y' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='channel_points' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='92' column='1'/>
+        <var-decl name='channel_points' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='channel_width' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='93' column='1'/>
+        <var-decl name='channel_width' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='thickness_fn' type-id='type-id-182' visibility='default' filepath='/work/main/include/ihi/ice.h' line='94' column='1'/>
+        <var-decl name='thickness_fn' type-id='type-id-190' visibility='default' filepath='/work/main/include/ihi/ice.h' line='102' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='strength_fn' type-id='type-id-182' visibility='default' filepath='/work/main/include/ihi/ice.h' line='95' column='1'/>
+        <var-decl name='strength_fn' type-id='type-id-190' visibility='default' filepath='/work/main/include/ihi/ice.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='variation_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ice.h' line='96' column='1'/>
+        <var-decl name='variation_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ice.h' line='104' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='thickness_grid' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='97' column='1'/>
+        <var-decl name='thickness_grid' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='105' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='grid_nx' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
+        <var-decl name='grid_nx' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1568'>
-        <var-decl name='grid_ny' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
+        <var-decl name='grid_ny' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1600'>
-        <var-decl name='grid_x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
+        <var-decl name='grid_x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='108' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='grid_y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
+        <var-decl name='grid_y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='108' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='grid_dx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='101' column='1'/>
+        <var-decl name='grid_dx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='grid_dy' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='101' column='1'/>
+        <var-decl name='grid_dy' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='seed' type-id='type-id-158' visibility='default' filepath='/work/main/include/ihi/ice.h' line='102' column='1'/>
+        <var-decl name='seed' type-id='type-id-166' visibility='default' filepath='/work/main/include/ihi/ice.h' line='110' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1920'>
-        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='103' column='1'/>
+        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='111' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='params' type-id='type-id-183' visibility='default' filepath='/work/main/include/ihi/ice.h' line='104' column='1'/>
+        <var-decl name='params' type-id='type-id-191' visibility='default' filepath='/work/main/include/ihi/ice.h' line='112' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_forces' size-in-bits='1280' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='123' column='1' id='type-id-184'>
+    <class-decl name='ihi_ice_forces' size-in-bits='1280' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='131' column='1' id='type-id-192'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='124' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='132' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='125' column='1'/>
+        <var-decl name='breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='133' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='126' column='1'/>
+        <var-decl name='buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='134' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='127' column='1'/>
+        <var-decl name='clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='135' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='128' column='1'/>
+        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='136' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='129' column='1'/>
+        <var-decl name='contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='137' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='864'>
-        <var-decl name='zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='130' column='1'/>
+        <var-decl name='zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='138' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='131' column='1'/>
+        <var-decl name='failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='139' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='928'>
-        <var-decl name='node_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='132' column='1'/>
+        <var-decl name='node_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='140' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='contact_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='133' column='1'/>
+        <var-decl name='contact_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='141' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='134' column='1'/>
+        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='142' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='vertical_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='135' column='1'/>
+        <var-decl name='vertical_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='143' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='coverage' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='136' column='1'/>
+        <var-decl name='coverage' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='144' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='cells_visited' type-id='type-id-80' visibility='default' filepath='/work/main/include/ihi/ice.h' line='137' column='1'/>
+        <var-decl name='cells_visited' type-id='type-id-89' visibility='default' filepath='/work/main/include/ihi/ice.h' line='145' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_params' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='38' column='1' id='type-id-185'>
+    <class-decl name='ihi_ice_params' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='45' column='1' id='type-id-193'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='bending_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='39' column='1'/>
+        <var-decl name='bending_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='46' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='cusp_length_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='40' column='1'/>
+        <var-decl name='cusp_length_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='47' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='cusp_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='41' column='1'/>
+        <var-decl name='cusp_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='48' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='cusp_min_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='42' column='1'/>
+        <var-decl name='cusp_min_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='49' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='cusp_max_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='43' column='1'/>
+        <var-decl name='cusp_max_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='50' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='cusp_scatter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='44' column='1'/>
+        <var-decl name='cusp_scatter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='51' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='pressure_area_exponent' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='45' column='1'/>
+        <var-decl name='pressure_area_exponent' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='52' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='pressure_area_reference' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='46' column='1'/>
+        <var-decl name='pressure_area_reference' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='53' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='min_opening_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='47' column='1'/>
+        <var-decl name='min_opening_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='54' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='friction_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='48' column='1'/>
+        <var-decl name='friction_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='55' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='crush_clearance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='49' column='1'/>
+        <var-decl name='crush_clearance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='56' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='buoyancy' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='50' column='1'/>
+        <var-decl name='buoyancy' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='57' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='coverage_distance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='51' column='1'/>
+        <var-decl name='coverage_distance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='58' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='clearing' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='52' column='1'/>
+        <var-decl name='clearing' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='59' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='clearing_added_mass' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='53' column='1'/>
+        <var-decl name='clearing_added_mass' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='60' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='clearing_drag' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='54' column='1'/>
+        <var-decl name='clearing_drag' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='61' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='clearing_wave' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='55' column='1'/>
+        <var-decl name='clearing_wave' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='clearing_ventilation' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='56' column='1'/>
+        <var-decl name='clearing_ventilation' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='clearing_max_stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='57' column='1'/>
+        <var-decl name='clearing_max_stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='bending_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='58' column='1'/>
+        <var-decl name='bending_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='65' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='crushing_gate_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='59' column='1'/>
+        <var-decl name='crushing_gate_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='66' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='opening_angle_radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='60' column='1'/>
+        <var-decl name='opening_angle_radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='67' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='steep_depth' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='61' column='1'/>
+        <var-decl name='steep_depth' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='steep_contact_tolerance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='62' column='1'/>
+        <var-decl name='steep_contact_tolerance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='69' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1536'>
+        <var-decl name='crushing_eccentricity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='70' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_rudder_def' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='100' column='1' id='type-id-186'>
+    <class-decl name='ihi_rudder_def' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='100' column='1' id='type-id-194'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='101' column='1'/>
       </data-member>
@@ -2655,21 +2728,21 @@
         <var-decl name='rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='116' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship' size-in-bits='26624' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='22' column='1' id='type-id-187'>
+    <class-decl name='ihi_ship' size-in-bits='29120' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='22' column='1' id='type-id-195'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='h' type-id='type-id-177' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='23' column='1'/>
+        <var-decl name='h' type-id='type-id-185' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='23' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='alloc' type-id='type-id-47' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='24' column='1'/>
+        <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='24' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='hull' type-id='type-id-26' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='25' column='1'/>
+        <var-decl name='hull' type-id='type-id-25' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='25' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='def' type-id='type-id-188' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
+        <var-decl name='def' type-id='type-id-196' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6592'>
-        <var-decl name='tables' type-id='type-id-51' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='27' column='1'/>
+        <var-decl name='tables' type-id='type-id-50' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='27' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6656'>
         <var-decl name='tables_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
@@ -2711,19 +2784,19 @@
         <var-decl name='f_alpha' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='7488'>
-        <var-decl name='hydro' type-id='type-id-76' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='31' column='1'/>
+        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='9088'>
-        <var-decl name='hin' type-id='type-id-189' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='32' column='1'/>
+        <var-decl name='hin' type-id='type-id-197' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='32' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='15872'>
-        <var-decl name='prop' type-id='type-id-190' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='33' column='1'/>
+        <var-decl name='prop' type-id='type-id-198' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='33' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='18944'>
-        <var-decl name='stepper' type-id='type-id-191' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='34' column='1'/>
+        <var-decl name='stepper' type-id='type-id-199' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='34' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='19008'>
-        <var-decl name='st' type-id='type-id-192' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='35' column='1'/>
+        <var-decl name='st' type-id='type-id-200' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='35' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='19584'>
         <var-decl name='rudder_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
@@ -2738,36 +2811,36 @@
         <var-decl name='ext' type-id='type-id-9' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='39' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='19968'>
-        <var-decl name='cache' type-id='type-id-193' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='40' column='1'/>
+        <var-decl name='cache' type-id='type-id-201' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='40' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='24320'>
-        <var-decl name='rps_memo' type-id='type-id-194' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='42' column='1'/>
+      <data-member access='public' layout-offset-in-bits='24768'>
+        <var-decl name='rps_memo' type-id='type-id-202' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='42' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='24576'>
-        <var-decl name='err' type-id='type-id-142' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='43' column='1'/>
+      <data-member access='public' layout-offset-in-bits='25024'>
+        <var-decl name='err' type-id='type-id-151' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='43' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship_def' size-in-bits='6336' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='142' column='1' id='type-id-195'>
+    <class-decl name='ihi_ship_def' size-in-bits='6336' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='142' column='1' id='type-id-203'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='143' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-47' visibility='default' filepath='/work/main/include/ihi/ship.h' line='144' column='1'/>
+        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/ship.h' line='144' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
         <var-decl name='hull' type-id='type-id-20' visibility='default' filepath='/work/main/include/ihi/ship.h' line='145' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='hydro' type-id='type-id-76' visibility='default' filepath='/work/main/include/ihi/ship.h' line='146' column='1'/>
+        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/include/ihi/ship.h' line='146' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='resistance' type-id='type-id-196' visibility='default' filepath='/work/main/include/ihi/ship.h' line='147' column='1'/>
+        <var-decl name='resistance' type-id='type-id-204' visibility='default' filepath='/work/main/include/ihi/ship.h' line='147' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='propeller' type-id='type-id-163' visibility='default' filepath='/work/main/include/ihi/ship.h' line='148' column='1'/>
+        <var-decl name='propeller' type-id='type-id-171' visibility='default' filepath='/work/main/include/ihi/ship.h' line='148' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4352'>
-        <var-decl name='rudder' type-id='type-id-197' visibility='default' filepath='/work/main/include/ihi/ship.h' line='149' column='1'/>
+        <var-decl name='rudder' type-id='type-id-205' visibility='default' filepath='/work/main/include/ihi/ship.h' line='149' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5440'>
         <var-decl name='integrator' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='150' column='1'/>
@@ -2779,16 +2852,16 @@
         <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='152' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5632'>
-        <var-decl name='initial' type-id='type-id-192' visibility='default' filepath='/work/main/include/ihi/ship.h' line='153' column='1'/>
+        <var-decl name='initial' type-id='type-id-200' visibility='default' filepath='/work/main/include/ihi/ship.h' line='153' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6208'>
-        <var-decl name='external_force' type-id='type-id-198' visibility='default' filepath='/work/main/include/ihi/ship.h' line='154' column='1'/>
+        <var-decl name='external_force' type-id='type-id-206' visibility='default' filepath='/work/main/include/ihi/ship.h' line='154' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6272'>
         <var-decl name='external_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ship.h' line='155' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_state' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='120' column='1' id='type-id-199'>
+    <class-decl name='ihi_state' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='120' column='1' id='type-id-207'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='t' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='121' column='1'/>
       </data-member>
@@ -2817,98 +2890,98 @@
         <var-decl name='rps' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='126' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='__anonymous_struct__' size-in-bits='1088' is-struct='yes' is-anonymous='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='96' column='1' id='type-id-139'>
+    <class-decl name='__anonymous_struct__' size-in-bits='1088' is-struct='yes' is-anonymous='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='119' column='1' id='type-id-148'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='97' column='1'/>
+        <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='120' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='box' type-id='type-id-146' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='98' column='1'/>
+        <var-decl name='box' type-id='type-id-155' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='121' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='__int16_t' type-id='type-id-149' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='39' column='1' id='type-id-200'/>
-    <typedef-decl name='__int64_t' type-id='type-id-87' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='44' column='1' id='type-id-201'/>
-    <typedef-decl name='__uint64_t' type-id='type-id-36' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='45' column='1' id='type-id-202'/>
-    <typedef-decl name='__uint8_t' type-id='type-id-203' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='38' column='1' id='type-id-204'/>
-    <typedef-decl name='ihi__box' type-id='type-id-150' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1' id='type-id-170'/>
-    <typedef-decl name='ihi__channel' type-id='type-id-151' filepath='/work/main/lib/channel_geometry/channel.h' line='37' column='1' id='type-id-93'/>
-    <typedef-decl name='ihi__disc' type-id='type-id-154' filepath='/work/main/lib/channel_geometry/channel.h' line='82' column='1' id='type-id-169'/>
-    <typedef-decl name='ihi__handle' type-id='type-id-155' filepath='/work/main/lib/core/core.h' line='50' column='1' id='type-id-177'/>
-    <typedef-decl name='ihi__node_tmp' type-id='type-id-156' filepath='/work/main/lib/ice_forces/ice_internal.h' line='64' column='1' id='type-id-205'/>
-    <typedef-decl name='ihi__panel_cache' type-id='type-id-157' filepath='/work/main/lib/ice_forces/ice_internal.h' line='181' column='1' id='type-id-193'/>
-    <typedef-decl name='ihi__prop' type-id='type-id-162' filepath='/work/main/lib/propulsion/propulsion.h' line='28' column='1' id='type-id-190'/>
-    <typedef-decl name='ihi__prop_out' type-id='type-id-164' filepath='/work/main/lib/propulsion/propulsion.h' line='48' column='1' id='type-id-206'/>
-    <typedef-decl name='ihi__rps_memo' type-id='type-id-165' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1' id='type-id-194'/>
-    <typedef-decl name='ihi__rudder_in' type-id='type-id-166' filepath='/work/main/lib/rudder/rudder.h' line='14' column='1' id='type-id-207'/>
-    <typedef-decl name='ihi__rudder_out' type-id='type-id-167' filepath='/work/main/lib/rudder/rudder.h' line='19' column='1' id='type-id-208'/>
-    <typedef-decl name='ihi__shape' type-id='type-id-168' filepath='/work/main/lib/ice_forces/ice_internal.h' line='80' column='1' id='type-id-209'/>
-    <typedef-decl name='ihi__tile' type-id='type-id-171' filepath='/work/main/lib/channel_geometry/channel.h' line='24' column='1' id='type-id-95'/>
-    <typedef-decl name='ihi__zone' type-id='type-id-173' filepath='/work/main/lib/ice_forces/ice_internal.h' line='72' column='1' id='type-id-210'/>
-    <typedef-decl name='ihi_external_force_fn' type-id='type-id-211' filepath='/work/main/include/ihi/ship.h' line='133' column='1' id='type-id-198'/>
-    <typedef-decl name='ihi_forces' type-id='type-id-174' filepath='/work/main/include/ihi/ship.h' line='198' column='1' id='type-id-212'/>
-    <typedef-decl name='ihi_ice_commit_result' type-id='type-id-175' filepath='/work/main/include/ihi/ice.h' line='146' column='1' id='type-id-213'/>
-    <typedef-decl name='ihi_ice_field' type-id='type-id-176' filepath='/work/main/include/ihi/ship.h' line='242' column='1' id='type-id-214'/>
-    <typedef-decl name='ihi_ice_field_def' type-id='type-id-181' filepath='/work/main/include/ihi/ice.h' line='105' column='1' id='type-id-97'/>
-    <typedef-decl name='ihi_ice_forces' type-id='type-id-184' filepath='/work/main/include/ihi/ice.h' line='138' column='1' id='type-id-161'/>
-    <typedef-decl name='ihi_ice_params' type-id='type-id-185' filepath='/work/main/include/ihi/ice.h' line='63' column='1' id='type-id-183'/>
-    <typedef-decl name='ihi_ice_variation_fn' type-id='type-id-89' filepath='/work/main/include/ihi/ice.h' line='75' column='1' id='type-id-182'/>
-    <typedef-decl name='ihi_rudder_def' type-id='type-id-186' filepath='/work/main/include/ihi/ship.h' line='117' column='1' id='type-id-197'/>
-    <typedef-decl name='ihi_ship' type-id='type-id-187' filepath='/work/main/include/ihi/ship.h' line='23' column='1' id='type-id-215'/>
-    <typedef-decl name='ihi_ship_def' type-id='type-id-195' filepath='/work/main/include/ihi/ship.h' line='156' column='1' id='type-id-188'/>
-    <typedef-decl name='ihi_state' type-id='type-id-199' filepath='/work/main/include/ihi/ship.h' line='127' column='1' id='type-id-192'/>
-    <typedef-decl name='int16_t' type-id='type-id-200' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='25' column='1' id='type-id-216'/>
-    <typedef-decl name='int64_t' type-id='type-id-201' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='27' column='1' id='type-id-80'/>
-    <typedef-decl name='uint64_t' type-id='type-id-202' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='27' column='1' id='type-id-158'/>
-    <typedef-decl name='uint8_t' type-id='type-id-204' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='24' column='1' id='type-id-217'/>
-    <type-decl name='unsigned char' size-in-bits='8' id='type-id-203'/>
-    <qualified-type-def type-id='type-id-190' const='yes' id='type-id-218'/>
-    <pointer-type-def type-id='type-id-218' size-in-bits='64' id='type-id-219'/>
-    <qualified-type-def type-id='type-id-207' const='yes' id='type-id-220'/>
-    <pointer-type-def type-id='type-id-220' size-in-bits='64' id='type-id-221'/>
-    <pointer-type-def type-id='type-id-116' size-in-bits='64' id='type-id-191'/>
-    <qualified-type-def type-id='type-id-76' const='yes' id='type-id-222'/>
-    <pointer-type-def type-id='type-id-222' size-in-bits='64' id='type-id-223'/>
-    <qualified-type-def type-id='type-id-214' const='yes' id='type-id-224'/>
-    <pointer-type-def type-id='type-id-224' size-in-bits='64' id='type-id-27'/>
-    <qualified-type-def type-id='type-id-197' const='yes' id='type-id-225'/>
+    <typedef-decl name='__int16_t' type-id='type-id-158' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='39' column='1' id='type-id-208'/>
+    <typedef-decl name='__int64_t' type-id='type-id-96' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='44' column='1' id='type-id-209'/>
+    <typedef-decl name='__uint64_t' type-id='type-id-35' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='45' column='1' id='type-id-210'/>
+    <typedef-decl name='__uint8_t' type-id='type-id-211' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='38' column='1' id='type-id-212'/>
+    <typedef-decl name='ihi__box' type-id='type-id-159' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1' id='type-id-178'/>
+    <typedef-decl name='ihi__channel' type-id='type-id-160' filepath='/work/main/lib/channel_geometry/channel.h' line='37' column='1' id='type-id-102'/>
+    <typedef-decl name='ihi__disc' type-id='type-id-163' filepath='/work/main/lib/channel_geometry/channel.h' line='82' column='1' id='type-id-177'/>
+    <typedef-decl name='ihi__handle' type-id='type-id-164' filepath='/work/main/lib/core/core.h' line='53' column='1' id='type-id-185'/>
+    <typedef-decl name='ihi__node_tmp' type-id='type-id-165' filepath='/work/main/lib/ice_forces/ice_internal.h' line='65' column='1' id='type-id-213'/>
+    <typedef-decl name='ihi__panel_cache' type-id='type-id-80' filepath='/work/main/lib/ice_forces/ice_internal.h' line='213' column='1' id='type-id-201'/>
+    <typedef-decl name='ihi__prop' type-id='type-id-170' filepath='/work/main/lib/propulsion/propulsion.h' line='28' column='1' id='type-id-198'/>
+    <typedef-decl name='ihi__prop_out' type-id='type-id-172' filepath='/work/main/lib/propulsion/propulsion.h' line='48' column='1' id='type-id-214'/>
+    <typedef-decl name='ihi__rps_memo' type-id='type-id-173' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1' id='type-id-202'/>
+    <typedef-decl name='ihi__rudder_in' type-id='type-id-174' filepath='/work/main/lib/rudder/rudder.h' line='14' column='1' id='type-id-215'/>
+    <typedef-decl name='ihi__rudder_out' type-id='type-id-175' filepath='/work/main/lib/rudder/rudder.h' line='19' column='1' id='type-id-216'/>
+    <typedef-decl name='ihi__shape' type-id='type-id-176' filepath='/work/main/lib/ice_forces/ice_internal.h' line='103' column='1' id='type-id-217'/>
+    <typedef-decl name='ihi__tile' type-id='type-id-179' filepath='/work/main/lib/channel_geometry/channel.h' line='24' column='1' id='type-id-104'/>
+    <typedef-decl name='ihi__zone' type-id='type-id-181' filepath='/work/main/lib/ice_forces/ice_internal.h' line='95' column='1' id='type-id-218'/>
+    <typedef-decl name='ihi_external_force_fn' type-id='type-id-219' filepath='/work/main/include/ihi/ship.h' line='133' column='1' id='type-id-206'/>
+    <typedef-decl name='ihi_forces' type-id='type-id-182' filepath='/work/main/include/ihi/ship.h' line='198' column='1' id='type-id-220'/>
+    <typedef-decl name='ihi_ice_commit_result' type-id='type-id-183' filepath='/work/main/include/ihi/ice.h' line='154' column='1' id='type-id-221'/>
+    <typedef-decl name='ihi_ice_field' type-id='type-id-184' filepath='/work/main/include/ihi/ship.h' line='242' column='1' id='type-id-222'/>
+    <typedef-decl name='ihi_ice_field_def' type-id='type-id-189' filepath='/work/main/include/ihi/ice.h' line='113' column='1' id='type-id-106'/>
+    <typedef-decl name='ihi_ice_forces' type-id='type-id-192' filepath='/work/main/include/ihi/ice.h' line='146' column='1' id='type-id-169'/>
+    <typedef-decl name='ihi_ice_params' type-id='type-id-193' filepath='/work/main/include/ihi/ice.h' line='71' column='1' id='type-id-191'/>
+    <typedef-decl name='ihi_ice_variation_fn' type-id='type-id-98' filepath='/work/main/include/ihi/ice.h' line='83' column='1' id='type-id-190'/>
+    <typedef-decl name='ihi_rudder_def' type-id='type-id-194' filepath='/work/main/include/ihi/ship.h' line='117' column='1' id='type-id-205'/>
+    <typedef-decl name='ihi_ship' type-id='type-id-195' filepath='/work/main/include/ihi/ship.h' line='23' column='1' id='type-id-223'/>
+    <typedef-decl name='ihi_ship_def' type-id='type-id-203' filepath='/work/main/include/ihi/ship.h' line='156' column='1' id='type-id-196'/>
+    <typedef-decl name='ihi_state' type-id='type-id-207' filepath='/work/main/include/ihi/ship.h' line='127' column='1' id='type-id-200'/>
+    <typedef-decl name='int16_t' type-id='type-id-208' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='25' column='1' id='type-id-224'/>
+    <typedef-decl name='int64_t' type-id='type-id-209' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='27' column='1' id='type-id-89'/>
+    <typedef-decl name='uint64_t' type-id='type-id-210' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='27' column='1' id='type-id-166'/>
+    <typedef-decl name='uint8_t' type-id='type-id-212' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='24' column='1' id='type-id-77'/>
+    <type-decl name='unsigned char' size-in-bits='8' id='type-id-211'/>
+    <qualified-type-def type-id='type-id-198' const='yes' id='type-id-225'/>
     <pointer-type-def type-id='type-id-225' size-in-bits='64' id='type-id-226'/>
     <qualified-type-def type-id='type-id-215' const='yes' id='type-id-227'/>
-    <pointer-type-def type-id='type-id-227' size-in-bits='64' id='type-id-137'/>
-    <qualified-type-def type-id='type-id-188' const='yes' id='type-id-228'/>
-    <pointer-type-def type-id='type-id-228' size-in-bits='64' id='type-id-229'/>
-    <qualified-type-def type-id='type-id-192' const='yes' id='type-id-230'/>
-    <pointer-type-def type-id='type-id-230' size-in-bits='64' id='type-id-28'/>
-    <pointer-type-def type-id='type-id-107' size-in-bits='64' id='type-id-89'/>
-    <pointer-type-def type-id='type-id-177' size-in-bits='64' id='type-id-106'/>
-    <pointer-type-def type-id='type-id-205' size-in-bits='64' id='type-id-178'/>
-    <pointer-type-def type-id='type-id-193' size-in-bits='64' id='type-id-29'/>
-    <pointer-type-def type-id='type-id-190' size-in-bits='64' id='type-id-231'/>
-    <pointer-type-def type-id='type-id-206' size-in-bits='64' id='type-id-232'/>
-    <pointer-type-def type-id='type-id-208' size-in-bits='64' id='type-id-233'/>
-    <pointer-type-def type-id='type-id-209' size-in-bits='64' id='type-id-180'/>
-    <pointer-type-def type-id='type-id-95' size-in-bits='64' id='type-id-152'/>
-    <pointer-type-def type-id='type-id-210' size-in-bits='64' id='type-id-179'/>
-    <pointer-type-def type-id='type-id-212' size-in-bits='64' id='type-id-234'/>
-    <pointer-type-def type-id='type-id-213' size-in-bits='64' id='type-id-30'/>
-    <pointer-type-def type-id='type-id-214' size-in-bits='64' id='type-id-21'/>
-    <pointer-type-def type-id='type-id-161' size-in-bits='64' id='type-id-7'/>
-    <pointer-type-def type-id='type-id-215' size-in-bits='64' id='type-id-138'/>
-    <qualified-type-def type-id='type-id-138' const='yes' id='type-id-235'/>
+    <pointer-type-def type-id='type-id-227' size-in-bits='64' id='type-id-228'/>
+    <pointer-type-def type-id='type-id-125' size-in-bits='64' id='type-id-199'/>
+    <qualified-type-def type-id='type-id-75' const='yes' id='type-id-229'/>
+    <pointer-type-def type-id='type-id-229' size-in-bits='64' id='type-id-230'/>
+    <qualified-type-def type-id='type-id-222' const='yes' id='type-id-231'/>
+    <pointer-type-def type-id='type-id-231' size-in-bits='64' id='type-id-26'/>
+    <qualified-type-def type-id='type-id-205' const='yes' id='type-id-232'/>
+    <pointer-type-def type-id='type-id-232' size-in-bits='64' id='type-id-233'/>
+    <qualified-type-def type-id='type-id-223' const='yes' id='type-id-234'/>
+    <pointer-type-def type-id='type-id-234' size-in-bits='64' id='type-id-146'/>
+    <qualified-type-def type-id='type-id-196' const='yes' id='type-id-235'/>
     <pointer-type-def type-id='type-id-235' size-in-bits='64' id='type-id-236'/>
-    <pointer-type-def type-id='type-id-138' size-in-bits='64' id='type-id-237'/>
-    <pointer-type-def type-id='type-id-188' size-in-bits='64' id='type-id-238'/>
-    <pointer-type-def type-id='type-id-192' size-in-bits='64' id='type-id-122'/>
-    <pointer-type-def type-id='type-id-216' size-in-bits='64' id='type-id-172'/>
-    <pointer-type-def type-id='type-id-172' size-in-bits='64' id='type-id-153'/>
-    <pointer-type-def type-id='type-id-239' size-in-bits='64' id='type-id-211'/>
-    <pointer-type-def type-id='type-id-3' size-in-bits='64' id='type-id-159'/>
-    <pointer-type-def type-id='type-id-217' size-in-bits='64' id='type-id-160'/>
+    <qualified-type-def type-id='type-id-200' const='yes' id='type-id-237'/>
+    <pointer-type-def type-id='type-id-237' size-in-bits='64' id='type-id-27'/>
+    <pointer-type-def type-id='type-id-116' size-in-bits='64' id='type-id-98'/>
+    <pointer-type-def type-id='type-id-185' size-in-bits='64' id='type-id-115'/>
+    <pointer-type-def type-id='type-id-213' size-in-bits='64' id='type-id-186'/>
+    <pointer-type-def type-id='type-id-201' size-in-bits='64' id='type-id-28'/>
+    <pointer-type-def type-id='type-id-198' size-in-bits='64' id='type-id-238'/>
+    <pointer-type-def type-id='type-id-214' size-in-bits='64' id='type-id-239'/>
+    <pointer-type-def type-id='type-id-216' size-in-bits='64' id='type-id-240'/>
+    <pointer-type-def type-id='type-id-217' size-in-bits='64' id='type-id-188'/>
+    <pointer-type-def type-id='type-id-104' size-in-bits='64' id='type-id-161'/>
+    <pointer-type-def type-id='type-id-218' size-in-bits='64' id='type-id-187'/>
+    <pointer-type-def type-id='type-id-220' size-in-bits='64' id='type-id-241'/>
+    <pointer-type-def type-id='type-id-221' size-in-bits='64' id='type-id-29'/>
+    <pointer-type-def type-id='type-id-222' size-in-bits='64' id='type-id-21'/>
+    <pointer-type-def type-id='type-id-169' size-in-bits='64' id='type-id-7'/>
+    <pointer-type-def type-id='type-id-223' size-in-bits='64' id='type-id-147'/>
+    <qualified-type-def type-id='type-id-147' const='yes' id='type-id-242'/>
+    <pointer-type-def type-id='type-id-242' size-in-bits='64' id='type-id-243'/>
+    <pointer-type-def type-id='type-id-147' size-in-bits='64' id='type-id-244'/>
+    <pointer-type-def type-id='type-id-196' size-in-bits='64' id='type-id-245'/>
+    <pointer-type-def type-id='type-id-200' size-in-bits='64' id='type-id-131'/>
+    <pointer-type-def type-id='type-id-224' size-in-bits='64' id='type-id-180'/>
+    <pointer-type-def type-id='type-id-180' size-in-bits='64' id='type-id-162'/>
+    <pointer-type-def type-id='type-id-246' size-in-bits='64' id='type-id-219'/>
+    <pointer-type-def type-id='type-id-3' size-in-bits='64' id='type-id-167'/>
+    <pointer-type-def type-id='type-id-77' size-in-bits='64' id='type-id-168'/>
     <function-decl name='strcmp' filepath='/usr/include/string.h' line='156' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-24'/>
-      <parameter type-id='type-id-24'/>
+      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-23'/>
       <return type-id='type-id-17'/>
     </function-decl>
     <function-decl name='ihi__hull_forces' filepath='/work/main/lib/hydrodynamics/hydrodynamics.h' line='13' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-223'/>
+      <parameter type-id='type-id-230'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -2916,11 +2989,11 @@
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__hydro_to_primes' filepath='/work/main/lib/hydrodynamics/hydrodynamics.h' line='17' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-77'/>
+      <parameter type-id='type-id-76'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -2928,220 +3001,220 @@
     </function-decl>
     <function-decl name='ihi__hydro_estimate' filepath='/work/main/lib/hydrodynamics/hydrodynamics.h' line='21' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-77'/>
+      <parameter type-id='type-id-76'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__panel_cache_init' filepath='/work/main/lib/ice_forces/ice_internal.h' line='185' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-29'/>
-      <parameter type-id='type-id-31'/>
+    <function-decl name='ihi__panel_cache_init' filepath='/work/main/lib/ice_forces/ice_internal.h' line='217' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-28'/>
+      <parameter type-id='type-id-30'/>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__panel_cache_free' filepath='/work/main/lib/ice_forces/ice_internal.h' line='187' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-29'/>
-      <parameter type-id='type-id-31'/>
+    <function-decl name='ihi__panel_cache_free' filepath='/work/main/lib/ice_forces/ice_internal.h' line='219' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-28'/>
+      <parameter type-id='type-id-30'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__panel_cache_bind' filepath='/work/main/lib/ice_forces/ice_internal.h' line='189' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-29'/>
-      <parameter type-id='type-id-27'/>
+    <function-decl name='ihi__panel_cache_bind' filepath='/work/main/lib/ice_forces/ice_internal.h' line='221' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-28'/>
+      <parameter type-id='type-id-26'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_collect' filepath='/work/main/lib/ice_forces/ice_internal.h' line='229' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_collect' filepath='/work/main/lib/ice_forces/ice_internal.h' line='261' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-20'/>
+      <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-28'/>
       <parameter type-id='type-id-29'/>
-      <parameter type-id='type-id-30'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_apply' filepath='/work/main/lib/ice_forces/ice_internal.h' line='231' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_apply' filepath='/work/main/lib/ice_forces/ice_internal.h' line='263' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-21'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__stepper_by_id' filepath='/work/main/lib/integrators/integrator.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-4'/>
-      <return type-id='type-id-191'/>
+      <return type-id='type-id-199'/>
     </function-decl>
     <function-decl name='ihi_ship_def_init' mangled-name='ihi_ship_def_init' filepath='/work/main/lib/motion_solver/ship.c' line='13' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_init'>
-      <parameter type-id='type-id-238' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='13' column='1'/>
+      <parameter type-id='type-id-245' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='13' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_ship_destroy' mangled-name='ihi_ship_destroy' filepath='/work/main/lib/motion_solver/ship.c' line='531' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_destroy'>
-      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='531' column='1'/>
+      <parameter type-id='type-id-147' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='531' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_ship_last_error' mangled-name='ihi_ship_last_error' filepath='/work/main/lib/motion_solver/ship.c' line='560' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_last_error'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='560' column='1'/>
-      <return type-id='type-id-24'/>
+      <parameter type-id='type-id-146' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='560' column='1'/>
+      <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi_fleet_step' mangled-name='ihi_fleet_step' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_fleet_step'>
-      <parameter type-id='type-id-236' name='ships' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1'/>
-      <parameter type-id='type-id-4' name='count' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1'/>
-      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='1033' column='1'/>
+    <function-decl name='ihi_fleet_step' mangled-name='ihi_fleet_step' filepath='/work/main/lib/motion_solver/ship.c' line='1014' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_fleet_step'>
+      <parameter type-id='type-id-243' name='ships' filepath='/work/main/lib/motion_solver/ship.c' line='1014' column='1'/>
+      <parameter type-id='type-id-4' name='count' filepath='/work/main/lib/motion_solver/ship.c' line='1014' column='1'/>
+      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='1014' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='1014' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_def_check' mangled-name='ihi_ship_def_check' filepath='/work/main/lib/motion_solver/ship.c' line='1131' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_check'>
-      <parameter type-id='type-id-229' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='1131' column='1'/>
-      <parameter type-id='type-id-23' name='msg' filepath='/work/main/lib/motion_solver/ship.c' line='1131' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/motion_solver/ship.c' line='1131' column='1'/>
+    <function-decl name='ihi_ship_def_check' mangled-name='ihi_ship_def_check' filepath='/work/main/lib/motion_solver/ship.c' line='1112' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_check'>
+      <parameter type-id='type-id-236' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='1112' column='1'/>
+      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/motion_solver/ship.c' line='1112' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/motion_solver/ship.c' line='1112' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_create' mangled-name='ihi_ship_create' filepath='/work/main/lib/motion_solver/ship.c' line='1137' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_create'>
-      <parameter type-id='type-id-229' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='1137' column='1'/>
-      <parameter type-id='type-id-237' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1137' column='1'/>
+    <function-decl name='ihi_ship_create' mangled-name='ihi_ship_create' filepath='/work/main/lib/motion_solver/ship.c' line='1118' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_create'>
+      <parameter type-id='type-id-236' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='1118' column='1'/>
+      <parameter type-id='type-id-244' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1118' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_get_hydro' mangled-name='ihi_ship_get_hydro' filepath='/work/main/lib/motion_solver/ship.c' line='1143' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_hydro'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1143' column='1'/>
-      <parameter type-id='type-id-77' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1143' column='1'/>
+    <function-decl name='ihi_ship_get_hydro' mangled-name='ihi_ship_get_hydro' filepath='/work/main/lib/motion_solver/ship.c' line='1124' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_hydro'>
+      <parameter type-id='type-id-146' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1124' column='1'/>
+      <parameter type-id='type-id-76' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1124' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_get_state' mangled-name='ihi_ship_get_state' filepath='/work/main/lib/motion_solver/ship.c' line='1148' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_state'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1148' column='1'/>
-      <parameter type-id='type-id-122' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1148' column='1'/>
+    <function-decl name='ihi_ship_get_state' mangled-name='ihi_ship_get_state' filepath='/work/main/lib/motion_solver/ship.c' line='1129' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_state'>
+      <parameter type-id='type-id-146' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1129' column='1'/>
+      <parameter type-id='type-id-131' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1129' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_state' mangled-name='ihi_ship_set_state' filepath='/work/main/lib/motion_solver/ship.c' line='1153' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_state'>
-      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1153' column='1'/>
-      <parameter type-id='type-id-28' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='1153' column='1'/>
+    <function-decl name='ihi_ship_set_state' mangled-name='ihi_ship_set_state' filepath='/work/main/lib/motion_solver/ship.c' line='1134' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_state'>
+      <parameter type-id='type-id-147' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1134' column='1'/>
+      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='1134' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_rudder_order' mangled-name='ihi_ship_set_rudder_order' filepath='/work/main/lib/motion_solver/ship.c' line='1158' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_rudder_order'>
-      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1158' column='1'/>
-      <parameter type-id='type-id-5' name='order' filepath='/work/main/lib/motion_solver/ship.c' line='1158' column='1'/>
+    <function-decl name='ihi_ship_set_rudder_order' mangled-name='ihi_ship_set_rudder_order' filepath='/work/main/lib/motion_solver/ship.c' line='1139' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_rudder_order'>
+      <parameter type-id='type-id-147' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1139' column='1'/>
+      <parameter type-id='type-id-5' name='order' filepath='/work/main/lib/motion_solver/ship.c' line='1139' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_propulsion' mangled-name='ihi_ship_set_propulsion' filepath='/work/main/lib/motion_solver/ship.c' line='1163' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_propulsion'>
-      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1163' column='1'/>
-      <parameter type-id='type-id-4' name='mode' filepath='/work/main/lib/motion_solver/ship.c' line='1163' column='1'/>
-      <parameter type-id='type-id-5' name='value' filepath='/work/main/lib/motion_solver/ship.c' line='1163' column='1'/>
+    <function-decl name='ihi_ship_set_propulsion' mangled-name='ihi_ship_set_propulsion' filepath='/work/main/lib/motion_solver/ship.c' line='1144' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_propulsion'>
+      <parameter type-id='type-id-147' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1144' column='1'/>
+      <parameter type-id='type-id-4' name='mode' filepath='/work/main/lib/motion_solver/ship.c' line='1144' column='1'/>
+      <parameter type-id='type-id-5' name='value' filepath='/work/main/lib/motion_solver/ship.c' line='1144' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_external_force' mangled-name='ihi_ship_set_external_force' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_external_force'>
-      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1'/>
-      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1'/>
-      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1'/>
-      <parameter type-id='type-id-5' name='n' filepath='/work/main/lib/motion_solver/ship.c' line='1168' column='1'/>
+    <function-decl name='ihi_ship_set_external_force' mangled-name='ihi_ship_set_external_force' filepath='/work/main/lib/motion_solver/ship.c' line='1149' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_external_force'>
+      <parameter type-id='type-id-147' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1149' column='1'/>
+      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/motion_solver/ship.c' line='1149' column='1'/>
+      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/motion_solver/ship.c' line='1149' column='1'/>
+      <parameter type-id='type-id-5' name='n' filepath='/work/main/lib/motion_solver/ship.c' line='1149' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_query_forces_in_ice' mangled-name='ihi_ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='1173' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces_in_ice'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1173' column='1'/>
-      <parameter type-id='type-id-27' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='1173' column='1'/>
-      <parameter type-id='type-id-28' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='1174' column='1'/>
-      <parameter type-id='type-id-234' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1174' column='1'/>
+    <function-decl name='ihi_ship_query_forces_in_ice' mangled-name='ihi_ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='1154' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces_in_ice'>
+      <parameter type-id='type-id-146' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1154' column='1'/>
+      <parameter type-id='type-id-26' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='1154' column='1'/>
+      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='1155' column='1'/>
+      <parameter type-id='type-id-241' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1155' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_query_forces' mangled-name='ihi_ship_query_forces' filepath='/work/main/lib/motion_solver/ship.c' line='1179' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1179' column='1'/>
-      <parameter type-id='type-id-28' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='1179' column='1'/>
-      <parameter type-id='type-id-234' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1179' column='1'/>
+    <function-decl name='ihi_ship_query_forces' mangled-name='ihi_ship_query_forces' filepath='/work/main/lib/motion_solver/ship.c' line='1160' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces'>
+      <parameter type-id='type-id-146' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1160' column='1'/>
+      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='1160' column='1'/>
+      <parameter type-id='type-id-241' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='1160' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_step_in_ice' mangled-name='ihi_ship_step_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='1184' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step_in_ice'>
-      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1184' column='1'/>
-      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='1184' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='1184' column='1'/>
+    <function-decl name='ihi_ship_step_in_ice' mangled-name='ihi_ship_step_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='1165' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step_in_ice'>
+      <parameter type-id='type-id-147' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1165' column='1'/>
+      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='1165' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='1165' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_step' mangled-name='ihi_ship_step' filepath='/work/main/lib/motion_solver/ship.c' line='1189' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step'>
-      <parameter type-id='type-id-138' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1189' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='1189' column='1'/>
+    <function-decl name='ihi_ship_step' mangled-name='ihi_ship_step' filepath='/work/main/lib/motion_solver/ship.c' line='1170' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step'>
+      <parameter type-id='type-id-147' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1170' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='1170' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_self_propulsion_rps' mangled-name='ihi_ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship.c' line='1191' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_self_propulsion_rps'>
-      <parameter type-id='type-id-137' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1191' column='1'/>
-      <parameter type-id='type-id-5' name='u' filepath='/work/main/lib/motion_solver/ship.c' line='1191' column='1'/>
-      <parameter type-id='type-id-51' name='rps' filepath='/work/main/lib/motion_solver/ship.c' line='1191' column='1'/>
+    <function-decl name='ihi_ship_self_propulsion_rps' mangled-name='ihi_ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship.c' line='1172' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_self_propulsion_rps'>
+      <parameter type-id='type-id-146' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='1172' column='1'/>
+      <parameter type-id='type-id-5' name='u' filepath='/work/main/lib/motion_solver/ship.c' line='1172' column='1'/>
+      <parameter type-id='type-id-50' name='rps' filepath='/work/main/lib/motion_solver/ship.c' line='1172' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__prop_prepare' filepath='/work/main/lib/propulsion/propulsion.h' line='32' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-231'/>
+      <parameter type-id='type-id-238'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_kt_kq' filepath='/work/main/lib/propulsion/propulsion.h' line='36' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-219'/>
+      <parameter type-id='type-id-226'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-51'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
+      <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_wake' filepath='/work/main/lib/propulsion/propulsion.h' line='40' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-219'/>
+      <parameter type-id='type-id-226'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_eval' filepath='/work/main/lib/propulsion/propulsion.h' line='49' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-219'/>
+      <parameter type-id='type-id-226'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-232'/>
+      <parameter type-id='type-id-239'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_rps_for_power' filepath='/work/main/lib/propulsion/propulsion.h' line='54' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-219'/>
+      <parameter type-id='type-id-226'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_rps_for_thrust' filepath='/work/main/lib/propulsion/propulsion.h' line='55' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-219'/>
+      <parameter type-id='type-id-226'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__holtrop_inputs' filepath='/work/main/lib/resistance/resistance.h' line='18' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-240'/>
-      <parameter type-id='type-id-241'/>
-      <parameter type-id='type-id-242'/>
+      <parameter type-id='type-id-247'/>
+      <parameter type-id='type-id-248'/>
+      <parameter type-id='type-id-249'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_check' filepath='/work/main/lib/resistance/resistance.h' line='22' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-243'/>
-      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-250'/>
+      <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__holtrop' filepath='/work/main/lib/resistance/resistance.h' line='23' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-243'/>
+      <parameter type-id='type-id-250'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-244'/>
+      <parameter type-id='type-id-251'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_prepare' filepath='/work/main/lib/resistance/resistance.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-242'/>
+      <parameter type-id='type-id-249'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_total' filepath='/work/main/lib/resistance/resistance.h' line='31' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-243'/>
+      <parameter type-id='type-id-250'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__rudder_force' filepath='/work/main/lib/rudder/rudder.h' line='21' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-226'/>
-      <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-221'/>
       <parameter type-id='type-id-233'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-228'/>
+      <parameter type-id='type-id-240'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-239'>
-      <parameter type-id='type-id-28'/>
-      <parameter type-id='type-id-51'/>
-      <parameter type-id='type-id-51'/>
-      <parameter type-id='type-id-51'/>
+    <function-type size-in-bits='64' id='type-id-246'>
+      <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-50'/>
+      <parameter type-id='type-id-50'/>
+      <parameter type-id='type-id-50'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <function-decl name='cbrt' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='152' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -3151,26 +3224,26 @@
     </function-decl>
     <function-decl name='ihi_preset_name' mangled-name='ihi_preset_name' filepath='/work/main/lib/presets/presets.c' line='254' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_name'>
       <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/presets/presets.c' line='254' column='1'/>
-      <return type-id='type-id-24'/>
+      <return type-id='type-id-23'/>
     </function-decl>
     <function-decl name='ihi_preset_notes' mangled-name='ihi_preset_notes' filepath='/work/main/lib/presets/presets.c' line='261' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_notes'>
-      <parameter type-id='type-id-24' name='name' filepath='/work/main/lib/presets/presets.c' line='261' column='1'/>
-      <return type-id='type-id-24'/>
+      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='261' column='1'/>
+      <return type-id='type-id-23'/>
     </function-decl>
     <function-decl name='ihi_preset_hull_def' mangled-name='ihi_preset_hull_def' filepath='/work/main/lib/presets/presets.c' line='280' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_hull_def'>
-      <parameter type-id='type-id-24' name='name' filepath='/work/main/lib/presets/presets.c' line='280' column='1'/>
-      <parameter type-id='type-id-70' name='out' filepath='/work/main/lib/presets/presets.c' line='280' column='1'/>
+      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='280' column='1'/>
+      <parameter type-id='type-id-69' name='out' filepath='/work/main/lib/presets/presets.c' line='280' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_preset_ship_def' mangled-name='ihi_preset_ship_def' filepath='/work/main/lib/presets/presets.c' line='300' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_ship_def'>
-      <parameter type-id='type-id-24' name='name' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
+      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
       <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
-      <parameter type-id='type-id-238' name='out' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
+      <parameter type-id='type-id-245' name='out' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_preset_power' mangled-name='ihi_preset_power' filepath='/work/main/lib/presets/presets.c' line='327' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_power'>
-      <parameter type-id='type-id-24' name='name' filepath='/work/main/lib/presets/presets.c' line='327' column='1'/>
-      <parameter type-id='type-id-51' name='out' filepath='/work/main/lib/presets/presets.c' line='327' column='1'/>
+      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='327' column='1'/>
+      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/presets/presets.c' line='327' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__bseries' filepath='/work/main/lib/propulsion/propulsion.h' line='11' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -3179,24 +3252,24 @@
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-17'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-51'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
+      <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <function-decl name='log10' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='107' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <function-decl name='ihi__bseries_cubic' filepath='/work/main/lib/propulsion/propulsion.h' line='15' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-17'/>
-      <parameter type-id='type-id-51'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
+      <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__bseries_reynolds' filepath='/work/main/lib/propulsion/propulsion.h' line='16' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -3205,21 +3278,21 @@
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-17'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-51'/>
-      <parameter type-id='type-id-51'/>
+      <parameter type-id='type-id-50'/>
+      <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
     <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='192' id='type-id-9'>
-      <subrange length='3' type-id='type-id-36' id='type-id-245'/>
+      <subrange length='3' type-id='type-id-35' id='type-id-252'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-246' size-in-bits='5120' id='type-id-247'>
-      <subrange length='2' type-id='type-id-36' id='type-id-248'/>
+    <array-type-def dimensions='1' type-id='type-id-253' size-in-bits='5120' id='type-id-254'>
+      <subrange length='2' type-id='type-id-35' id='type-id-255'/>
     </array-type-def>
-    <class-decl name='ihi__holtrop_in' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='9' column='1' id='type-id-249'>
+    <class-decl name='ihi__holtrop_in' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='9' column='1' id='type-id-256'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='10' column='1'/>
       </data-member>
@@ -3299,10 +3372,10 @@
         <var-decl name='nprop' type-id='type-id-4' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='14' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='pre' type-id='type-id-247' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='15' column='1'/>
+        <var-decl name='pre' type-id='type-id-254' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='15' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_holtrop_result' size-in-bits='2560' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/models.h' line='17' column='1' id='type-id-250'>
+    <class-decl name='ihi_holtrop_result' size-in-bits='2560' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/models.h' line='17' column='1' id='type-id-257'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/models.h' line='18' column='1'/>
       </data-member>
@@ -3424,7 +3497,7 @@
         <var-decl name='eta_r' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/models.h' line='36' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_propeller_def' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='74' column='1' id='type-id-251'>
+    <class-decl name='ihi_propeller_def' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='74' column='1' id='type-id-258'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='75' column='1'/>
       </data-member>
@@ -3510,7 +3583,7 @@
         <var-decl name='rps_rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='97' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_resistance_def' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='49' column='1' id='type-id-252'>
+    <class-decl name='ihi_resistance_def' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='49' column='1' id='type-id-259'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='model' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='50' column='1'/>
       </data-member>
@@ -3539,30 +3612,30 @@
         <var-decl name='kinematic_viscosity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='58' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__holtrop_in' type-id='type-id-249' filepath='/work/main/lib/resistance/resistance.h' line='16' column='1' id='type-id-189'/>
-    <typedef-decl name='ihi_holtrop_result' type-id='type-id-250' filepath='/work/main/include/ihi/models.h' line='37' column='1' id='type-id-246'/>
-    <typedef-decl name='ihi_propeller_def' type-id='type-id-251' filepath='/work/main/include/ihi/ship.h' line='98' column='1' id='type-id-163'/>
-    <typedef-decl name='ihi_resistance_def' type-id='type-id-252' filepath='/work/main/include/ihi/ship.h' line='59' column='1' id='type-id-196'/>
-    <qualified-type-def type-id='type-id-189' const='yes' id='type-id-253'/>
-    <pointer-type-def type-id='type-id-253' size-in-bits='64' id='type-id-243'/>
-    <qualified-type-def type-id='type-id-163' const='yes' id='type-id-254'/>
-    <pointer-type-def type-id='type-id-254' size-in-bits='64' id='type-id-241'/>
-    <qualified-type-def type-id='type-id-196' const='yes' id='type-id-255'/>
-    <pointer-type-def type-id='type-id-255' size-in-bits='64' id='type-id-240'/>
-    <pointer-type-def type-id='type-id-189' size-in-bits='64' id='type-id-242'/>
-    <pointer-type-def type-id='type-id-246' size-in-bits='64' id='type-id-244'/>
+    <typedef-decl name='ihi__holtrop_in' type-id='type-id-256' filepath='/work/main/lib/resistance/resistance.h' line='16' column='1' id='type-id-197'/>
+    <typedef-decl name='ihi_holtrop_result' type-id='type-id-257' filepath='/work/main/include/ihi/models.h' line='37' column='1' id='type-id-253'/>
+    <typedef-decl name='ihi_propeller_def' type-id='type-id-258' filepath='/work/main/include/ihi/ship.h' line='98' column='1' id='type-id-171'/>
+    <typedef-decl name='ihi_resistance_def' type-id='type-id-259' filepath='/work/main/include/ihi/ship.h' line='59' column='1' id='type-id-204'/>
+    <qualified-type-def type-id='type-id-197' const='yes' id='type-id-260'/>
+    <pointer-type-def type-id='type-id-260' size-in-bits='64' id='type-id-250'/>
+    <qualified-type-def type-id='type-id-171' const='yes' id='type-id-261'/>
+    <pointer-type-def type-id='type-id-261' size-in-bits='64' id='type-id-248'/>
+    <qualified-type-def type-id='type-id-204' const='yes' id='type-id-262'/>
+    <pointer-type-def type-id='type-id-262' size-in-bits='64' id='type-id-247'/>
+    <pointer-type-def type-id='type-id-197' size-in-bits='64' id='type-id-249'/>
+    <pointer-type-def type-id='type-id-253' size-in-bits='64' id='type-id-251'/>
     <function-decl name='ihi_holtrop_resistance' mangled-name='ihi_holtrop_resistance' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_holtrop_resistance'>
       <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
       <parameter type-id='type-id-4' name='model' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
-      <parameter type-id='type-id-240' name='opts' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
-      <parameter type-id='type-id-241' name='propeller' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
+      <parameter type-id='type-id-247' name='opts' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
+      <parameter type-id='type-id-248' name='propeller' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
       <parameter type-id='type-id-5' name='speed' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
-      <parameter type-id='type-id-244' name='out' filepath='/work/main/lib/resistance/models_api.c' line='39' column='1'/>
+      <parameter type-id='type-id-251' name='out' filepath='/work/main/lib/resistance/models_api.c' line='39' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_ittc57_cf' mangled-name='ihi_ittc57_cf' filepath='/work/main/lib/resistance/models_api.c' line='57' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ittc57_cf'>
       <parameter type-id='type-id-5' name='reynolds' filepath='/work/main/lib/resistance/models_api.c' line='57' column='1'/>
-      <parameter type-id='type-id-51' name='cf' filepath='/work/main/lib/resistance/models_api.c' line='57' column='1'/>
+      <parameter type-id='type-id-50' name='cf' filepath='/work/main/lib/resistance/models_api.c' line='57' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_bseries' mangled-name='ihi_bseries' filepath='/work/main/lib/resistance/models_api.c' line='77' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_bseries'>
@@ -3571,8 +3644,8 @@
       <parameter type-id='type-id-5' name='area_ratio' filepath='/work/main/lib/resistance/models_api.c' line='77' column='1'/>
       <parameter type-id='type-id-4' name='blades' filepath='/work/main/lib/resistance/models_api.c' line='77' column='1'/>
       <parameter type-id='type-id-5' name='reynolds' filepath='/work/main/lib/resistance/models_api.c' line='78' column='1'/>
-      <parameter type-id='type-id-51' name='kt' filepath='/work/main/lib/resistance/models_api.c' line='78' column='1'/>
-      <parameter type-id='type-id-51' name='kq' filepath='/work/main/lib/resistance/models_api.c' line='78' column='1'/>
+      <parameter type-id='type-id-50' name='kt' filepath='/work/main/lib/resistance/models_api.c' line='78' column='1'/>
+      <parameter type-id='type-id-50' name='kq' filepath='/work/main/lib/resistance/models_api.c' line='78' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__ittc57' filepath='/work/main/lib/resistance/resistance.h' line='27' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -3580,6 +3653,6 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.U20aEKhume/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.2Bz1gfzNyf/b' language='LANG_C11'>
   </abi-instr>
 </abi-corpus>
