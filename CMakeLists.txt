@@ -65,6 +65,10 @@ set(IHI_SOURCES
   lib/integrators/semi_implicit_euler.c
   lib/integrators/stepper.c
   lib/motion_solver/ship.c
+  lib/motion_solver/ship_def.c
+  lib/motion_solver/ship_forces.c
+  lib/motion_solver/ship_step.c
+  lib/motion_solver/fleet.c
   lib/presets/presets.c
   lib/manoeuvres/autopilot.c
   lib/manoeuvres/run.c

@@ -66,4 +66,34 @@ IHI__HIDDEN void ihi__ship_put(ihi_ship *s);
  * writer; the field is taken for the step (IHI_ERR_BUSY when in use). */
 IHI__HIDDEN int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt);
 
+/* ---- shared by the motion solver's translation units (ship.c, ship_def.c, ship_forces.c,
+ * ship_step.c, fleet.c) ---- */
+
+/* The def's validation and the constants prepared from it (ship_def.c). */
+IHI__HIDDEN int32_t ihi__ship_def_check(const ihi_ship_def *def, char *msg, size_t capacity);
+IHI__HIDDEN int32_t ihi__ship_prepare(ihi_ship *s, const ihi_ship_def *d, char *m, size_t c);
+IHI__HIDDEN void ihi__ship_prop_bollard(ihi__prop *p);
+IHI__HIDDEN int32_t ihi__ship_check_state(char *m, size_t c, const ihi_state *s,
+                                          const ihi_ship_def *d);
+
+/* Speed, drift, the drift seen by the wake and rudder, and r' (ship_forces.c). */
+typedef struct ihi__kinematics {
+    double U, beta, beta_fwd, r_prime;
+} ihi__kinematics;
+IHI__HIDDEN ihi__kinematics ihi__ship_kinematics(const ihi_ship *s, const ihi_state *st);
+/* The propeller's rps (solved for in the power and thrust modes), wake fraction and advance
+ * speed at a state. */
+IHI__HIDDEN double ihi__ship_prop_rps(const ihi_ship *s, const ihi_state *st,
+                                      const ihi__kinematics *k, double *w, double *va,
+                                      ihi__rps_memo *memo);
+IHI__HIDDEN int32_t ihi__ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,
+                                                  const ihi_state *state, ihi_forces *out);
+IHI__HIDDEN int32_t ihi__ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps);
+
+/* A step's checks of dt and its integration into *nst, which changes neither the ship nor the
+ * field (ship_step.c). */
+IHI__HIDDEN int32_t ihi__ship_check_dt(ihi_ship *s, double dt);
+IHI__HIDDEN int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt,
+                                      ihi_state *nst);
+
 #endif

@@ -1,0 +1,100 @@
+/* A fleet's step: several ships in one ice field, each advanced against the same field, their
+ * breaks then committed together, so that the order of the ships does not matter. */
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hydrodynamics/hydrodynamics.h"
+#include "rudder/rudder.h"
+#include "ship_internal.h"
+
+#define IHI__FLEET_MAX 64
+
+static int32_t fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice, double dt)
+{
+    for (int32_t i = 0; i < count; i++) {
+        ihi_ship *s = ships[i];
+        int32_t st = ihi__ship_check_dt(s, dt);
+        if (st)
+            return ihi__fail(NULL, 0, st, "ships[%d]: %s", (int)i, s->err);
+    }
+    ihi_state nst[IHI__FLEET_MAX];
+    int32_t rc = IHI_OK;
+    for (int32_t i = 0; i < count && rc == IHI_OK; i++) {
+        if (ice)
+            ihi__panel_cache_bind(&ships[i]->cache, ice);
+        rc = ihi__ship_advance(ships[i], ice, dt, &nst[i]);
+        if (rc)
+            (void)ihi__fail(NULL, 0, rc, "ships[%d]: %s", (int)i, ships[i]->err);
+    }
+    if (rc == IHI_OK && ice) {
+        /* every ship's breaks against the same field, then all applied together */
+        int32_t breaks = 0;
+        ice->nshapes = 0;
+        for (int32_t i = 0; i < count && rc == IHI_OK; i++) {
+            ihi_ice_commit_result res = {.struct_size = sizeof res};
+            rc = ihi__ice_collect(ice, ships[i]->hull, &nst[i], &ships[i]->cache, &res);
+            breaks += res.breaks;
+        }
+        if (rc == IHI_OK)
+            rc = ihi__ice_apply(ice);
+        if (rc) {
+            ice->nshapes = 0;
+            (void)ihi__fail(NULL, 0, rc, "the ice commit failed: %s", ice->err);
+        } else {
+            ice->breaks += breaks;
+        }
+    }
+    if (rc)
+        return rc;
+    for (int32_t i = 0; i < count; i++)
+        ships[i]->st = nst[i];
+    return IHI_OK;
+}
+
+int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice, double dt)
+{
+    ihi__begin();
+    if (!ships)
+        return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "ships is NULL"));
+    if (count < 1 || count > IHI__FLEET_MAX)
+        return ihi__end(__func__, NULL,
+                        ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE,
+                                  "count %d: a fleet has 1 to %d ships", (int)count,
+                                  IHI__FLEET_MAX));
+    for (int32_t i = 0; i < count; i++)
+        if (!ships[i])
+            return ihi__end(__func__, NULL,
+                            ihi__fail(NULL, 0, IHI_ERR_NULL, "ships[%d] is NULL", (int)i));
+    int32_t held = 0, st = IHI_OK;
+    for (int32_t i = 0; i < count && st == IHI_OK; i++) {
+        for (int32_t j = 0; j < i && st == IHI_OK; j++)
+            if (ships[j] == ships[i])
+                st = ihi__fail(NULL, 0, IHI_ERR_INCONSISTENT,
+                               "ships[%d] and ships[%d] are the same ship", (int)j, (int)i);
+        if (st == IHI_OK) {
+            st = ihi__ship_enter(ships[i], 1);
+            if (st == IHI_OK)
+                held = i + 1;
+            else
+                st = ihi__fail(NULL, 0, st, "ships[%d]: %s", (int)i, ihi__thread_msg());
+        }
+    }
+    if (st == IHI_OK && ice)
+        st = ihi__field_enter(ice, IHI__FIELD_CHANGE, NULL);
+    if (st == IHI_OK) {
+        st = fleet_step(ships, count, ice, dt);
+        if (ice)
+            ihi__field_leave(ice, IHI__FIELD_CHANGE);
+    }
+    st = ihi__end(__func__, NULL, st);
+    for (int32_t i = 0; i < held; i++) {
+        if (st)
+            memcpy(ships[i]->err, ihi__thread_msg(), IHI__MSG_CAP);
+        else
+            ships[i]->err[0] = '\0';
+        ihi__ship_leave(ships[i], 1);
+    }
+    return st;
+}

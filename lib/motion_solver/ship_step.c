@@ -1,0 +1,147 @@
+/* The time step of the motion solver: the actuators move toward their orders at their rates,
+ * the integrator advances the state, and a step in ice commits the breaks found at the
+ * accepted state once. */
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hydrodynamics/hydrodynamics.h"
+#include "rudder/rudder.h"
+#include "ship_internal.h"
+
+/* Actuator motion toward an order at a limited rate, over time tau. */
+static double move_toward(double x, double target, double rate, double tau)
+{
+    if (rate <= 0.0)
+        return target;
+    double dx = target - x, lim = rate * tau;
+    return fabs(dx) <= lim ? target : x + (dx > 0.0 ? lim : -lim);
+}
+
+typedef struct step_ctx {
+    ihi_ship *s;
+    const ihi_ice_field *ice;
+    ihi_state base;
+} step_ctx;
+
+static void stage_state(const step_ctx *c, double t, const double *y, ihi_state *st)
+{
+    const ihi_ship *s = c->s;
+    double tau = t - c->base.t;
+    *st = c->base;
+    st->t = t;
+    st->x0 = y[0], st->y0 = y[1], st->psi = y[2], st->u = y[3], st->v = y[4], st->r = y[5];
+    if (s->def.rudder.count > 0)
+        st->rudder = move_toward(c->base.rudder, s->rudder_order, s->def.rudder.rate, tau);
+    if (s->def.propeller.count > 0 && s->prop_mode == IHI_PROPULSION_RPS)
+        st->rps = move_toward(c->base.rps, s->prop_value, s->def.propeller.rps_rate, tau);
+}
+
+static int32_t deriv(double t, const double *y, double *dy, void *ctx)
+{
+    step_ctx *c = ctx;
+    ihi_state st;
+    stage_state(c, t, y, &st);
+    ihi_forces f = {.struct_size = sizeof f};
+    int32_t rc =
+        ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &c->s->rps_memo, &st, &f);
+    if (rc)
+        return rc;
+    double cp, sp;
+    ihi__cache_sincos(&c->s->cache, st.psi, &cp, &sp); /* shared with the ice forces' */
+    dy[0] = st.u * cp - st.v * sp;
+    dy[1] = st.u * sp + st.v * cp;
+    dy[2] = st.r;
+    dy[3] = f.accel[0];
+    dy[4] = f.accel[1];
+    dy[5] = f.accel[2];
+    return 0;
+}
+
+int32_t ihi__ship_check_dt(ihi_ship *s, double dt)
+{
+    TRY(ihi__check_positive(s->err, sizeof s->err, "dt", dt));
+    if (dt > s->max_dt)
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
+                         "dt %g s exceeds max_dt %g s (the integrator's stated stability "
+                         "limit for this ship; raise ihi_ship_def.max_dt to override)",
+                         dt, s->max_dt);
+    /* the clock must carry the step: t + dt rounds to t once dt is below half an ulp of t, and
+     * loses digits of dt well before */
+    double t = s->st.t, adv = (t + dt) - t;
+    if (!(fabs(adv - dt) <= 1e-3 * dt))
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
+                         "dt %g s is too small for the clock at t = %g s (t + dt advances it by "
+                         "%g s): use a larger dt, or restart the clock nearer 0 with "
+                         "ihi_ship_set_state",
+                         dt, t, adv);
+    return IHI_OK;
+}
+
+/* Integrate one step into *nst without changing the ship or the field. */
+int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_state *nst)
+{
+    step_ctx c = {s, ice, s->st};
+    double y0[6] = {s->st.x0, s->st.y0, s->st.psi, s->st.u, s->st.v, s->st.r}, y1[6];
+    int32_t rc = s->stepper->step(deriv, &c, s->st.t, dt, 6, 3, y0, y1);
+    if (rc == IHI_OK)
+        for (int i = 0; i < 6; i++)
+            if (!isfinite(y1[i]))
+                rc = IHI_ERR_STEP_FAILED;
+    if (rc) {
+        char why[IHI__MSG_CAP];
+        (void)snprintf(why, sizeof why, "%s", ihi__thread_msg());
+        if (rc == IHI_ERR_CALLBACK || (rc != IHI_ERR_STEP_FAILED && why[0]))
+            return ihi__fail(s->err, sizeof s->err, rc,
+                             "the step from t = %g s failed, the state is unchanged: %s", s->st.t,
+                             why[0] ? why : ihi_status_string(rc));
+        return ihi__fail(s->err, sizeof s->err, rc,
+                         "the step from t = %g s gave a non-finite state; the state is "
+                         "unchanged",
+                         s->st.t);
+    }
+    stage_state(&c, s->st.t + dt, y1, nst);
+    if (s->def.propeller.count > 0 && s->prop_mode != IHI_PROPULSION_RPS) {
+        ihi__kinematics km = ihi__ship_kinematics(s, nst); /* n depends on the inflow only */
+        double w, va;
+        nst->rps = ihi__ship_prop_rps(s, nst, &km, &w, &va, &s->rps_memo);
+    }
+    return IHI_OK;
+}
+
+/* (the caller holds the ship as its writer; the field is taken here, for this step) */
+int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
+{
+    TRY(ihi__ship_check_dt(s, dt));
+    if (!ice) {
+        ihi_state nst;
+        TRY(ihi__ship_advance(s, NULL, dt, &nst));
+        s->st = nst;
+        return IHI_OK;
+    }
+    TRY(ihi__field_enter(ice, IHI__FIELD_CHANGE, s->err));
+    ihi__panel_cache_bind(&s->cache, ice);
+    ihi_state nst;
+    int32_t rc = ihi__ship_advance(s, ice, dt, &nst);
+    if (rc == IHI_OK) {
+        /* the breaks found at the accepted state, committed once */
+        ihi_ice_commit_result res = {.struct_size = sizeof res};
+        ice->nshapes = 0;
+        rc = ihi__ice_collect(ice, s->hull, &nst, &s->cache, &res);
+        if (rc == IHI_OK)
+            rc = ihi__ice_apply(ice);
+        if (rc) {
+            ice->nshapes = 0;
+            (void)ihi__fail(s->err, sizeof s->err, rc, "the ice commit failed: %s",
+                            ice->err);
+        } else {
+            ice->breaks += res.breaks;
+        }
+    }
+    ihi__field_leave(ice, IHI__FIELD_CHANGE);
+    if (rc)
+        return rc;
+    s->st = nst;
+    return IHI_OK;
+}
