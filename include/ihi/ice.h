@@ -190,6 +190,27 @@ IHI_API int32_t ihi_ice_field_query(const ihi_ice_field *field, const ihi_hull *
 IHI_API int32_t ihi_ice_field_commit(ihi_ice_field *field, const ihi_hull *hull,
                                      const ihi_state *state, ihi_ice_commit_result *out);
 
+/// What ihi_ice_field_clear_hull() found under the hull and cut.
+typedef struct ihi_ice_clear_result {
+    uint32_t struct_size;    ///< sizeof(ihi_ice_clear_result)
+    int32_t embedded_panels; ///< waterline panels whose centre lay in intact ice before the cut (an embedded start when > 0)
+    double max_penetration;  ///< how deep the deepest of them lay inside the ice, m (0 when none; at most the distance field's band, 8 cells)
+    int32_t boxes;           ///< boxes of open water cut
+} ihi_ice_clear_result;
+
+/// Open the water under a hull at `pose` (x0, y0, psi; finite u, v, r), so
+/// that a ship can start there in intact ice instead of embedded in it: the
+/// waterline area grown by `margin` m on every side ([0, 1000]) becomes
+/// broken water, as strips across the hull (at most 2 m long, each as wide
+/// as the waterline within it), so the cut holds the grown waterline and
+/// reaches at most a strip's width of the waterline's taper beyond it. It
+/// counts as a commit (ihi_ice_field_stats.commits); out (may be NULL) says
+/// whether the hull was embedded. Bounded like a commit (IHI_ERR_OUT_OF_RANGE
+/// beyond the grid's reach or its cell budget, the field unchanged).
+IHI_API int32_t ihi_ice_field_clear_hull(ihi_ice_field *field, const ihi_hull *hull,
+                                         const ihi_state *pose, double margin,
+                                         ihi_ice_clear_result *out);
+
 /// Signed distance from (x0, y0) to open water: > 0 in intact ice, < 0 in
 /// broken water, clamped to the geometry's band (m).
 IHI_API int32_t ihi_ice_field_distance(const ihi_ice_field *field, double x0, double y0,

@@ -848,6 +848,86 @@ int32_t ihi__ice_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state 
     return IHI_OK;
 }
 
+/* The strips across the hull that hold its waterline grown by margin: one per slice of at most
+ * 2 m along the body x axis, as wide as the largest |y| of the panels' ends that reach into the
+ * slice (a polygon edge's largest |y| over a slice is at one of its clipped ends, so no end
+ * beyond it), each strip grown by margin on every side. */
+#define CLEAR_SLICE 2.0
+static int32_t clear_hull(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s,
+                          double margin, ihi_ice_clear_result *out)
+{
+    if (out && out->struct_size != sizeof *out)
+        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                         "out->struct_size is %u, expected sizeof(ihi_ice_clear_result) = %u",
+                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    TRY(check_pose(NULL, 0, s));
+    TRY(ihi__check_range(NULL, 0, "margin", margin, 0.0, 1e3, 0, 0));
+    const ihi_waterline_node *w = hull->nodes;
+    const int32_t n = hull->n_nodes;
+    const double c = cos(s->psi), sn = sin(s->psi);
+    ihi_ice_clear_result res = {.struct_size = sizeof res};
+    /* what lay in the ice before */
+    for (int32_t i = 0; i < n; i++) {
+        double px = s->x0 + w[i].x * c - w[i].y * sn, py = s->y0 + w[i].x * sn + w[i].y * c;
+        TRY(ihi__channel_check_reach(&f->ch, px, py));
+        double psi = ihi__channel_psi(&f->ch, px, py, NULL);
+        if (psi > 0.0) {
+            res.embedded_panels++;
+            res.max_penetration = fmax(res.max_penetration, psi);
+        }
+    }
+    double xa = INFINITY, xf = -INFINITY;
+    for (int32_t i = 0; i < n; i++) {
+        double ex = 0.5 * w[i].length * fabs(w[i].tx);
+        xa = fmin(xa, w[i].x - ex), xf = fmax(xf, w[i].x + ex);
+    }
+    int32_t k = (int32_t)ceil((xf - xa) / CLEAR_SLICE);
+    k = k < 1 ? 1 : k;
+    double ds = (xf - xa) / k;
+    f->nshapes = 0;
+    if (shapes_room(f, k))
+        return ihi__fail(NULL, 0, IHI_ERR_NOMEM, "out of memory for %d strips", (int)k);
+    for (int32_t j = 0; j < k; j++) {
+        double s0 = xa + j * ds, s1 = s0 + ds, hb = 0.0;
+        for (int32_t i = 0; i < n; i++) {
+            double hx = 0.5 * w[i].length * w[i].tx, hy = 0.5 * w[i].length * w[i].ty;
+            double x1 = w[i].x - hx, x2 = w[i].x + hx, y1 = w[i].y - hy, y2 = w[i].y + hy;
+            if (fmax(x1, x2) < s0 || fmin(x1, x2) > s1)
+                continue;
+            hb = fmax(hb, fmax(fabs(y1), fabs(y2)));
+        }
+        double xm = 0.5 * (s0 + s1), hl = 0.5 * ds + margin, hw = hb + margin;
+        ihi__box b = {.cx = s->x0 + xm * c, .cy = s->y0 + xm * sn, .ux = c, .uy = sn,
+                      .hl = hl, .hw = hw};
+        f->shapes[f->nshapes++] = (ihi__shape){.is_box = 1, .box = b, .r = hypot(hl, hw)};
+    }
+    res.boxes = k;
+    int32_t st = ihi__ice_apply(f);
+    if (st)
+        return st; /* its message names the budget or the reach */
+    if (out)
+        *out = res;
+    return IHI_OK;
+}
+
+int32_t ihi_ice_field_clear_hull(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *pose,
+                                 double margin, ihi_ice_clear_result *out)
+{
+    ihi__begin();
+    if (!f || !hull || !pose)
+        return ihi__end(__func__, f ? f->err : NULL,
+                        ihi__fail(NULL, 0, IHI_ERR_NULL, "%s is NULL",
+                                  !f ? "field" : !hull ? "hull" : "pose"));
+    int32_t st = ihi__field_enter(f, IHI__FIELD_CHANGE, NULL);
+    if (st)
+        return ihi__end(__func__, NULL, st);
+    ihi_hull *h = ihi__hull_retain((ihi_hull *)hull);
+    st = ihi__end(__func__, f->err, clear_hull(f, h, pose, margin, out));
+    ihi__hull_release(h);
+    ihi__field_leave(f, IHI__FIELD_CHANGE);
+    return st;
+}
+
 static int32_t distance(const ihi_ice_field *f, double x, double y, double *out)
 {
     if (!out)

@@ -276,6 +276,22 @@ static void bad_ihi_ice_field_commit(void)
     ihi_ice_commit_result r = {.struct_size = 2};
     ASSERT_STATUS(ihi_ice_field_commit(G.field, G.hull, &s, &r), IHI_ERR_STRUCT_SIZE);
 }
+static void bad_ihi_ice_field_clear_hull(void)
+{
+    ihi_state s = G.s0;
+    ASSERT_STATUS(ihi_ice_field_clear_hull(NULL, G.hull, &s, 0.0, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_clear_hull(G.field, NULL, &s, 0.0, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_clear_hull(G.field, G.hull, NULL, 0.0, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_clear_hull(G.field, G.hull, &s, NaN_, NULL), IHI_ERR_NOT_FINITE);
+    ASSERT_STATUS(ihi_ice_field_clear_hull(G.field, G.hull, &s, -1.0, NULL),
+                  IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_ice_field_clear_hull(G.field, G.hull, &s, 2e3, NULL), IHI_ERR_OUT_OF_RANGE);
+    s.x0 = Inf_;
+    ASSERT_STATUS(ihi_ice_field_clear_hull(G.field, G.hull, &s, 0.0, NULL), IHI_ERR_NOT_FINITE);
+    s = G.s0;
+    ihi_ice_clear_result r = {.struct_size = 2};
+    ASSERT_STATUS(ihi_ice_field_clear_hull(G.field, G.hull, &s, 0.0, &r), IHI_ERR_STRUCT_SIZE);
+}
 static void bad_ihi_ice_field_distance(void)
 {
     double d = 0.0;
@@ -627,6 +643,7 @@ static const row TABLE[] = {
     BAD(ihi_ice_characteristic_length),
     BAD(ihi_ice_field_query),
     BAD(ihi_ice_field_commit),
+    BAD(ihi_ice_field_clear_hull),
     BAD(ihi_ice_field_distance),
     BAD(ihi_ice_field_get_edges),
     BAD(ihi_lindqvist_resistance),

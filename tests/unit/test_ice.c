@@ -510,6 +510,63 @@ static void buoyancy_by_panel_on_a_box_bow(void **state)
     ihi_hull_destroy(h);
 }
 
+/* A hull set down in intact ice is embedded (every panel in ice); clear_hull says so and opens
+ * the water under it, grown by the margin and no further: afterwards the ship takes no ice force
+ * there, the waterline's neighbourhood within the margin is water and the ice beyond it stands. */
+static void clear_hull_opens_a_start_in_intact_ice(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    ihi_ice_field_def fd;
+    ice_def(&fd, 1.0); /* ice everywhere */
+    ihi_ice_field *f = field_from(&fd);
+    const double psi = deg(30.0), c = cos(psi), sn = sin(psi), margin = 1.0;
+    ihi_state st = {.x0 = 100.0, .y0 = 50.0, .psi = psi, .u = 2.0};
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, NULL, 0));
+    const int32_t n = ihi_hull_waterline_count(h);
+    assert_true(fr.contact_nodes > n / 3); /* embedded: the advancing half is in contact */
+    ihi_ice_field_stats s0 = {.struct_size = sizeof s0}, s1 = {.struct_size = sizeof s1};
+    ASSERT_OK(ihi_ice_field_get_stats(f, &s0));
+    ihi_ice_clear_result r = {.struct_size = sizeof r};
+    ASSERT_OK(ihi_ice_field_clear_hull(f, h, &st, margin, &r));
+    assert_int_equal(r.embedded_panels, n); /* every panel centre lay in the ice */
+    /* the deepest, near the centreline, at the distance field's band (8 cells) */
+    ASSERT_NEAR(r.max_penetration, 8.0 * s0.cell_size, 1e-9);
+    assert_true(r.boxes >= (int32_t)(p.lwl / 2.0));
+    ASSERT_OK(ihi_ice_field_get_stats(f, &s1));
+    assert_int_equal(s1.commits, s0.commits + 1); /* a commit */
+    ASSERT_OK(ihi_ice_field_query(f, h, &st, &fr, NULL, 0));
+    assert_int_equal(fr.contact_nodes, 0);
+    ASSERT_NEAR(fr.breaking[0], 0.0, 0.0);
+    /* open water within the margin of the side at midship, ice a metre beyond it */
+    double y_side = 0.5 * p.beam, d;
+    const double ys[2] = {y_side + margin - 0.5, y_side + margin + 1.0};
+    for (int k = 0; k < 2; k++)
+        for (int side = -1; side <= 1; side += 2) {
+            double by = side * ys[k];
+            ASSERT_OK(ihi_ice_field_distance(f, st.x0 - by * sn, st.y0 + by * c, &d));
+            if (k == 0)
+                assert_true(d < 0.0);
+            else
+                assert_true(d > 0.4);
+        }
+    /* ahead of the stem likewise */
+    const double xs[2] = {p.x_fwd + margin - 0.5, p.x_fwd + margin + 1.0};
+    for (int k = 0; k < 2; k++) {
+        ASSERT_OK(ihi_ice_field_distance(f, st.x0 + xs[k] * c, st.y0 + xs[k] * sn, &d));
+        assert_true(k == 0 ? d < 0.0 : d > 0.4);
+    }
+    /* cleared again: nothing embedded any more */
+    ASSERT_OK(ihi_ice_field_clear_hull(f, h, &st, 0.0, &r));
+    assert_int_equal(r.embedded_panels, 0);
+    ASSERT_NEAR(r.max_penetration, 0.0, 0.0);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
 static void buoyancy_reproduces_lindqvist_submersion(void **state)
 {
     (void)state;
@@ -679,6 +736,7 @@ int main(void)
         cmocka_unit_test(regressions_hand_computed),
         cmocka_unit_test(buoyancy_reproduces_lindqvist_submersion),
         cmocka_unit_test(steep_face_fails_by_its_edge_moment),
+        cmocka_unit_test(clear_hull_opens_a_start_in_intact_ice),
         cmocka_unit_test(buoyancy_by_panel_on_a_box_bow),
         cmocka_unit_test(determinism_and_variation),
         cmocka_unit_test(field_def_validation),
