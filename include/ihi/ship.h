@@ -95,7 +95,18 @@ typedef struct ihi_propeller_def {
     double astern_kt_ratio;    ///< astern bollard thrust as a fraction of K_T(0) ahead; default 0.7 [R]
     double max_rps;            ///< |n| limit, rev/s, > 0 (an order beyond it is an error)
     double rps_rate;           ///< |dn/dt| limit, rev/s^2; 0 = instantaneous
+    int32_t pitch_control;     ///< IHI_PITCH_FIXED (default) or IHI_PITCH_CONTROLLABLE (B-series only)
+    double pitch_rate;         ///< controllable pitch: |d(P/D)/dt| limit, 1/s; 0 = instantaneous
+    double min_pitch_ratio;    ///< controllable pitch: the smallest P/D ordered, [0.5, 1.4]; default 0.5 (the B-series' range)
+    double max_pitch_ratio;    ///< controllable pitch: the largest P/D ordered, [min_pitch_ratio, 1.4]; default 1.4
+    double max_power;          ///< controllable pitch: load control, W per propeller: the pitch order is reduced so that P_D stays at or below this; 0 = none
 } ihi_propeller_def;
+
+/// Pitch of the propellers (ihi_propeller_def.pitch_control).
+enum {
+    IHI_PITCH_FIXED = 0,        ///< fixed pitch: pitch_ratio
+    IHI_PITCH_CONTROLLABLE = 1  ///< controllable pitch: the state's pitch moves toward the order at pitch_rate; run at constant rpm (IHI_PROPULSION_RPS)
+};
 
 typedef struct ihi_rudder_def {
     int32_t count;       ///< 0, 1 (centreline) or 2 (at +-y, one behind each propeller)
@@ -124,6 +135,7 @@ typedef struct ihi_state {
     double u, v, r;      ///< surge m/s, sway at midship m/s, yaw rate rad/s
     double rudder;       ///< rudder angle, rad (positive turns to starboard)
     double rps;          ///< propeller revolutions, rev/s
+    double pitch;        ///< P/D of a controllable-pitch propeller (0 in the initial state: its pitch_ratio); 0 for a fixed pitch
 } ihi_state;
 
 /// External force hook: wind, tow line, DP, mooring. Called at every force
@@ -226,6 +238,9 @@ IHI_API int32_t ihi_ship_set_state(ihi_ship *ship, const ihi_state *state);
 IHI_API int32_t ihi_ship_set_rudder_order(ihi_ship *ship, double order);
 /// Propeller order: mode IHI_PROPULSION_*, value n (rev/s), P_D (W) or T (N) per propeller.
 IHI_API int32_t ihi_ship_set_propulsion(ihi_ship *ship, int32_t mode, double value);
+/// Pitch order of a controllable-pitch propeller, P/D in [min_pitch_ratio, max_pitch_ratio];
+/// the pitch moves toward it at pitch_rate (IHI_ERR_UNSUPPORTED for a fixed pitch).
+IHI_API int32_t ihi_ship_set_pitch_order(ihi_ship *ship, double pitch_ratio);
 /// Constant external force in body axes (added to the hook's), N and N m.
 IHI_API int32_t ihi_ship_set_external_force(ihi_ship *ship, double x, double y, double n);
 

@@ -77,6 +77,9 @@ static int32_t ship_create(const ihi_ship_def *def, ihi_ship **out)
     }
     s->hull = ihi__hull_retain((ihi_hull *)def->hull);
     s->st = def->initial;
+    if (ihi__ship_cpp(s) && s->st.pitch == 0.0)
+        s->st.pitch = def->propeller.pitch_ratio; /* 0: the design pitch */
+    s->pitch_order = s->st.pitch;
     s->rudder_order = def->initial.rudder;
     s->prop_mode = IHI_PROPULSION_RPS;
     s->prop_value = def->initial.rps;
@@ -149,6 +152,21 @@ static int32_t ship_set_state(ihi_ship *s, const ihi_state *state)
         return ihi__fail(NULL, 0, IHI_ERR_NULL, "state is NULL");
     TRY(ihi__ship_check_state(s->err, sizeof s->err, state, &s->def));
     s->st = *state;
+    if (ihi__ship_cpp(s) && s->st.pitch == 0.0)
+        s->st.pitch = s->def.propeller.pitch_ratio; /* 0: the design pitch */
+    return IHI_OK;
+}
+
+static int32_t ship_set_pitch_order(ihi_ship *s, double order)
+{
+    const ihi_propeller_def *p = &s->def.propeller;
+    if (!ihi__ship_cpp(s))
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_UNSUPPORTED,
+                         "the ship's propeller has a fixed pitch (propeller.pitch_control is "
+                         "not IHI_PITCH_CONTROLLABLE)");
+    TRY(ihi__check_range(s->err, sizeof s->err, "pitch order (P/D)", order, p->min_pitch_ratio,
+                         p->max_pitch_ratio, 0, 0));
+    s->pitch_order = order;
     return IHI_OK;
 }
 
@@ -170,6 +188,11 @@ static int32_t ship_set_propulsion(ihi_ship *s, int32_t mode, double value)
     TRY(ihi__check_finite(s->err, sizeof s->err, "propulsion value", value));
     if (s->def.propeller.count == 0)
         return ihi__fail(s->err, sizeof s->err, IHI_ERR_UNSUPPORTED, "the ship has no propeller");
+    if (ihi__ship_cpp(s) && (mode == IHI_PROPULSION_POWER || mode == IHI_PROPULSION_THRUST))
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_UNSUPPORTED,
+                         "a controllable-pitch propeller runs at constant rpm: order its rps "
+                         "(IHI_PROPULSION_RPS) and its pitch (ihi_ship_set_pitch_order), with "
+                         "propeller.max_power as its load control");
     switch (mode) {
     case IHI_PROPULSION_RPS:
         if (fabs(value) > s->def.propeller.max_rps)
@@ -257,6 +280,11 @@ int32_t ihi_ship_set_rudder_order(ihi_ship *s, double order)
 int32_t ihi_ship_set_propulsion(ihi_ship *s, int32_t mode, double value)
 {
     SHIP_CALL(s, 1, ship_set_propulsion(s, mode, value));
+}
+
+int32_t ihi_ship_set_pitch_order(ihi_ship *s, double pitch_ratio)
+{
+    SHIP_CALL(s, 1, ship_set_pitch_order(s, pitch_ratio));
 }
 
 int32_t ihi_ship_set_external_force(ihi_ship *s, double x, double y, double n)

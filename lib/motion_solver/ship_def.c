@@ -33,6 +33,8 @@ void ihi_ship_def_init(ihi_ship_def *def)
     p->eta_r = 1.0;
     p->eta_s = 0.98;
     p->astern_kt_ratio = 0.7;
+    p->pitch_control = IHI_PITCH_FIXED;
+    p->min_pitch_ratio = 0.5, p->max_pitch_ratio = 1.4; /* the B-series' range */
     ihi_rudder_def *r = &def->rudder;
     r->count = 1;
     r->x_prime = -0.5;
@@ -74,8 +76,10 @@ static int32_t check_table(char *m, size_t c, const char *name, const double *x,
 int32_t ihi__ship_check_state(char *m, size_t c, const ihi_state *s, const ihi_ship_def *d)
 {
     const double *v = &s->t;
-    static const char *names[] = {"t", "x0", "y0", "psi", "u", "v", "r", "rudder", "rps"};
-    for (int i = 0; i < 9; i++)
+    static const char *names[] = {"t", "x0", "y0", "psi", "u", "v", "r", "rudder", "rps", "pitch"};
+    _Static_assert(offsetof(ihi_state, pitch) - offsetof(ihi_state, t) == 9 * sizeof(double),
+                   "ihi_state: t .. pitch must be 10 contiguous doubles");
+    for (int i = 0; i < 10; i++)
         if (!isfinite(v[i]))
             return ihi__fail(m, c, IHI_ERR_NOT_FINITE, "state.%s must be finite, got %g",
                              names[i], v[i]);
@@ -86,6 +90,18 @@ int32_t ihi__ship_check_state(char *m, size_t c, const ihi_state *s, const ihi_s
     if (d->propeller.count > 0 && fabs(s->rps) > d->propeller.max_rps)
         return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "state.rps %g exceeds max_rps %g", s->rps,
                          d->propeller.max_rps);
+    const int cpp = d->propeller.count > 0 && d->propeller.pitch_control == IHI_PITCH_CONTROLLABLE;
+    if (!cpp && s->pitch != 0.0)
+        return ihi__fail(m, c, IHI_ERR_INCONSISTENT,
+                         "state.pitch %g: the ship has no controllable-pitch propeller (it must be "
+                         "0)",
+                         s->pitch);
+    if (cpp && s->pitch != 0.0 &&
+        !(s->pitch >= d->propeller.min_pitch_ratio && s->pitch <= d->propeller.max_pitch_ratio))
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                         "state.pitch %g (P/D) is outside the propeller's pitch range [%g, %g] "
+                         "(0 = its pitch_ratio)",
+                         s->pitch, d->propeller.min_pitch_ratio, d->propeller.max_pitch_ratio);
     if (fabs(s->t) > IHI__MAX_TIME)
         return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
                          "state.t %g s is beyond the clock's range of +-%g s (about 31 years: "
@@ -163,6 +179,10 @@ static const ihi__field ship_fields[] = {
     IHI__FIELD(ihi_ship_def, propeller.astern_kt_ratio),
     IHI__FIELD_IN(ihi_ship_def, propeller.max_rps, 0.0, 1e3),
     IHI__FIELD_IN(ihi_ship_def, propeller.rps_rate, 0.0, 1e3),
+    IHI__FIELD_IN(ihi_ship_def, propeller.pitch_rate, 0.0, 10.0),
+    IHI__FIELD_IN(ihi_ship_def, propeller.min_pitch_ratio, 0.0, 1.4),
+    IHI__FIELD_IN(ihi_ship_def, propeller.max_pitch_ratio, 0.0, 1.4),
+    IHI__FIELD_IN(ihi_ship_def, propeller.max_power, 0.0, 1e9),
     IHI__FIELD_IN(ihi_ship_def, rudder.area, 0.0, 1e4),
     IHI__FIELD_IN(ihi_ship_def, rudder.span, 0.0, 100.0),
     IHI__FIELD_IN(ihi_ship_def, rudder.aspect_ratio, 0.0, 100.0),
@@ -190,6 +210,7 @@ static const ihi__field ship_fields[] = {
     IHI__FIELD(ihi_ship_def, initial.r),
     IHI__FIELD(ihi_ship_def, initial.rudder),
     IHI__FIELD(ihi_ship_def, initial.rps),
+    IHI__FIELD(ihi_ship_def, initial.pitch),
 };
 
 /* The hydrodynamic coefficients as primes (converted first when dimensional)
@@ -313,6 +334,28 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
         default:
             return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "propeller.model %d is not known",
                              (int)p->model);
+        }
+        if (p->pitch_control != IHI_PITCH_FIXED && p->pitch_control != IHI_PITCH_CONTROLLABLE)
+            return ihi__fail(m, c, IHI_ERR_INVALID_KIND,
+                             "propeller.pitch_control %d is not IHI_PITCH_FIXED (0) or "
+                             "IHI_PITCH_CONTROLLABLE (1)",
+                             (int)p->pitch_control);
+        if (p->pitch_control == IHI_PITCH_CONTROLLABLE) {
+            if (p->model != IHI_PROPELLER_BSERIES)
+                return ihi__fail(m, c, IHI_ERR_UNSUPPORTED,
+                                 "propeller: a controllable pitch needs K_T and K_Q across P/D, "
+                                 "which only the B-series model (IHI_PROPELLER_BSERIES) gives");
+            TRY(ihi__check_range(m, c, "propeller.min_pitch_ratio", p->min_pitch_ratio, 0.5, 1.4,
+                                 0, 0));
+            TRY(ihi__check_range(m, c, "propeller.max_pitch_ratio", p->max_pitch_ratio,
+                                 p->min_pitch_ratio, 1.4, 0, 0));
+            if (!(p->pitch_ratio >= p->min_pitch_ratio && p->pitch_ratio <= p->max_pitch_ratio))
+                return ihi__fail(m, c, IHI_ERR_INCONSISTENT,
+                                 "propeller.pitch_ratio %g (the design pitch, the initial one) "
+                                 "is outside [min_pitch_ratio %g, max_pitch_ratio %g]",
+                                 p->pitch_ratio, p->min_pitch_ratio, p->max_pitch_ratio);
+            TRY(ihi__check_nonneg(m, c, "propeller.pitch_rate", p->pitch_rate));
+            TRY(ihi__check_nonneg(m, c, "propeller.max_power", p->max_power));
         }
     }
 

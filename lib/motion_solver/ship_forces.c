@@ -86,7 +86,10 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
     double n = 0.0, w = 0.0, va = u;
     if (pd->count > 0) {
         n = ihi__ship_prop_rps(s, st, &km, &w, &va, memo);
-        ihi__prop_eval(&s->prop, n, va, &po);
+        if (ihi__ship_cpp(s))
+            ihi__prop_eval_pitch(&s->prop, n, va, st->pitch, &po);
+        else
+            ihi__prop_eval(&s->prop, n, va, &po);
         f->propeller[0] = pd->count * (1.0 - s->prop.t) * po.thrust;
     }
 

@@ -36,6 +36,7 @@ struct ihi_ship {
     double rudder_order;
     int32_t prop_mode;
     double prop_value;
+    double pitch_order;      /* P/D ordered of a controllable-pitch propeller */
     double ext[3];
     ihi__panel_cache cache;  /* open-water margins of the panels (ice only), and the last
                               * heading's cos and sin */
@@ -89,6 +90,12 @@ IHI__HIDDEN double ihi__ship_prop_rps(const ihi_ship *s, const ihi_state *st,
 IHI__HIDDEN int32_t ihi__ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,
                                                   const ihi_state *state, ihi_forces *out);
 IHI__HIDDEN int32_t ihi__ship_self_propulsion_rps(const ihi_ship *s, double u, double *rps);
+
+/* Whether the ship has a controllable-pitch propeller. */
+static inline int ihi__ship_cpp(const ihi_ship *s)
+{
+    return s->def.propeller.count > 0 && s->def.propeller.pitch_control == IHI_PITCH_CONTROLLABLE;
+}
 
 /* A step's checks of dt and its integration into *nst, which changes neither the ship nor the
  * field (ship_step.c). */

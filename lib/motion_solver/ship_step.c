@@ -23,6 +23,7 @@ typedef struct step_ctx {
     ihi_ship *s;
     const ihi_ice_field *ice;
     ihi_state base;
+    double pitch_target; /* the pitch order after the load control (controllable pitch) */
 } step_ctx;
 
 static void stage_state(const step_ctx *c, double t, const double *y, ihi_state *st)
@@ -36,6 +37,8 @@ static void stage_state(const step_ctx *c, double t, const double *y, ihi_state 
         st->rudder = move_toward(c->base.rudder, s->rudder_order, s->def.rudder.rate, tau);
     if (s->def.propeller.count > 0 && s->prop_mode == IHI_PROPULSION_RPS)
         st->rps = move_toward(c->base.rps, s->prop_value, s->def.propeller.rps_rate, tau);
+    if (ihi__ship_cpp(s))
+        st->pitch = move_toward(c->base.pitch, c->pitch_target, s->def.propeller.pitch_rate, tau);
 }
 
 static int32_t deriv(double t, const double *y, double *dy, void *ctx)
@@ -82,7 +85,15 @@ int32_t ihi__ship_check_dt(ihi_ship *s, double dt)
 /* Integrate one step into *nst without changing the ship or the field. */
 int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_state *nst)
 {
-    step_ctx c = {s, ice, s->st};
+    step_ctx c = {s, ice, s->st, s->pitch_order};
+    if (ihi__ship_cpp(s) && s->def.propeller.max_power > 0.0) {
+        /* load control, decided once a step at its start: the pitch order falls to what takes
+         * at most max_power at the revolutions and inflow there */
+        ihi__kinematics km = ihi__ship_kinematics(s, &s->st);
+        double w, va, n = ihi__ship_prop_rps(s, &s->st, &km, &w, &va, NULL);
+        c.pitch_target =
+            ihi__prop_pitch_for_power(&s->prop, n, va, s->pitch_order, s->def.propeller.max_power);
+    }
     double y0[6] = {s->st.x0, s->st.y0, s->st.psi, s->st.u, s->st.v, s->st.r}, y1[6];
     int32_t rc = s->stepper->step(deriv, &c, s->st.t, dt, 6, 3, y0, y1);
     if (rc == IHI_OK)

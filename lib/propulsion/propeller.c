@@ -13,7 +13,18 @@ static double interp(const double *x, const double *y, int32_t n, double v)
     return y[n - 1] + (n > 1 ? (v - x[n - 1]) * (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]) : 0.0);
 }
 
+/* K_T, K_Q at J and pitch pd: the design pitch through the collapsed cubics, another (a
+ * controllable pitch) through the full B-series polynomials. */
+static void kt_kq_at(const ihi__prop *p, double j, double va, double n, double pd, double *kt,
+                     double *kq);
+
 void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *kt, double *kq)
+{
+    kt_kq_at(p, j, va, n, p->d.pitch_ratio, kt, kq);
+}
+
+static void kt_kq_at(const ihi__prop *p, double j, double va, double n, double pd, double *kt,
+                     double *kq)
 {
     const ihi_propeller_def *d = &p->d;
     double t = 0.0, q = 0.0;
@@ -27,8 +38,12 @@ void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *
         q = interp(d->table_j, d->table_kq, d->table_count, j);
         break;
     default: {
-        t = p->ktc[0] + j * (p->ktc[1] + j * (p->ktc[2] + j * p->ktc[3]));
-        q = p->kqc[0] + j * (p->kqc[1] + j * (p->kqc[2] + j * p->kqc[3]));
+        if (pd == d->pitch_ratio) {
+            t = p->ktc[0] + j * (p->ktc[1] + j * (p->ktc[2] + j * p->ktc[3]));
+            q = p->kqc[0] + j * (p->kqc[1] + j * (p->kqc[2] + j * p->kqc[3]));
+        } else {
+            ihi__bseries(j, pd, d->area_ratio, d->blades, 0.0, &t, &q);
+        }
         if (d->reynolds_correction) {
             /* Rn at 0.75 R: chord c_0.75 = 2.073 (A_E/A_0) D / Z */
             double c = 2.073 * d->area_ratio * d->diameter / d->blades;
@@ -36,7 +51,7 @@ void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *
             double rn = c * vr / p->nu;
             if (rn > 2e6) {
                 double dt, dq;
-                ihi__bseries_reynolds(j, d->pitch_ratio, d->area_ratio, d->blades, rn, &dt, &dq);
+                ihi__bseries_reynolds(j, pd, d->area_ratio, d->blades, rn, &dt, &dq);
                 t += dt, q += dq;
             }
         }
@@ -45,7 +60,7 @@ void ihi__prop_kt_kq(const ihi__prop *p, double j, double va, double n, double *
     }
     if (d->ittc78_dcd != 0.0) {
         /* ITTC-1978: K_TS = K_TM + dC_D 0.3 (P/D)(cZ/D), K_QS = K_QM - dC_D 0.25 (cZ/D) */
-        t += d->ittc78_dcd * 0.3 * d->pitch_ratio * d->ittc78_cz_d;
+        t += d->ittc78_dcd * 0.3 * pd * d->ittc78_cz_d;
         q -= d->ittc78_dcd * 0.25 * d->ittc78_cz_d;
     }
     if (kt)
@@ -107,12 +122,17 @@ double ihi__prop_wake(const ihi__prop *p, double beta, double r_prime)
 
 void ihi__prop_eval(const ihi__prop *p, double n, double va, ihi__prop_out *o)
 {
+    ihi__prop_eval_pitch(p, n, va, p->d.pitch_ratio, o);
+}
+
+void ihi__prop_eval_pitch(const ihi__prop *p, double n, double va, double pd, ihi__prop_out *o)
+{
     double D = p->d.diameter, D4 = D * D * D * D;
     o->j = 0.0;
     if (n > 0.0) {
         double j = va > 0.0 ? va / (n * D) : 0.0; /* astern motion: the bollard point */
         double kt, kq;
-        ihi__prop_kt_kq(p, j, va, n, &kt, &kq);
+        kt_kq_at(p, j, va, n, pd, &kt, &kq);
         o->j = j;
         o->kt = kt;
         o->kq = kq;
@@ -266,4 +286,30 @@ double ihi__prop_rps_for_thrust(const ihi__prop *p, double va, double thrust)
     if (thrust == 0.0)
         return 0.0;
     return solve_rps(p, va, thrust, 0);
+}
+
+double ihi__prop_power_at_pitch(const ihi__prop *p, double n, double va, double pd)
+{
+    ihi__prop_out o;
+    ihi__prop_eval_pitch(p, n, va, pd, &o);
+    return 2.0 * IHI__PI * n * o.torque / p->eta_r;
+}
+
+double ihi__prop_pitch_for_power(const ihi__prop *p, double n, double va, double order,
+                                 double max_power)
+{
+    if (!(max_power > 0.0) || !(n > 0.0) ||
+        !(ihi__prop_power_at_pitch(p, n, va, order) > max_power))
+        return order;
+    double lo = p->d.min_pitch_ratio, hi = order;
+    if (ihi__prop_power_at_pitch(p, n, va, lo) >= max_power)
+        return lo; /* even the least pitch takes more: the governor's floor */
+    for (int it = 0; it < 60 && hi - lo > 1e-12; it++) {
+        double m = 0.5 * (lo + hi);
+        if (ihi__prop_power_at_pitch(p, n, va, m) > max_power)
+            hi = m;
+        else
+            lo = m;
+    }
+    return lo; /* at or just below the limit */
 }

@@ -47,6 +47,17 @@ typedef struct ihi__prop_out {
     double j, kt, kq, thrust, torque;
 } ihi__prop_out;
 IHI__HIDDEN void ihi__prop_eval(const ihi__prop *p, double n, double va, ihi__prop_out *o);
+/* The same at pitch pd (P/D) of a controllable-pitch B-series propeller: the full polynomials
+ * at pd (the collapsed cubics at the design pitch). Astern (n < 0) as at the design pitch. */
+IHI__HIDDEN void ihi__prop_eval_pitch(const ihi__prop *p, double n, double va, double pd,
+                                      ihi__prop_out *o);
+/* Delivered power per propeller, 2 pi n Q0 / eta_R, at n > 0, va and pitch pd. */
+IHI__HIDDEN double ihi__prop_power_at_pitch(const ihi__prop *p, double n, double va, double pd);
+/* Load control of a controllable pitch: the pitch order itself if it takes at most max_power
+ * (W per propeller, 0 = none) at n and va, else the pitch in [min_pitch_ratio, order] that
+ * takes it (bisection, at or just below; min_pitch_ratio if even that takes more). */
+IHI__HIDDEN double ihi__prop_pitch_for_power(const ihi__prop *p, double n, double va,
+                                             double order, double max_power);
 
 /* Revolutions giving delivered power P_D (= 2 pi n Q0 / eta_R) or thrust T,
  * within |n| <= max_rps (the limit is the machine's: at the limit the ordered

@@ -551,6 +551,12 @@ static void bad_ihi_ship_set_propulsion(void)
                   IHI_ERR_OUT_OF_RANGE);
     ASSERT_STATUS(ihi_ship_set_propulsion(G.ship, IHI_PROPULSION_RPS, 1e6), IHI_ERR_OUT_OF_RANGE);
 }
+static void bad_ihi_ship_set_pitch_order(void)
+{
+    ASSERT_STATUS(ihi_ship_set_pitch_order(NULL, 1.0), IHI_ERR_NULL);
+    /* the fixture's propeller has a fixed pitch */
+    ASSERT_STATUS(ihi_ship_set_pitch_order(G.ship, 1.0), IHI_ERR_UNSUPPORTED);
+}
 static void bad_ihi_ship_set_external_force(void)
 {
     ASSERT_STATUS(ihi_ship_set_external_force(NULL, 0, 0, 0), IHI_ERR_NULL);
@@ -673,6 +679,7 @@ static const row TABLE[] = {
     BAD(ihi_ship_set_state),
     BAD(ihi_ship_set_rudder_order),
     BAD(ihi_ship_set_propulsion),
+    BAD(ihi_ship_set_pitch_order),
     BAD(ihi_ship_set_external_force),
     BAD(ihi_ship_step),
     BAD(ihi_ship_query_forces),

@@ -103,6 +103,10 @@ static const field_row ship_fields[] = {
     FIELD(ihi_ship_def, propeller.astern_kt_ratio),
     FIELD(ihi_ship_def, propeller.max_rps),
     FIELD(ihi_ship_def, propeller.rps_rate),
+    FIELD(ihi_ship_def, propeller.pitch_rate),
+    FIELD(ihi_ship_def, propeller.min_pitch_ratio),
+    FIELD(ihi_ship_def, propeller.max_pitch_ratio),
+    FIELD(ihi_ship_def, propeller.max_power),
     FIELD(ihi_ship_def, rudder.area),
     FIELD(ihi_ship_def, rudder.span),
     FIELD(ihi_ship_def, rudder.aspect_ratio),
@@ -130,6 +134,7 @@ static const field_row ship_fields[] = {
     FIELD(ihi_ship_def, initial.r),
     FIELD(ihi_ship_def, initial.rudder),
     FIELD(ihi_ship_def, initial.rps),
+    FIELD(ihi_ship_def, initial.pitch),
 };
 
 static const field_row ice_fields[] = {

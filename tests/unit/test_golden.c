@@ -2,6 +2,8 @@
  * shared and the static build, with every supported compiler. The golden
  * hash below changes only when the physics changes on purpose: then update
  * it in the same commit and say why. */
+#include <stddef.h>
+
 #include "ship_fixture.h"
 
 /* FNV-1a over the bytes of the final state. */
@@ -44,7 +46,10 @@ static void golden_trajectory(void **state)
     (void)state;
     ihi_state a = golden_run(), b = golden_run();
     assert_memory_equal(&a, &b, sizeof a);
-    uint64_t hash = fnv1a(&a, sizeof a);
+    /* t .. rps: the state as it was before 0.4 added the pitch of a controllable-pitch
+     * propeller (0 here, a fixed pitch), so that the hash still says the physics did not move */
+    assert_true(a.pitch == 0.0);
+    uint64_t hash = fnv1a(&a, offsetof(ihi_state, pitch));
     print_message("final state t %.17g x0 %.17g y0 %.17g psi %.17g u %.17g: hash 0x%016llx\n", a.t,
                   a.x0, a.y0, a.psi, a.u, (unsigned long long)hash);
     if (hash != GOLDEN)

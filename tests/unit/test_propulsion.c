@@ -1,5 +1,6 @@
 /* Propeller models: B-series spot values, Reynolds correction, the four
- * quadrants (bollard, n = 0, astern) and the power and thrust control modes. */
+ * quadrants (bollard, n = 0, astern), the power and thrust control modes, and
+ * the controllable pitch (K_T, K_Q across P/D, the pitch rate, load control). */
 #include "ship_fixture.h"
 
 static void bseries_spot(void **state)
@@ -256,6 +257,144 @@ static void quadratic_kt_and_wake(void **state)
     ihi_hull_destroy(h);
 }
 
+/* the KVLCC2 with a controllable-pitch B-series propeller at constant rpm */
+static void cpp_def(ihi_hull *h, ihi_ship_def *sd)
+{
+    kv_def(h, sd);
+    sd->propeller.model = IHI_PROPELLER_BSERIES;
+    sd->propeller.reynolds_correction = 0;
+    sd->propeller.pitch_control = IHI_PITCH_CONTROLLABLE;
+    sd->propeller.pitch_rate = 0.1; /* P/D per second */
+    sd->propeller.min_pitch_ratio = 0.6, sd->propeller.max_pitch_ratio = 1.3;
+    sd->initial.rps = 8.0;
+}
+
+/* The thrust and torque at a pitch are the B-series' at that P/D (the full polynomials), and
+ * rise with the pitch at a fixed J; the design pitch takes its collapsed cubics, which agree. */
+static void cpp_kt_kq_across_pitch(void **state)
+{
+    (void)state;
+    ihi_hull *h = kv_hull();
+    ihi_ship_def sd;
+    cpp_def(h, &sd);
+    ihi_ship *s = kv_ship_from(&sd);
+    ihi_state st;
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    ASSERT_NEAR(st.pitch, sd.propeller.pitch_ratio, 0.0); /* 0 in the def: the design pitch */
+    const double pitches[4] = {0.6, 0.9, sd.propeller.pitch_ratio, 1.3};
+    double last_kt = -1.0, last_kq = -1.0;
+    for (int k = 0; k < 4; k++) {
+        st.pitch = pitches[k];
+        ihi_forces f = {.struct_size = sizeof f};
+        ASSERT_OK(ihi_ship_query_forces(s, &st, &f));
+        double kt, kq;
+        ASSERT_OK(ihi_bseries(f.advance_ratio, pitches[k], sd.propeller.area_ratio,
+                              sd.propeller.blades, 0.0, &kt, &kq));
+        assert_true(f.advance_ratio > 0.1);
+        ASSERT_NEAR(f.kt, kt, 1e-12);
+        ASSERT_NEAR(f.kq, kq, 1e-12);
+        if (k > 0 && pitches[k] > pitches[k - 1]) {
+            assert_true(f.kt > last_kt);
+            assert_true(f.kq > last_kq);
+        }
+        last_kt = f.kt, last_kq = f.kq;
+    }
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+/* A pitch order moves the pitch at pitch_rate, and only within the range; a controllable pitch
+ * runs at constant rpm, and a fixed one takes no pitch. */
+static void cpp_pitch_steps(void **state)
+{
+    (void)state;
+    ihi_hull *h = kv_hull();
+    ihi_ship_def sd;
+    cpp_def(h, &sd);
+    sd.initial.pitch = 0.8;
+    ihi_ship *s = kv_ship_from(&sd);
+    ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_RPS, 8.0));
+    ASSERT_OK(ihi_ship_set_pitch_order(s, 1.2));
+    ihi_state st;
+    for (int i = 0; i < 40; i++) /* 2 s */
+        ASSERT_OK(ihi_ship_step(s, 0.05));
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    ASSERT_NEAR(st.pitch, 0.8 + 0.1 * 2.0, 1e-9);
+    for (int i = 0; i < 60; i++) /* 3 s more: there, and held */
+        ASSERT_OK(ihi_ship_step(s, 0.05));
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    ASSERT_NEAR(st.pitch, 1.2, 0.0);
+    ASSERT_OK(ihi_ship_set_pitch_order(s, 0.6)); /* and back down at the same rate */
+    for (int i = 0; i < 10; i++)
+        ASSERT_OK(ihi_ship_step(s, 0.05));
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    ASSERT_NEAR(st.pitch, 1.15, 1e-9);
+    ASSERT_STATUS(ihi_ship_set_pitch_order(s, 1.35), IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_ship_set_pitch_order(s, 0.55), IHI_ERR_OUT_OF_RANGE);
+    ASSERT_STATUS(ihi_ship_set_pitch_order(s, NAN), IHI_ERR_NOT_FINITE);
+    ASSERT_STATUS(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, 1e6), IHI_ERR_UNSUPPORTED);
+    ASSERT_STATUS(ihi_ship_set_propulsion(s, IHI_PROPULSION_THRUST, 1e5), IHI_ERR_UNSUPPORTED);
+    st.pitch = 1.4;
+    ASSERT_STATUS(ihi_ship_set_state(s, &st), IHI_ERR_OUT_OF_RANGE);
+    ihi_ship_destroy(s);
+    /* defs that cannot work */
+    ihi_ship_def bad = sd;
+    bad.propeller.model = IHI_PROPELLER_QUADRATIC;
+    ihi_ship *none = NULL;
+    ASSERT_STATUS(ihi_ship_create(&bad, &none), IHI_ERR_UNSUPPORTED);
+    bad = sd, bad.propeller.pitch_ratio = 1.35;
+    ASSERT_STATUS(ihi_ship_create(&bad, &none), IHI_ERR_INCONSISTENT);
+    bad = sd, bad.propeller.min_pitch_ratio = 1.0, bad.propeller.max_pitch_ratio = 0.9;
+    ASSERT_STATUS(ihi_ship_create(&bad, &none), IHI_ERR_OUT_OF_RANGE);
+    bad = sd, bad.propeller.pitch_control = 7;
+    ASSERT_STATUS(ihi_ship_create(&bad, &none), IHI_ERR_INVALID_KIND);
+    /* a fixed pitch: the state's pitch must stay 0 */
+    ihi_ship_def fixed;
+    kv_def(h, &fixed);
+    fixed.initial.pitch = 1.0;
+    ASSERT_STATUS(ihi_ship_create(&fixed, &none), IHI_ERR_INCONSISTENT);
+    assert_null(none);
+    ihi_hull_destroy(h);
+}
+
+/* Load control: at constant rpm and full pitch the propeller would take more than max_power;
+ * the pitch order falls so that the delivered power stays at the limit, and without the limit
+ * it does not. */
+static void cpp_load_control_holds_power(void **state)
+{
+    (void)state;
+    ihi_hull *h = kv_hull();
+    ihi_ship_def sd;
+    cpp_def(h, &sd);
+    sd.propeller.pitch_rate = 0.5;
+    ihi_ship *free_ = kv_ship_from(&sd);
+    ASSERT_OK(ihi_ship_set_pitch_order(free_, 1.3));
+    for (int i = 0; i < 200; i++)
+        ASSERT_OK(ihi_ship_step(free_, 0.05));
+    ihi_forces f = {.struct_size = sizeof f};
+    ASSERT_OK(ihi_ship_query_forces(free_, NULL, &f));
+    const double p_full = f.delivered_power; /* all propellers */
+    const double limit = 0.6 * p_full / sd.propeller.count; /* per propeller */
+    sd.propeller.max_power = limit;
+    ihi_ship *lim = kv_ship_from(&sd);
+    ASSERT_OK(ihi_ship_set_pitch_order(lim, 1.3));
+    for (int i = 0; i < 200; i++) {
+        ASSERT_OK(ihi_ship_step(lim, 0.05));
+        ASSERT_OK(ihi_ship_query_forces(lim, NULL, &f));
+        /* decided at each step's start: within the step's change of inflow of the limit */
+        assert_true(f.delivered_power / sd.propeller.count <= 1.002 * limit);
+    }
+    ihi_state st;
+    ASSERT_OK(ihi_ship_get_state(lim, &st));
+    assert_true(st.pitch < 1.25 && st.pitch > 0.6);
+    ASSERT_NEAR(f.delivered_power / sd.propeller.count, limit, 2e-3 * limit); /* at it */
+    ASSERT_OK(ihi_ship_get_state(free_, &st));
+    ASSERT_NEAR(st.pitch, 1.3, 0.0);
+    ihi_ship_destroy(free_);
+    ihi_ship_destroy(lim);
+    ihi_hull_destroy(h);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -265,6 +404,9 @@ int main(void)
         cmocka_unit_test(quadratic_kt_and_wake),
         cmocka_unit_test(collapsed_cubic_equals_polynomial),
         cmocka_unit_test(ittc78_and_seed_eq6),
+        cmocka_unit_test(cpp_kt_kq_across_pitch),
+        cmocka_unit_test(cpp_pitch_steps),
+        cmocka_unit_test(cpp_load_control_holds_power),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
