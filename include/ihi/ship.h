@@ -274,9 +274,12 @@ IHI_API int32_t ihi_ship_step_in_ice(ihi_ship *ship, ihi_ice_field *field, doubl
 /// as it was at the start of the step; the breaks of all ships are collected
 /// against that same field and then applied together, so the result does not
 /// depend on the order of the ships (with cusp scatter on, the random draws
-/// follow that order). All ships step, or none (the first failure is returned
-/// and nothing changes). At most 64 ships; a ship listed twice is
+/// follow that order). All ships step, or none (the first failure is returned,
+/// its message naming the ship as "ships[i]", and nothing changes); on success
+/// every ship's last error is cleared. At most 64 ships; a ship listed twice,
+/// or ships whose clocks differ (by more than 1e-9 s + 1e-12 |t|), is
 /// IHI_ERR_INCONSISTENT; a ship or the field in use elsewhere is IHI_ERR_BUSY.
+/// Ships do not collide: each sees the others only through the ice they break.
 IHI_API int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *field,
                                double dt);
 

@@ -13,6 +13,16 @@
 
 static int32_t fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *ice, double dt)
 {
+    /* one clock: ships a step apart would break the ice in an order that no time ever had */
+    const double t0 = ships[0]->st.t;
+    for (int32_t i = 1; i < count; i++) {
+        double t = ships[i]->st.t;
+        if (!(fabs(t - t0) <= 1e-9 + 1e-12 * fabs(t0)))
+            return ihi__fail(NULL, 0, IHI_ERR_INCONSISTENT,
+                             "ships[%d] is at t = %.17g s and ships[0] at t = %.17g s: a fleet "
+                             "steps ships that share one clock (set their state's t alike)",
+                             (int)i, t, t0);
+    }
     for (int32_t i = 0; i < count; i++) {
         ihi_ship *s = ships[i];
         int32_t st = ihi__ship_check_dt(s, dt);

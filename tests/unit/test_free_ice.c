@@ -2,6 +2,8 @@
  * commit per step), the cache never changes a result, ships in one field,
  * deceleration in thicker ice, a follower in the leader's channel,
  * determinism, and no NaN over a long run. */
+#include <string.h>
+
 #include "test_util.h"
 
 static ihi_ship *preset_ship(const char *name, ihi_hull *h, double u, double y0, int power)
@@ -366,6 +368,26 @@ static void fleet_order_does_not_matter(void **state)
     ihi_ship *a = preset_ship("mackinaw", h, 1.5, 0.0, 1);
     ihi_ship *twice[2] = {a, a};
     ASSERT_STATUS(ihi_fleet_step(twice, 2, NULL, 0.02), IHI_ERR_INCONSISTENT);
+    /* ships on different clocks are refused, with the ship named and nothing stepped, and a
+     * step that works clears every ship's last error */
+    ihi_ship *b = preset_ship("mackinaw", h, 1.5, 20.0, 1);
+    ihi_state sb;
+    ASSERT_OK(ihi_ship_get_state(b, &sb));
+    sb.t = 1000.0;
+    ASSERT_OK(ihi_ship_set_state(b, &sb));
+    ihi_ship *apart[2] = {a, b};
+    ASSERT_STATUS(ihi_fleet_step(apart, 2, NULL, 0.02), IHI_ERR_INCONSISTENT);
+    assert_non_null(strstr(ihi_last_error(), "ships[1]"));
+    assert_non_null(strstr(ihi_ship_last_error(b), "ships[1]"));
+    ihi_state sa;
+    ASSERT_OK(ihi_ship_get_state(a, &sa));
+    ASSERT_NEAR(sa.t, 0.0, 0.0); /* not stepped */
+    sb.t = sa.t + 1e-10; /* within the tolerance of one clock */
+    ASSERT_OK(ihi_ship_set_state(b, &sb));
+    ASSERT_OK(ihi_fleet_step(apart, 2, NULL, 0.02));
+    assert_string_equal(ihi_ship_last_error(a), "");
+    assert_string_equal(ihi_ship_last_error(b), "");
+    ihi_ship_destroy(b);
     ihi_ship_destroy(a);
     ihi_hull_destroy(h);
 }
