@@ -238,6 +238,12 @@ IHI_API int32_t ihi_ship_set_state(ihi_ship *ship, const ihi_state *state);
 IHI_API int32_t ihi_ship_set_rudder_order(ihi_ship *ship, double order);
 /// Propeller order: mode IHI_PROPULSION_*, value n (rev/s), P_D (W) or T (N) per propeller.
 IHI_API int32_t ihi_ship_set_propulsion(ihi_ship *ship, int32_t mode, double value);
+/// The forces at the ship's state as its last step (ihi_ship_step, _step_in_ice, a fleet
+/// step or a run) found them at its end, in the field it stepped in (or open water): every
+/// component and derived quantity of ihi_forces, at no extra evaluation (the next step starts
+/// from them). IHI_ERR_INCONSISTENT when no step has found them since the ship was created or
+/// its state, propulsion order or external force was set (query them instead).
+IHI_API int32_t ihi_ship_get_last_forces(const ihi_ship *ship, ihi_forces *out);
 /// Pitch order of a controllable-pitch propeller, P/D in [min_pitch_ratio, max_pitch_ratio];
 /// the pitch moves toward it at pitch_rate (IHI_ERR_UNSUPPORTED for a fixed pitch).
 IHI_API int32_t ihi_ship_set_pitch_order(ihi_ship *ship, double pitch_ratio);

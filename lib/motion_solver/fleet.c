@@ -58,8 +58,10 @@ static int32_t fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *
     }
     if (rc)
         return rc;
-    for (int32_t i = 0; i < count; i++)
+    for (int32_t i = 0; i < count; i++) {
         ships[i]->st = nst[i];
+        ihi__ship_settle(ships[i], ice); /* every ship against the field after all breaks */
+    }
     return IHI_OK;
 }
 

@@ -152,8 +152,26 @@ static int32_t ship_set_state(ihi_ship *s, const ihi_state *state)
         return ihi__fail(NULL, 0, IHI_ERR_NULL, "state is NULL");
     TRY(ihi__ship_check_state(s->err, sizeof s->err, state, &s->def));
     s->st = *state;
+    s->last_ok = 0;
     if (ihi__ship_cpp(s) && s->st.pitch == 0.0)
         s->st.pitch = s->def.propeller.pitch_ratio; /* 0: the design pitch */
+    return IHI_OK;
+}
+
+static int32_t ship_get_last_forces(const ihi_ship *s, ihi_forces *out)
+{
+    if (!out)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
+    if (out->struct_size != sizeof *out)
+        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                         "out->struct_size is %u, expected sizeof(ihi_forces) = %u",
+                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    if (!s->last_ok)
+        return ihi__fail(NULL, 0, IHI_ERR_INCONSISTENT,
+                         "no step has found the forces at the ship's state (it was created, or "
+                         "its state, propulsion or external force set, since): query them with "
+                         "ihi_ship_query_forces or ihi_ship_query_forces_in_ice");
+    *out = s->last;
     return IHI_OK;
 }
 
@@ -216,6 +234,7 @@ static int32_t ship_set_propulsion(ihi_ship *s, int32_t mode, double value)
     }
     s->prop_mode = mode;
     s->prop_value = value;
+    s->last_ok = 0; /* in power and thrust modes the order sets the revolutions */
     return IHI_OK;
 }
 
@@ -225,6 +244,7 @@ static int32_t ship_set_external_force(ihi_ship *s, double x, double y, double n
     TRY(ihi__check_finite(s->err, sizeof s->err, "external Y", y));
     TRY(ihi__check_finite(s->err, sizeof s->err, "external N", n));
     s->ext[0] = x, s->ext[1] = y, s->ext[2] = n;
+    s->last_ok = 0;
     return IHI_OK;
 }
 
@@ -280,6 +300,11 @@ int32_t ihi_ship_set_rudder_order(ihi_ship *s, double order)
 int32_t ihi_ship_set_propulsion(ihi_ship *s, int32_t mode, double value)
 {
     SHIP_CALL(s, 1, ship_set_propulsion(s, mode, value));
+}
+
+int32_t ihi_ship_get_last_forces(const ihi_ship *s, ihi_forces *out)
+{
+    SHIP_CALL(s, 0, ship_get_last_forces(s, out));
 }
 
 int32_t ihi_ship_set_pitch_order(ihi_ship *s, double pitch_ratio)

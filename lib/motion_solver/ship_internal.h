@@ -41,6 +41,14 @@ struct ihi_ship {
     ihi__panel_cache cache;  /* open-water margins of the panels (ice only), and the last
                               * heading's cos and sin */
     ihi__rps_memo rps_memo;  /* the last rps solved for while stepping */
+    /* the forces at st as its step found them at its end (last_ok), in last_ice (NULL: open
+     * water) at the field's identity and version then: the next step's first stage, and the
+     * getter's answer, without evaluating again */
+    ihi_forces last;
+    int32_t last_ok;
+    const ihi_ice_field *last_ice;
+    uint64_t last_uid;
+    uint32_t last_version;
     char err[IHI__MSG_CAP];
 };
 
@@ -96,6 +104,10 @@ static inline int ihi__ship_cpp(const ihi_ship *s)
 {
     return s->def.propeller.count > 0 && s->def.propeller.pitch_control == IHI_PITCH_CONTROLLABLE;
 }
+
+/* After an accepted step: the forces at the ship's new state in the field (NULL: open water),
+ * kept for the getter and the next step's first stage (the field held by the caller). */
+IHI__HIDDEN void ihi__ship_settle(ihi_ship *s, const ihi_ice_field *ice);
 
 /* A step's checks of dt and its integration into *nst, which changes neither the ship nor the
  * field (ship_step.c). */

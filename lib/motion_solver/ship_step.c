@@ -41,16 +41,42 @@ static void stage_state(const step_ctx *c, double t, const double *y, ihi_state 
         st->pitch = move_toward(c->base.pitch, c->pitch_target, s->def.propeller.pitch_rate, tau);
 }
 
+/* Whether the forces the last step found at its end still hold for a stage at the ship's state
+ * in this field: the same field (or open water), unchanged since. */
+static int last_holds(const ihi_ship *s, const ihi_ice_field *ice, const ihi_state *st)
+{
+    if (!s->last_ok || s->last_ice != ice)
+        return 0;
+    if (ice && (ice->uid != s->last_uid || ice->version != s->last_version))
+        return 0;
+    return memcmp(st, &s->st, sizeof *st) == 0;
+}
+
+void ihi__ship_settle(ihi_ship *s, const ihi_ice_field *ice)
+{
+    s->last.struct_size = sizeof s->last;
+    /* the same evaluation, with the same caches, as the next step's first stage would make */
+    int32_t rc = ihi__ship_eval(s, ice, ice ? &s->cache : NULL, &s->rps_memo, &s->st, &s->last);
+    s->last_ok = rc == IHI_OK; /* (a failure here is the next stage's to report) */
+    s->last_ice = ice;
+    s->last_uid = ice ? ice->uid : 0;
+    s->last_version = ice ? ice->version : 0;
+}
+
 static int32_t deriv(double t, const double *y, double *dy, void *ctx)
 {
     step_ctx *c = ctx;
     ihi_state st;
     stage_state(c, t, y, &st);
     ihi_forces f = {.struct_size = sizeof f};
-    int32_t rc =
-        ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &c->s->rps_memo, &st, &f);
-    if (rc)
-        return rc;
+    if (t == c->base.t && last_holds(c->s, c->ice, &st)) {
+        f = c->s->last; /* found at the end of the last step, at this very state */
+    } else {
+        int32_t rc =
+            ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &c->s->rps_memo, &st, &f);
+        if (rc)
+            return rc;
+    }
     double cp, sp;
     ihi__cache_sincos(&c->s->cache, st.psi, &cp, &sp); /* shared with the ice forces' */
     dy[0] = st.u * cp - st.v * sp;
@@ -129,6 +155,7 @@ int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
         ihi_state nst;
         TRY(ihi__ship_advance(s, NULL, dt, &nst));
         s->st = nst;
+        ihi__ship_settle(s, NULL);
         return IHI_OK;
     }
     TRY(ihi__field_enter(ice, IHI__FIELD_CHANGE, s->err));
@@ -148,11 +175,10 @@ int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
                             ice->err);
         } else {
             ice->breaks += res.breaks;
+            s->st = nst;
+            ihi__ship_settle(s, ice); /* while the field is still held */
         }
     }
     ihi__field_leave(ice, IHI__FIELD_CHANGE);
-    if (rc)
-        return rc;
-    s->st = nst;
-    return IHI_OK;
+    return rc;
 }

@@ -525,6 +525,14 @@ static void bad_ihi_ship_get_state(void)
     ASSERT_STATUS(ihi_ship_get_state(NULL, &s), IHI_ERR_NULL);
     ASSERT_STATUS(ihi_ship_get_state(G.ship, NULL), IHI_ERR_NULL);
 }
+static void bad_ihi_ship_get_last_forces(void)
+{
+    ihi_forces f = {.struct_size = sizeof f};
+    ASSERT_STATUS(ihi_ship_get_last_forces(NULL, &f), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_get_last_forces(G.ship, NULL), IHI_ERR_NULL);
+    f.struct_size = 3;
+    ASSERT_STATUS(ihi_ship_get_last_forces(G.ship, &f), IHI_ERR_STRUCT_SIZE);
+}
 static void bad_ihi_ship_set_state(void)
 {
     ihi_state s = G.s0;
@@ -676,6 +684,7 @@ static const row TABLE[] = {
     BAD(ihi_ship_last_error),
     BAD(ihi_ship_get_hydro),
     BAD(ihi_ship_get_state),
+    BAD(ihi_ship_get_last_forces),
     BAD(ihi_ship_set_state),
     BAD(ihi_ship_set_rudder_order),
     BAD(ihi_ship_set_propulsion),

@@ -392,6 +392,63 @@ static void fleet_order_does_not_matter(void **state)
     ihi_hull_destroy(h);
 }
 
+static int32_t counting_force(const ihi_state *st, double *x, double *y, double *n, void *user)
+{
+    (void)st;
+    ++*(int *)user;
+    *x = 1e3, *y = 0.0, *n = 0.0;
+    return 0;
+}
+
+/* The forces of the last step: the getter gives, bit for bit, what a query at the ship's state in
+ * the field gives, with no evaluation of its own (the next step starts from them, so the hook is
+ * still called four times a step, the first step's five); a state set since has none. */
+static void last_step_forces_are_the_query_at_no_cost(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("mackinaw");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    ihi_ice_field *f = level_ice(0.5, p.x_fwd + 0.5);
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("mackinaw", h, &sd));
+    sd.initial.u = 2.0;
+    int calls = 0;
+    sd.external_force = counting_force, sd.external_user_data = &calls;
+    ihi_ship *s = NULL;
+    ASSERT_OK(ihi_ship_create(&sd, &s));
+    ihi_forces a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
+    ASSERT_STATUS(ihi_ship_get_last_forces(s, &a), IHI_ERR_INCONSISTENT); /* no step yet */
+    int in_contact = 0;
+    for (int i = 0; i < 200; i++) {
+        ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
+        if (i % 10 == 9) {
+            ASSERT_OK(ihi_ship_get_last_forces(s, &a));
+            int before = calls;
+            ASSERT_OK(ihi_ship_query_forces_in_ice(s, f, NULL, &b));
+            assert_int_equal(calls, before + 1); /* the query evaluates, the getter did not */
+            calls = before;
+            assert_memory_equal(&a, &b, sizeof a);
+            in_contact += a.ice_contact_nodes > 0 && a.ice[0] < 0.0;
+        }
+    }
+    assert_true(in_contact >= 5); /* compared in the ice, not only between contacts */
+    assert_int_equal(calls, 4 * 200 + 1);
+    /* open water likewise */
+    ASSERT_OK(ihi_ship_step(s, 0.02));
+    ASSERT_OK(ihi_ship_get_last_forces(s, &a));
+    ASSERT_OK(ihi_ship_query_forces(s, NULL, &b));
+    assert_memory_equal(&a, &b, sizeof a);
+    /* a state set since: none */
+    ihi_state st;
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    ASSERT_OK(ihi_ship_set_state(s, &st));
+    ASSERT_STATUS(ihi_ship_get_last_forces(s, &a), IHI_ERR_INCONSISTENT);
+    ihi_ship_destroy(s);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
 static void seeded_and_finite_over_a_long_run(void **state)
 {
     (void)state;
@@ -440,6 +497,7 @@ int main(void)
         cmocka_unit_test(stalled_turn_reports_no_steady_state),
         cmocka_unit_test(follower_meets_less_ice),
         cmocka_unit_test(fleet_order_does_not_matter),
+        cmocka_unit_test(last_step_forces_are_the_query_at_no_cost),
         cmocka_unit_test(seeded_and_finite_over_a_long_run),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
