@@ -7,7 +7,7 @@
 
 #include "ihi/ihi.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG IHI_DEG
 
 static int write_edges(const ihi_ice_field *f, const char *path, double x0, double y0, double x1,
                        double y1)

@@ -8,7 +8,7 @@
 
 #include "ihi/ihi.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG IHI_DEG
 
 int main(int argc, char **argv)
 {

@@ -15,7 +15,7 @@
 static uint64_t ice_seed = 1; /* the ice field's seed (argv[3]) */
 static double ice_cell, panel; /* argv[4], argv[5]; 0 = the library's defaults */
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG IHI_DEG
 #define CAP 20000
 
 typedef struct progress {

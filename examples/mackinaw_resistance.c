@@ -7,7 +7,7 @@
 
 #include "ihi/ihi.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG IHI_DEG
 
 static int captive(ihi_hull *hull, int arm, double h, double V, ihi_captive_result *r)
 {

@@ -12,7 +12,7 @@
 
 #include "ihi/ihi.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG IHI_DEG
 #define CAP 20000
 
 int main(int argc, char **argv)

@@ -52,6 +52,25 @@ add_executable(stress_threads unit/stress_threads.c)
 target_link_libraries(stress_threads PRIVATE ihi::ihi Threads::Threads m)
 add_test(NAME stress_threads COMMAND stress_threads 2)
 
+# The public headers and the README's idioms as C11 and as C++17, each -Wpedantic -Werror
+# (compiled, not run): C++ users include them unchanged.
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  set(IHI_HEADER_FLAGS -Wall -Wextra -Wpedantic -Werror -fsyntax-only
+      -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_BINARY_DIR}/include
+      ${CMAKE_CURRENT_SOURCE_DIR}/headers/consumer.c)
+  add_test(NAME headers_c11 COMMAND ${CMAKE_C_COMPILER} -x c -std=c11 ${IHI_HEADER_FLAGS})
+  find_program(IHI_CXX NAMES c++ g++ clang++)
+  if(IHI_CXX)
+    add_test(NAME headers_cxx17 COMMAND ${IHI_CXX} -x c++ -std=c++17 ${IHI_HEADER_FLAGS})
+  endif()
+  # names with a double underscore are reserved in C++; clang says so
+  find_program(IHI_CLANGXX NAMES clang++)
+  if(IHI_CLANGXX)
+    add_test(NAME headers_cxx17_reserved_names
+             COMMAND ${IHI_CLANGXX} -x c++ -std=c++17 -Wreserved-identifier ${IHI_HEADER_FLAGS})
+  endif()
+endif()
+
 if(IHI_BUILD_SHARED)
   add_test(NAME exported_symbols
            COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:ihi> -DSONAME_MAJOR=${IHI_SOVERSION}

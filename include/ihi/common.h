@@ -65,10 +65,25 @@ extern "C" {
     X(IHI_ERR_CALLBACK, -16, "a user callback returned an error")                          \
     X(IHI_ERR_TOO_FEW, -17, "too few points or items")
 
-#define IHI__STATUS_ENUM(name, value, text) name = value,
+#define IHI_STATUS_ENUM_ITEM(name, value, text) name = value,
 /// Status codes returned as int32_t by every fallible function.
-enum { IHI_STATUS_LIST(IHI__STATUS_ENUM) IHI__STATUS_END = -1000 };
-#undef IHI__STATUS_ENUM
+enum { IHI_STATUS_LIST(IHI_STATUS_ENUM_ITEM) IHI_STATUS_END_MARK = -1000 };
+#undef IHI_STATUS_ENUM_ITEM
+
+/// pi, and the radians in a degree: angles in the API are in radians
+/// (`20.0 * IHI_DEG` is 20 degrees), without M_PI, which C11 does not define.
+#define IHI_PI 3.14159265358979323846
+#define IHI_DEG (IHI_PI / 180.0)
+
+/// An output struct ready for a call: its struct_size set and the rest zero,
+/// in C and C++ alike (`ihi_forces f = IHI_OUT_INIT(ihi_forces);`; a
+/// designated `{.struct_size = sizeof f}` is C++20, `{sizeof f}` warns of the
+/// fields it leaves out).
+#ifdef __cplusplus
+#define IHI_OUT_INIT(type) (ihi_cxx::out_init<type>())
+#else
+#define IHI_OUT_INIT(type) {.struct_size = (uint32_t)sizeof(type)}
+#endif
 
 /// A short, static, English description of a status code. Never NULL; an
 /// unknown code gives "unknown status". The string is owned by the library.
@@ -110,5 +125,14 @@ typedef struct ihi_allocator {
 
 #ifdef __cplusplus
 }
+namespace ihi_cxx {
+/// (C++) a value-initialised output struct with its struct_size set: see IHI_OUT_INIT.
+template <class T> inline T out_init()
+{
+    T t{};
+    t.struct_size = static_cast<uint32_t>(sizeof(T));
+    return t;
+}
+} // namespace ihi_cxx
 #endif
 #endif

@@ -4,11 +4,11 @@
 const char *ihi_status_string(int32_t status)
 {
     switch (status) {
-#define IHI__STATUS_CASE(name, value, text) \
+#define IHI_STATUS_CASE_(name, value, text) \
     case value:                             \
         return text;
-        IHI_STATUS_LIST(IHI__STATUS_CASE)
-#undef IHI__STATUS_CASE
+        IHI_STATUS_LIST(IHI_STATUS_CASE_)
+#undef IHI_STATUS_CASE_
     default:
         return "unknown status";
     }
@@ -17,11 +17,11 @@ const char *ihi_status_string(int32_t status)
 const char *ihi_status_name(int32_t status)
 {
     switch (status) {
-#define IHI__STATUS_CASE(name, value, text) \
+#define IHI_STATUS_CASE_(name, value, text) \
     case value:                             \
         return #name;
-        IHI_STATUS_LIST(IHI__STATUS_CASE)
-#undef IHI__STATUS_CASE
+        IHI_STATUS_LIST(IHI_STATUS_CASE_)
+#undef IHI_STATUS_CASE_
     default:
         return "IHI_UNKNOWN";
     }
