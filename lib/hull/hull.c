@@ -158,6 +158,12 @@ static int32_t validate(const ihi_hull_def *d, ihi_hull_particulars *p, char *m,
     if (p->kzz > lpp)
         return ihi__fail(m, c, IHI_ERR_INCONSISTENT, "kzz (%g) must not exceed lpp (%g)", p->kzz,
                          lpp);
+    if (d->kzz > 0.0 && !(d->kzz >= 0.1 * lpp))
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                         "kzz %g m is %.3g L_pp: a ship's yaw radius of gyration is 0.2-0.3 L_pp "
+                         "(at least 0.1 L_pp here); kzz is in metres, not a fraction of L_pp "
+                         "(0.25 L_pp = %g m)",
+                         d->kzz, d->kzz / lpp, 0.25 * lpp);
     p->izz = p->mass * p->kzz * p->kzz;
 
     if (d->waterline_kind == IHI_WATERLINE_PARAMETRIC) {
@@ -202,6 +208,21 @@ static int32_t validate(const ihi_hull_def *d, ihi_hull_particulars *p, char *m,
                                  "waterline pinches and touches itself",
                                  (int)i);
         }
+        /* x is measured from midship, forward positive: a table from the aft perpendicular (0
+         * to L_pp), or one shifted far along, would put the hull beside the ship */
+        double x0 = o->x[0], x1 = o->x[o->count - 1];
+        if (!(x0 <= -0.3 * lpp && x1 >= 0.3 * lpp))
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                             "offsets.x spans [%g, %g] m, but x is measured from midship, "
+                             "forward positive: the stations should reach beyond -0.3 L_pp and "
+                             "+0.3 L_pp (%g and %g m); a table from the aft perpendicular is "
+                             "shifted by -L_pp/2 = %g m",
+                             x0, x1, -0.3 * lpp, 0.3 * lpp, -0.5 * lpp);
+        if (!(x0 >= -0.75 * lpp && x1 <= 0.75 * lpp))
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                             "offsets.x spans [%g, %g] m, beyond 0.75 L_pp (%g m) from midship: "
+                             "x is measured from midship (forward positive), in metres",
+                             x0, x1, 0.75 * lpp);
     } else {
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "waterline_kind %d is not a known kind",
                          (int)d->waterline_kind);

@@ -113,6 +113,13 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
     TRY(ihi__check_range(m, c, "thickness", d->thickness, IHI__ICE_MIN_THICKNESS, 20.0, 0, 0));
     TRY(ihi__check_range(m, c, "flexural_strength", d->flexural_strength, 0.0, 5e6, 1, 0));
     TRY(ihi__check_range(m, c, "crushing_strength", d->crushing_strength, 0.0, 50e6, 1, 0));
+    /* kPa given as Pa: no ice, not even model ice, is that weak */
+    if (d->flexural_strength < 1e4 || d->crushing_strength < 1e4)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                         "flexural_strength %g Pa and crushing_strength %g Pa: below 10 kPa is no "
+                         "ice (model ice is about 20-60 kPa in bending, sea ice 0.3-1 MPa); the "
+                         "strengths are in Pa (500 kPa is 5e5)",
+                         d->flexural_strength, d->crushing_strength);
     TRY(ihi__check_range(m, c, "youngs_modulus", d->youngs_modulus, 1e6, 50e9, 0, 0));
     TRY(ihi__check_range(m, c, "poisson_ratio", d->poisson_ratio, 0.0, 0.5, 0, 1));
     TRY(ihi__check_range(m, c, "ice_density", d->ice_density, 500.0, 1000.0, 0, 0));

@@ -294,6 +294,18 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
                              d->hull->part.draft_aft);
         TRY(ihi__check_range(m, c, "propeller.x_prime", p->x_prime, -0.6, 0.6, 0, 0));
         TRY(ihi__check_positive(m, c, "propeller.max_rps", p->max_rps));
+        /* rpm given as rev/s: the blade tips would pass the speed of sound in water's tenth */
+        if (IHI__PI * p->max_rps * p->diameter > 150.0)
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                             "propeller.max_rps %g rev/s with diameter %g m turns the blade tips "
+                             "at pi n D = %g m/s, beyond any ship propeller (about 40-60 m/s, at "
+                             "most 150 here): max_rps is in rev/s, not rpm (%g rpm is %g rev/s)",
+                             p->max_rps, p->diameter, IHI__PI * p->max_rps * p->diameter,
+                             p->max_rps, p->max_rps / 60.0);
+        if (p->count == 2 && p->y == 0.0)
+            return ihi__fail(m, c, IHI_ERR_INCONSISTENT,
+                             "propeller.count is 2 but propeller.y is 0 m: twin screws sit at +-y "
+                             "from the centreline; give their lateral offset y in metres");
         TRY(ihi__check_nonneg(m, c, "propeller.rps_rate", p->rps_rate));
         TRY(ihi__check_range(m, c, "propeller.wake", p->wake, 0.0, 1.0, 0, 1));
         TRY(ihi__check_range(m, c, "propeller.thrust_deduction", p->thrust_deduction, 0.0, 1.0, 0,
@@ -379,6 +391,16 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
         TRY(ihi__check_range(m, c, "rudder.kappa", u->kappa, 0.0, 2.0, 0, 0));
         TRY(ihi__check_range(m, c, "rudder.max_angle", u->max_angle, 0.0, 0.5 * IHI__PI, 1, 1));
         TRY(ihi__check_positive(m, c, "rudder.rate", u->rate));
+        if (u->rate > 0.5)
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                             "rudder.rate %g rad/s is %g deg/s, beyond any steering gear (2.3-10 "
+                             "deg/s; at most 0.5 rad/s here): rate is in rad/s (2.32 deg/s is "
+                             "0.0405 rad/s)",
+                             u->rate, u->rate * 180.0 / IHI__PI);
+        if (u->count == 2 && u->y == 0.0)
+            return ihi__fail(m, c, IHI_ERR_INCONSISTENT,
+                             "rudder.count is 2 but rudder.y is 0 m: twin rudders sit at +-y from "
+                             "the centreline, one behind each propeller; give y in metres");
     }
     if (!ihi__stepper_by_id(d->integrator))
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "integrator %d is not known",

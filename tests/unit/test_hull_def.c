@@ -6,6 +6,9 @@
 static const double box_x[] = {-50.0, 0.0, 50.0};
 static const double box_y[] = {10.0, 10.0, 10.0};
 static const double box_s[] = {1.5707963267948966, 1.5707963267948966, 1.5707963267948966};
+/* the same box measured from the aft perpendicular, and one spread over 1.6 L_pp */
+static const double ap_x[] = {0.0, 50.0, 100.0};
+static const double wide_x[] = {-80.0, 0.0, 80.0};
 
 typedef struct bad_case {
     const char *name;
@@ -43,6 +46,7 @@ static void m_lcb(ihi_hull_def *d) { d->lcb = 12.0; }
 static void m_xg(ihi_hull_def *d) { d->xg = 60.0; }
 static void m_kzz(ihi_hull_def *d) { d->kzz = -1.0; }
 static void m_kzz_big(ihi_hull_def *d) { d->kzz = 150.0; }
+static void m_kzz_fraction(ihi_hull_def *d) { d->kzz = 0.25; } /* meant 0.25 L_pp */
 static void m_lwl(ihi_hull_def *d) { d->lwl = 20.0; }
 static void m_rho(ihi_hull_def *d) { d->water_density = 0.0; }
 static void m_spacing(ihi_hull_def *d) { d->node_spacing = -0.5; }
@@ -73,6 +77,8 @@ static void m_off_pinch(ihi_hull_def *d) { use_offsets(d, pinch_x, pinch_y, box_
 static void m_off_neg(ihi_hull_def *d) { use_offsets(d, pinch_x, neg_y, box_s, 3); }
 static void m_off_beam(ihi_hull_def *d) { use_offsets(d, box_x, narrow_y, box_s, 3); }
 static void m_off_slope(ihi_hull_def *d) { use_offsets(d, box_x, box_y, flat_s, 3); }
+static void m_off_ap(ihi_hull_def *d) { use_offsets(d, ap_x, box_y, box_s, 3); }
+static void m_off_wide(ihi_hull_def *d) { use_offsets(d, wide_x, box_y, box_s, 3); }
 static void m_off_lwl(ihi_hull_def *d)
 {
     use_offsets(d, box_x, box_y, box_s, 3);
@@ -100,6 +106,7 @@ static const bad_case cases[] = {
     {"xg off the hull", m_xg, IHI_ERR_OUT_OF_RANGE, "xg"},
     {"kzz negative", m_kzz, IHI_ERR_OUT_OF_RANGE, "kzz"},
     {"kzz above lpp", m_kzz_big, IHI_ERR_INCONSISTENT, "kzz"},
+    {"kzz given as a fraction of L_pp", m_kzz_fraction, IHI_ERR_OUT_OF_RANGE, "not a fraction of L_pp"},
     {"lwl far from lpp", m_lwl, IHI_ERR_INCONSISTENT, "lwl"},
     {"water density zero", m_rho, IHI_ERR_OUT_OF_RANGE, "water_density"},
     {"node spacing negative", m_spacing, IHI_ERR_OUT_OF_RANGE, "node_spacing"},
@@ -125,6 +132,8 @@ static const bad_case cases[] = {
     {"offsets narrower than beam", m_off_beam, IHI_ERR_INCONSISTENT, "beam"},
     {"offsets flat slope", m_off_slope, IHI_ERR_OUT_OF_RANGE, "offsets.slope[1]"},
     {"offsets span differs from lwl", m_off_lwl, IHI_ERR_INCONSISTENT, "lwl"},
+    {"offsets from the aft perpendicular", m_off_ap, IHI_ERR_OUT_OF_RANGE, "measured from midship"},
+    {"offsets beyond 0.75 L_pp", m_off_wide, IHI_ERR_OUT_OF_RANGE, "beyond 0.75 L_pp"},
 };
 
 static void each_bad_field(void **state)

@@ -2,6 +2,8 @@
  * face, symmetry, cusps where the failure happened, the query-does-not-
  * mutate rule, a full captive turn, cost independent of channel length,
  * regressions against hand computation, determinism, variations. */
+#include <string.h>
+
 #include "test_util.h"
 
 static void ice_def(ihi_ice_field_def *fd, double h)
@@ -567,6 +569,24 @@ static void clear_hull_opens_a_start_in_intact_ice(void **state)
     ihi_hull_destroy(h);
 }
 
+/* A strength given in kPa where Pa are meant is no ice at all: refused, naming the unit. */
+static void strength_in_kpa_is_refused(void **state)
+{
+    (void)state;
+    ihi_ice_field_def fd;
+    ice_def(&fd, 1.0);
+    char msg[256];
+    fd.flexural_strength = 500.0; /* meant 500 kPa */
+    assert_int_equal(ihi_ice_field_def_check(&fd, msg, sizeof msg), IHI_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(msg, "in Pa"));
+    ice_def(&fd, 1.0);
+    fd.crushing_strength = 1280.0;
+    assert_int_equal(ihi_ice_field_def_check(&fd, msg, sizeof msg), IHI_ERR_OUT_OF_RANGE);
+    ice_def(&fd, 0.02); /* model ice of 20 kPa passes */
+    fd.flexural_strength = 20e3, fd.crushing_strength = 40e3;
+    ASSERT_OK(ihi_ice_field_def_check(&fd, msg, sizeof msg));
+}
+
 static void buoyancy_reproduces_lindqvist_submersion(void **state)
 {
     (void)state;
@@ -737,6 +757,7 @@ int main(void)
         cmocka_unit_test(buoyancy_reproduces_lindqvist_submersion),
         cmocka_unit_test(steep_face_fails_by_its_edge_moment),
         cmocka_unit_test(clear_hull_opens_a_start_in_intact_ice),
+        cmocka_unit_test(strength_in_kpa_is_refused),
         cmocka_unit_test(buoyancy_by_panel_on_a_box_bow),
         cmocka_unit_test(determinism_and_variation),
         cmocka_unit_test(field_def_validation),

@@ -24,6 +24,11 @@ static void def_validation(void **state)
         {"table unsorted", "resistance", IHI_ERR_NOT_MONOTONIC},
         {"wake 1", "propeller.wake", IHI_ERR_OUT_OF_RANGE},
         {"max angle", "rudder.max_angle", IHI_ERR_OUT_OF_RANGE},
+        /* unit slips: the message names the unit meant */
+        {"rudder rate in deg/s", "rate is in rad/s", IHI_ERR_OUT_OF_RANGE},
+        {"max_rps in rpm", "not rpm", IHI_ERR_OUT_OF_RANGE},
+        {"twin screws on the centreline", "lateral offset y", IHI_ERR_INCONSISTENT},
+        {"twin rudders on the centreline", "rudder.y is 0", IHI_ERR_INCONSISTENT},
     };
     double tu[] = {1.0, 0.5}, tr[] = {10.0, 20.0};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
@@ -46,7 +51,13 @@ static void def_validation(void **state)
             sd.resistance.table_count = 2;
             break;
         case 11: sd.propeller.wake = 1.0; break;
-        default: sd.rudder.max_angle = 2.0; break;
+        case 12: sd.rudder.max_angle = 2.0; break;
+        case 13: sd.rudder.rate = 2.32; break; /* meant deg/s */
+        case 14: /* 150 rpm given as rev/s, on a 0.9 m propeller: tips at 424 m/s */
+            sd.propeller.diameter = 0.9, sd.propeller.max_rps = 150.0, sd.initial.rps = 0.0;
+            break;
+        case 15: sd.propeller.count = 2, sd.propeller.y = 0.0; break;
+        default: sd.rudder.count = 2, sd.rudder.y = 0.0; break;
         }
         char msg[256];
         int32_t st = ihi_ship_def_check(&sd, msg, sizeof msg);
