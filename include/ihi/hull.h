@@ -30,7 +30,7 @@ enum {
 typedef struct ihi_offsets_table {
     const double *x;            ///< station position, m from midship, forward positive
     const double *half_breadth; ///< waterline half-breadth, m, >= 0 (0 allowed at the two ends only)
-    const double *slope;        ///< hull slope angle from the horizontal at the station, rad, (0, pi/2]
+    const double *slope;        ///< hull slope at the station, rad, (0, pi/2]: the angle of the hull surface from the horizontal in the vertical plane of the waterline's normal there (the normal-plane angle; pi/2 = a vertical side); at the stem this is Lindqvist's psi = atan(tan(stem angle) / sin(entrance half-angle)), not the stem angle measured in the centreline plane
     int32_t count;              ///< number of stations, >= 2
 } ihi_offsets_table;
 

@@ -246,6 +246,8 @@ static void holtrop_estimates(const ihi_hull_def *d, ihi_hull_particulars *p)
     }
     if (d->half_entrance_angle > 0.0) {
         p->half_entrance_angle = d->half_entrance_angle;
+    } else if (p->half_entrance_angle > 0.0) {
+        /* found from an offsets table's waterline */
     } else {
         double lcb = p->lcb;
         double lr = L * (1.0 - cp + 0.06 * cp * lcb / (4.0 * cp - 1.0));
@@ -316,6 +318,33 @@ static int32_t build(const ihi_hull_def *def, const ihi_allocator *a, ihi_hull_p
     p->stem_angle = def->waterline_kind == IHI_WATERLINE_PARAMETRIC ? def->bow.stem_angle
                                                                     : info.stem_slope;
     p->node_count = *n;
+    if (def->waterline_kind == IHI_WATERLINE_OFFSETS) {
+        /* the table defines the waterplane: C_WP and i_E from it, not from regressions */
+        const ihi_offsets_table *o = &def->offsets;
+        if (def->cwp == 0.0) {
+            p->cwp = info.area / (lwl * def->beam);
+            p->cwp_estimated = 0;
+            if (!(p->cwp <= 1.0) || p->cb > p->cwp) {
+                ihi__free(a, *nodes, (size_t)*n * sizeof **nodes);
+                *nodes = NULL;
+                *n = 0;
+                return ihi__fail(m, c, IHI_ERR_INCONSISTENT,
+                                 "the offsets' waterplane gives C_WP = %g (area %g m^2 over "
+                                 "L_wl %g m x beam %g m), below cb %g or above 1",
+                                 p->cwp, info.area, lwl, def->beam, p->cb);
+            }
+        }
+        if (def->half_entrance_angle == 0.0) {
+            /* Holtrop's i_E: the waterline's half angle at the bow, here the table's foremost
+             * segment (from the last station but one to the stem) */
+            int32_t k = o->count - 1;
+            p->half_entrance_angle =
+                atan2(o->half_breadth[k - 1] - o->half_breadth[k], o->x[k] - o->x[k - 1]);
+            if (!(p->half_entrance_angle > 0.0))
+                p->half_entrance_angle = 0.0; /* a blunt or widening bow: left to the regression */
+            p->entrance_angle_estimated = 0;
+        }
+    }
     holtrop_estimates(def, p);
     return IHI_OK;
 }

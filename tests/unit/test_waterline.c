@@ -157,6 +157,43 @@ static void area_parametric(void **state)
     }
 }
 
+/* An offsets hull's C_WP and half entrance angle come from its table, not from regressions:
+ * the wedge bow of 20 m over a half breadth of 10 m has i_E = atan(10 / 20), the waterplane
+ * 1800 m^2 over 100 x 20 m is C_WP 0.9; given values still win. */
+static void offsets_define_the_waterplane(void **state)
+{
+    (void)state;
+    double x[] = {-50.0, 0.0, 30.0, 50.0}, y[] = {10.0, 10.0, 10.0, 0.0};
+    double s[] = {deg(90), deg(90), deg(60), deg(20)};
+    ihi_hull_def d;
+    sample_hull_def(&d);
+    d.waterline_kind = IHI_WATERLINE_OFFSETS;
+    d.offsets.x = x, d.offsets.half_breadth = y, d.offsets.slope = s, d.offsets.count = 4;
+    d.cwp = 0.0, d.half_entrance_angle = 0.0;
+    ihi_hull *h = make(&d);
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    ASSERT_NEAR(p.cwp, 1800.0 / (100.0 * 20.0), 1e-12);
+    assert_int_equal(p.cwp_estimated, 0);
+    ASSERT_NEAR(p.half_entrance_angle, atan2(10.0, 20.0), 1e-12);
+    assert_int_equal(p.entrance_angle_estimated, 0);
+    ihi_hull_destroy(h);
+    d.cwp = 0.85, d.half_entrance_angle = deg(30);
+    h = make(&d);
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    ASSERT_NEAR(p.cwp, 0.85, 0.0);
+    ASSERT_NEAR(p.half_entrance_angle, deg(30), 0.0);
+    ihi_hull_destroy(h);
+    /* a parametric hull still takes the regressions */
+    sample_hull_def(&d);
+    d.cwp = 0.0;
+    h = make(&d);
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    assert_int_equal(p.cwp_estimated, 1);
+    assert_int_equal(p.entrance_angle_estimated, 1);
+    ihi_hull_destroy(h);
+}
+
 static void area_and_slope_offsets(void **state)
 {
     (void)state;
@@ -228,7 +265,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(count_follows_spacing),  cmocka_unit_test(mirror_symmetric),
         cmocka_unit_test(normals_unit_and_outward), cmocka_unit_test(area_parametric),
-        cmocka_unit_test(area_and_slope_offsets), cmocka_unit_test(vertical_box),
+        cmocka_unit_test(area_and_slope_offsets),
+        cmocka_unit_test(offsets_define_the_waterplane), cmocka_unit_test(vertical_box),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
