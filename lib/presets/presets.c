@@ -33,6 +33,10 @@ static void kvlcc2_common_ship(ihi_ship_def *d)
     p->count = 1;
     p->model = IHI_PROPELLER_QUADRATIC;
     p->kt[0] = 0.2931, p->kt[1] = -0.2753, p->kt[2] = -0.1385;
+    /* K_Q is not published with the MMG standard: estimated as the B-series K_Q of the B4-43
+     * propeller whose K_T best fits the published K_T over J 0-0.6 (P/D 0.6965; K_T within
+     * 0.005 rms), as a quadratic (within 1.1e-4 of it) (docs/presets.md) */
+    p->kq[0] = 0.029261, p->kq[1] = -0.016081, p->kq[2] = -0.017558;
     p->wake_model = IHI_WAKE_MMG_DRIFT;
     p->wake = 0.40;
     p->thrust_deduction = 0.220;
@@ -200,13 +204,14 @@ IB(agulhas, AGULHAS)
 static const preset presets[] = {
     {"kvlcc2",
      "KVLCC2 full scale, MMG standard (Yasukawa & Yoshimura 2015, J. Mar. Sci. Technol. 20). "
-     "All hydrodynamic, propeller and rudder coefficients as published. Estimated: the "
-     "waterline shape (used only in ice), max_rps 2.0.",
+     "All hydrodynamic, propeller (K_T) and rudder coefficients as published. Estimated: K_Q "
+     "(the B-series torque of the B4-43 propeller that fits the published K_T), the waterline "
+     "shape (used only in ice), max_rps 2.0.",
      kvlcc2_hull, kvlcc2_ship},
     {"kvlcc2_l7",
      "KVLCC2 L7 model (L_pp 7 m) in a fresh-water basin (rho 1000), MMG standard coefficients "
-     "as published; rudder rate 15.8 deg/s (SIMMAN 2020). Estimated: the waterline shape, "
-     "max_rps 30. C_b from the volume is 0.800 (the paper rounds to 0.810).",
+     "as published; rudder rate 15.8 deg/s (SIMMAN 2020). Estimated: K_Q (as kvlcc2), the "
+     "waterline shape, max_rps 30. C_b from the volume is 0.800 (the paper rounds to 0.810).",
      kvlcc2_l7_hull, kvlcc2_l7_ship},
     {"healy",
      "USCGC Healy (WAGB-20): LOA 128 m, B 25 m, T 8.9 m, ~16,000 t, 2 shafts, 2 x 11.2 MW, twin "

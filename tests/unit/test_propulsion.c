@@ -228,9 +228,13 @@ static void power_and_thrust_modes(void **state)
     ASSERT_STATUS(ihi_ship_set_propulsion(s, IHI_PROPULSION_RPS, NAN), IHI_ERR_NOT_FINITE);
     assert_non_null(strstr(ihi_ship_last_error(s), "propulsion"));
     ihi_ship_destroy(s);
-    /* the MMG quadratic KVLCC2 propeller has no K_Q: power mode is refused, clearly */
-    s = kv_ship(h);
+    /* a quadratic propeller without K_Q: power mode is refused, clearly */
+    ihi_ship_def nq;
+    kv_def(h, &nq);
+    nq.propeller.kq[0] = nq.propeller.kq[1] = nq.propeller.kq[2] = 0.0;
+    s = kv_ship_from(&nq);
     ASSERT_STATUS(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, 10.0), IHI_ERR_UNSUPPORTED);
+    assert_non_null(strstr(ihi_ship_last_error(s), "torque"));
     ihi_ship_destroy(s);
     ihi_hull_destroy(h);
 }
@@ -395,6 +399,44 @@ static void cpp_load_control_holds_power(void **state)
     ihi_hull_destroy(h);
 }
 
+/* The KVLCC2's estimated torque model: the B-series K_Q of the B4-43 that fits its published K_T,
+ * and with it the power mode: at the self-propulsion point's delivered power the model holds its
+ * speed. */
+static void kvlcc2_power_mode(void **state)
+{
+    (void)state;
+    ihi_hull *h = kv_hull();
+    ihi_ship_def sd;
+    kv_def(h, &sd);
+    for (int k = 0; k <= 6; k++) {
+        double j = 0.1 * k, kt, kq;
+        ASSERT_OK(ihi_bseries(j, 0.6965, 0.431, 4, 0.0, &kt, &kq));
+        ASSERT_NEAR(sd.propeller.kq[0] + j * (sd.propeller.kq[1] + j * sd.propeller.kq[2]), kq,
+                    1.1e-4);
+        ASSERT_NEAR(sd.propeller.kt[0] + j * (sd.propeller.kt[1] + j * sd.propeller.kt[2]), kt,
+                    0.011); /* the fitted propeller's thrust, within 0.011 over J 0-0.6 */
+    }
+    ihi_ship *s = kv_ship_from(&sd);
+    double n;
+    ASSERT_OK(ihi_ship_self_propulsion_rps(s, KV_U0, &n));
+    ASSERT_NEAR(n, 11.8516, 5e-3); /* the published model point */
+    ihi_state st;
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    st.rps = n;
+    ASSERT_OK(ihi_ship_set_state(s, &st));
+    ihi_forces f = {.struct_size = sizeof f};
+    ASSERT_OK(ihi_ship_query_forces(s, NULL, &f));
+    assert_true(f.delivered_power > 0.0);
+    ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, f.delivered_power));
+    for (int i = 0; i < 2000; i++) /* 100 s */
+        ASSERT_OK(ihi_ship_step(s, 0.05));
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    ASSERT_NEAR(st.u, KV_U0, 1e-4 * KV_U0);
+    ASSERT_NEAR(st.rps, n, 1e-4 * n);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -407,6 +449,7 @@ int main(void)
         cmocka_unit_test(cpp_kt_kq_across_pitch),
         cmocka_unit_test(cpp_pitch_steps),
         cmocka_unit_test(cpp_load_control_holds_power),
+        cmocka_unit_test(kvlcc2_power_mode),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
