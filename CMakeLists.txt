@@ -77,6 +77,7 @@ set(IHI_SOURCES
   lib/ice_forces/breaking.c
   lib/ice_forces/buoyancy.c
   lib/ice_forces/clearing.c
+  lib/ice_forces/edges.c
   lib/ice_forces/regressions.c
   lib/captive/captive.c
 )

@@ -226,6 +226,47 @@ IHI_API int32_t ihi_ice_field_get_edges(const ihi_ice_field *field, double x_min
                                         double x_max, double y_max, double *xy, int32_t capacity,
                                         int32_t *count);
 
+/// A snapshot of the channel edges inside a box, as ordered polylines
+/// (ihi_ice_field_get_polylines). It is a copy: reading it needs no lock and
+/// may happen on any thread, while the field steps on.
+typedef struct ihi_ice_edges ihi_ice_edges;
+
+/// The intact-ice boundary inside [x_min, x_max] x [y_min, y_max] as ordered
+/// polylines, open where they meet the box and closed round a pocket of water
+/// or an island of ice. Orientation: walking along a polyline from point k to
+/// k + 1 (direction dx, dy), the intact ice lies on the side of (-dy, dx); on a
+/// chart with north (x0) up and east (y0) to the right, that is the right-hand
+/// side. The points are where the distance field's zero crosses the grid
+/// edges (sub-cell, linear), about one a cell. Budgets as
+/// ihi_ice_field_get_edges. Free with ihi_ice_edges_destroy; the field's
+/// allocator is used.
+IHI_API int32_t ihi_ice_field_get_polylines(const ihi_ice_field *field, double x_min,
+                                            double y_min, double x_max, double y_max,
+                                            ihi_ice_edges **out);
+/// NULL is a no-op.
+IHI_API void ihi_ice_edges_destroy(ihi_ice_edges *edges);
+/// How many polylines and points the snapshot holds, and the field's version
+/// it was taken at (see ihi_ice_field_changes); any pointer may be NULL.
+IHI_API int32_t ihi_ice_edges_info(const ihi_ice_edges *edges, int32_t *polylines,
+                                   int32_t *points, uint32_t *version);
+/// Polyline `index` (0 .. polylines - 1): *xy points at its *count points
+/// (x0, y0 pairs, m), valid until the snapshot is destroyed; *closed (may be
+/// NULL) is 1 for a loop, whose last point joins its first.
+IHI_API int32_t ihi_ice_edges_polyline(const ihi_ice_edges *edges, int32_t index,
+                                       const double **xy, int32_t *count, int32_t *closed);
+
+/// Where the field changed since its version `since` (a snapshot's, or one
+/// this call returned): boxes (x_min, y_min, x_max, y_max in boxes[4 k..4 k+3])
+/// that hold every point whose distance changed, at most 4 per change, and
+/// *version (may be NULL) the field's version now (written unless count is
+/// NULL). A renderer re-takes the polylines in these boxes only. *count
+/// receives the number of boxes; IHI_ERR_BUFFER_TOO_SMALL if more than
+/// `capacity`; IHI_ERR_NOT_FOUND when
+/// `since` is more than the last 16 changes behind (take the whole view
+/// again). A commit that breaks nothing is no change.
+IHI_API int32_t ihi_ice_field_changes(const ihi_ice_field *field, uint32_t since, double *boxes,
+                                      int32_t capacity, int32_t *count, uint32_t *version);
+
 /// Closed-form ice resistance (THEORY 9).
 typedef struct ihi_ice_resistance {
     uint32_t struct_size;

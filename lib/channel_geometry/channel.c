@@ -569,3 +569,79 @@ void ihi__channel_edges(const ihi__channel *ch, double x0, double y0, double x1,
         }
     *count = n;
 }
+
+/* The key of the crossing on edge k (0 bottom, 1 right, 2 top, 3 left) of cell (i, j): the grid
+ * edge it lies on, shared by the two cells beside it. */
+static inline uint64_t crossing_key(int64_t i, int64_t j, int k)
+{
+    const int64_t off = (int64_t)1 << 30; /* |i|, |j| < 2^30 within the grid's reach */
+    int64_t ii = i + (k == 1), jj = j + (k == 2);
+    uint64_t orient = (uint64_t)(k == 1 || k == 3);
+    return ((uint64_t)(ii + off) << 32) | ((uint64_t)(jj + off) << 1) | orient;
+}
+
+void ihi__channel_contour(const ihi__channel *ch, double x0, double y0, double x1, double y1,
+                          ihi__segment_fn emit, void *ctx)
+{
+    int64_t i0 = (int64_t)floor(x0 * ch->inv_c), i1 = (int64_t)ceil(x1 * ch->inv_c);
+    int64_t j0 = (int64_t)floor(y0 * ch->inv_c), j1 = (int64_t)ceil(y1 * ch->inv_c);
+    int32_t ti0 = tile_of(i0), ti1 = tile_of(i1);
+    int32_t tj0 = tile_of(j0), tj1 = tile_of(j1);
+    for (int32_t tj = tj0; tj <= tj1; tj++)
+        for (int32_t ti = ti0; ti <= ti1; ti++) {
+            int sg = tile_sign(ch, ti, tj);
+            if (sg != 0 && tile_sign(ch, ti + 1, tj) == sg && tile_sign(ch, ti, tj + 1) == sg &&
+                tile_sign(ch, ti + 1, tj + 1) == sg)
+                continue;
+            for (int b = 0; b < IHI__TILE; b++) {
+                int64_t j = (int64_t)tj * IHI__TILE + b;
+                if (j < j0 || j >= j1)
+                    continue;
+                for (int a = 0; a < IHI__TILE; a++) {
+                    int64_t i = (int64_t)ti * IHI__TILE + a;
+                    if (i < i0 || i >= i1)
+                        continue;
+                    ihi__lookup lk = {0};
+                    /* corners counter-clockwise in the (x, y) plane */
+                    double v[4] = {grid_value(ch, i, j, &lk), grid_value(ch, i + 1, j, &lk),
+                                   grid_value(ch, i + 1, j + 1, &lk),
+                                   grid_value(ch, i, j + 1, &lk)};
+                    static const double px[4] = {0, 1, 1, 0}, py[4] = {0, 0, 1, 1};
+                    double ex[4], ey[4];
+                    int type[4], n = 0; /* per edge: 0 none, 1 ice to water going round, 2 back */
+                    for (int k = 0; k < 4; k++) {
+                        int k2 = (k + 1) & 3;
+                        type[k] = 0;
+                        if ((v[k] > 0.0) != (v[k2] > 0.0)) {
+                            double f = v[k] / (v[k] - v[k2]);
+                            ex[k] = ((double)i + px[k] + f * (px[k2] - px[k])) * ch->c;
+                            ey[k] = ((double)j + py[k] + f * (py[k2] - py[k])) * ch->c;
+                            type[k] = v[k] > 0.0 ? 1 : 2;
+                            n++;
+                        }
+                    }
+                    if (!n)
+                        continue;
+                    /* each ice-to-water crossing pairs with a water-to-ice one: the next going
+                     * back round the cell, or, in a saddle whose centre is ice, the next going
+                     * on (the ice joined through the centre). Going from the first to the second
+                     * has the ice on the left */
+                    int ahead = n == 4 && v[0] + v[1] + v[2] + v[3] > 0.0;
+                    for (int k = 0; k < 4; k++) {
+                        if (type[k] != 1)
+                            continue;
+                        int m = k;
+                        for (int step = 1; step < 4; step++) {
+                            int e = ahead ? (k + step) & 3 : (k - step + 4) & 3;
+                            if (type[e] == 2) {
+                                m = e;
+                                break;
+                            }
+                        }
+                        const double p[2] = {ex[k], ey[k]}, q[2] = {ex[m], ey[m]};
+                        emit(ctx, p, q, crossing_key(i, j, k), crossing_key(i, j, m));
+                    }
+                }
+            }
+        }
+}

@@ -90,6 +90,14 @@ IHI__HIDDEN double ihi__sd_disc(double x, double y, const void *s);
 IHI__HIDDEN double ihi__sd_box(double x, double y, const void *s);
 IHI__HIDDEN double ihi__sd_capsule(double x, double y, const void *s);
 
+/* The zero contour inside a box as oriented segments p -> q, the ice on their left in the
+ * (x, y) plane (on the side of (-dy, dx)), each with the keys of the grid edges its ends lie on:
+ * a segment's end key is the start key of the next segment of its contour. */
+typedef void (*ihi__segment_fn)(void *ctx, const double p[2], const double q[2],
+                                uint64_t start_key, uint64_t end_key);
+IHI__HIDDEN void ihi__channel_contour(const ihi__channel *ch, double x0, double y0, double x1,
+                                      double y1, ihi__segment_fn emit, void *ctx);
+
 /* Zero contour inside a box as segments (marching squares). Writes at most
  * cap segments into xy; returns the total number found in *count. */
 IHI__HIDDEN void ihi__channel_edges(const ihi__channel *ch, double x0, double y0, double x1,

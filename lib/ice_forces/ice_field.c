@@ -951,11 +951,8 @@ int32_t ihi_ice_field_distance(const ihi_ice_field *f, double x, double y, doubl
     FIELD_READ_CALL(f, distance(f, x, y, out));
 }
 
-static int32_t get_edges(const ihi_ice_field *f, double x0, double y0, double x1, double y1,
-                         double *xy, int32_t capacity, int32_t *count)
+int32_t ihi__ice_check_box(const ihi_ice_field *f, double x0, double y0, double x1, double y1)
 {
-    if (!count)
-        return ihi__fail(NULL, 0, IHI_ERR_NULL, "count is NULL");
     if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
         return ihi__fail(NULL, 0, IHI_ERR_NOT_FINITE,
                          "the box [%g, %g] x [%g, %g] must be finite", x0, x1, y0, y1);
@@ -964,9 +961,6 @@ static int32_t get_edges(const ihi_ice_field *f, double x0, double y0, double x1
                          "the box [%g, %g] x [%g, %g] is empty: x_max > x_min and y_max > y_min "
                          "are required",
                          x0, x1, y0, y1);
-    if (capacity < 0)
-        return ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE, "capacity must be >= 0, got %d",
-                         (int)capacity);
     TRY(ihi__channel_check_reach(&f->ch, x0, y0));
     TRY(ihi__channel_check_reach(&f->ch, x1, y1));
     /* the work is one visit per stored tile the box overlaps, and one per cell of a tile with
@@ -981,6 +975,18 @@ static int32_t get_edges(const ihi_ice_field *f, double x0, double y0, double x1
                          "box",
                          x0, x1, y0, y1, cells, tiles, IHI__EDGE_CELL_BUDGET,
                          IHI__EDGE_TILE_BUDGET, f->ch.c);
+    return IHI_OK;
+}
+
+static int32_t get_edges(const ihi_ice_field *f, double x0, double y0, double x1, double y1,
+                         double *xy, int32_t capacity, int32_t *count)
+{
+    if (!count)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "count is NULL");
+    if (capacity < 0)
+        return ihi__fail(NULL, 0, IHI_ERR_OUT_OF_RANGE, "capacity must be >= 0, got %d",
+                         (int)capacity);
+    TRY(ihi__ice_check_box(f, x0, y0, x1, y1));
     ihi__channel_edges(&f->ch, x0, y0, x1, y1, xy, xy ? capacity : 0, count);
     if (*count > capacity)
         return ihi__fail(NULL, 0, IHI_ERR_BUFFER_TOO_SMALL,

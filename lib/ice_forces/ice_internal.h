@@ -276,6 +276,9 @@ IHI__HIDDEN int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double
 /* Break a disc out of the ice as one commit (the shapes pending are applied
  * with it). */
 IHI__HIDDEN int32_t ihi__ice_remove_disc(ihi_ice_field *f, double x, double y, double r);
+/* A box asked for edges: finite, not empty, within the grid's reach and the edge budgets. */
+IHI__HIDDEN int32_t ihi__ice_check_box(const ihi_ice_field *f, double x0, double y0, double x1,
+                                       double y1);
 /* The public commit (library modules call this, not the exported symbol). */
 IHI__HIDDEN int32_t ihi__ice_commit(ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
                                     ihi_ice_commit_result *out);

@@ -313,6 +313,46 @@ static void bad_ihi_ice_field_get_edges(void)
     ASSERT_STATUS(ihi_ice_field_get_edges(G.field, -50, -50, 50, 50, xy, -4, &n),
                   IHI_ERR_OUT_OF_RANGE);
 }
+static void bad_ihi_ice_field_get_polylines(void)
+{
+    ihi_ice_edges *e = (ihi_ice_edges *)&G;
+    ASSERT_STATUS(ihi_ice_field_get_polylines(NULL, -50, -50, 50, 50, &e), IHI_ERR_NULL);
+    assert_null(e);
+    ASSERT_STATUS(ihi_ice_field_get_polylines(G.field, -50, -50, 50, 50, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_get_polylines(G.field, NaN_, -50, 50, 50, &e), IHI_ERR_NOT_FINITE);
+    ASSERT_STATUS(ihi_ice_field_get_polylines(G.field, 50, -50, -50, 50, &e),
+                  IHI_ERR_OUT_OF_RANGE); /* empty box */
+    ASSERT_STATUS(ihi_ice_field_get_polylines(G.field, -1e7, -1e7, 1e7, 1e7, &e),
+                  IHI_ERR_OUT_OF_RANGE); /* beyond the budget */
+    assert_null(e);
+}
+static void bad_ihi_ice_edges_destroy(void) { ihi_ice_edges_destroy(NULL); }
+static void bad_ihi_ice_edges_info(void)
+{
+    int32_t n;
+    ASSERT_STATUS(ihi_ice_edges_info(NULL, &n, NULL, NULL), IHI_ERR_NULL);
+}
+static void bad_ihi_ice_edges_polyline(void)
+{
+    ihi_ice_edges *e = NULL;
+    ASSERT_OK(ihi_ice_field_get_polylines(G.field, -50, -50, 50, 50, &e));
+    const double *xy;
+    int32_t n;
+    ASSERT_STATUS(ihi_ice_edges_polyline(NULL, 0, &xy, &n, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_edges_polyline(e, 0, NULL, &n, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_edges_polyline(e, 0, &xy, NULL, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_edges_polyline(e, -1, &xy, &n, NULL), IHI_ERR_NOT_FOUND);
+    ASSERT_STATUS(ihi_ice_edges_polyline(e, 1 << 30, &xy, &n, NULL), IHI_ERR_NOT_FOUND);
+    ihi_ice_edges_destroy(e);
+}
+static void bad_ihi_ice_field_changes(void)
+{
+    double b[8];
+    int32_t n;
+    ASSERT_STATUS(ihi_ice_field_changes(NULL, 0, b, 2, &n, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_changes(G.field, 0, b, 2, NULL, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_changes(G.field, 0, b, -2, &n, NULL), IHI_ERR_OUT_OF_RANGE);
+}
 static void bad_ihi_lindqvist_resistance(void)
 {
     ihi_ice_resistance r = {.struct_size = sizeof r};
@@ -660,6 +700,11 @@ static const row TABLE[] = {
     BAD(ihi_ice_field_clear_hull),
     BAD(ihi_ice_field_distance),
     BAD(ihi_ice_field_get_edges),
+    BAD(ihi_ice_field_get_polylines),
+    BAD(ihi_ice_edges_destroy),
+    BAD(ihi_ice_edges_info),
+    BAD(ihi_ice_edges_polyline),
+    BAD(ihi_ice_field_changes),
     BAD(ihi_lindqvist_resistance),
     BAD(ihi_riska_resistance),
     BAD(ihi_captive_def_init),

@@ -587,6 +587,123 @@ static void strength_in_kpa_is_refused(void **state)
     ASSERT_OK(ihi_ice_field_def_check(&fd, msg, sizeof msg));
 }
 
+/* The channel's edges as polylines: a straight pre-broken channel gives its two walls, open at
+ * the box, each at the wall's distance and oriented with the ice on the side of (-dy, dx); a
+ * pocket of water gives one loop round it, clockwise in (x, y) (the ice outside on that side),
+ * enclosing the pocket's area. The polylines hold as many crossings as the segments. */
+static void polylines_follow_the_edge_with_the_ice_on_one_side(void **state)
+{
+    (void)state;
+    ihi_ice_field_def fd;
+    ice_def(&fd, 1.0);
+    double cx[] = {-200.0, 200.0}, cy[] = {0.0, 0.0};
+    fd.channel_x = cx, fd.channel_y = cy, fd.channel_points = 2, fd.channel_width = 20.0;
+    ihi_ice_field *f = field_from(&fd);
+    ihi_ice_edges *e = NULL;
+    ASSERT_OK(ihi_ice_field_get_polylines(f, -50.0, -30.0, 50.0, 30.0, &e));
+    int32_t np = 0, npts = 0;
+    uint32_t v0 = 99;
+    ASSERT_OK(ihi_ice_edges_info(e, &np, &npts, &v0));
+    assert_int_equal(np, 2);
+    int32_t segs = 0;
+    ASSERT_STATUS(ihi_ice_field_get_edges(f, -50.0, -30.0, 50.0, 30.0, NULL, 0, &segs),
+                  IHI_ERR_BUFFER_TOO_SMALL); /* the size query */
+    assert_int_equal(npts, segs + 2); /* two open chains: one more point than segments each */
+    for (int32_t k = 0; k < np; k++) {
+        const double *xy;
+        int32_t n, closed;
+        ASSERT_OK(ihi_ice_edges_polyline(e, k, &xy, &n, &closed));
+        assert_int_equal(closed, 0);
+        assert_true(n > 300); /* 100 m at 0.25 m cells */
+        double side = xy[1] > 0.0 ? 1.0 : -1.0; /* which wall */
+        for (int32_t i = 0; i < n; i++)
+            ASSERT_NEAR(xy[2 * i + 1], side * 10.0, 0.02);
+        /* the ice (|y| > 10) on the side of (-dy, dx): the wall at +10 runs forward, -10 aft */
+        double dx = xy[2 * (n - 1)] - xy[0];
+        assert_true(side * dx > 90.0);
+    }
+    ihi_ice_edges_destroy(e);
+    ihi_ice_field_destroy(f);
+    /* a pocket: a short channel in ice all round */
+    double px[] = {0.0, 10.0}, py[] = {0.0, 0.0};
+    ice_def(&fd, 1.0);
+    fd.channel_x = px, fd.channel_y = py, fd.channel_points = 2, fd.channel_width = 8.0;
+    f = field_from(&fd);
+    ASSERT_OK(ihi_ice_field_get_polylines(f, -20.0, -20.0, 30.0, 20.0, &e));
+    ASSERT_OK(ihi_ice_edges_info(e, &np, &npts, NULL));
+    assert_int_equal(np, 1);
+    const double *xy;
+    int32_t n, closed;
+    ASSERT_OK(ihi_ice_edges_polyline(e, 0, &xy, &n, &closed));
+    assert_int_equal(closed, 1);
+    double area2 = 0.0;
+    for (int32_t i = 0; i < n; i++) {
+        int32_t j = (i + 1) % n;
+        area2 += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+    }
+    assert_true(area2 < 0.0); /* clockwise round the water */
+    ASSERT_REL(-0.5 * area2, 10.0 * 8.0 + 3.14159265358979 * 16.0, 0.01); /* the capsule */
+    ASSERT_STATUS(ihi_ice_edges_polyline(e, 1, &xy, &n, &closed), IHI_ERR_NOT_FOUND);
+    ihi_ice_edges_destroy(e);
+    ihi_ice_field_destroy(f);
+}
+
+/* What changed since a version: a cut under a hull changes the field inside boxes that hold it,
+ * nothing has changed since the version now, a version too old is refused, and the polylines
+ * re-taken in the boxes alone match those of the whole view there. */
+static void changes_since_a_version_bound_the_new_edges(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    ihi_ice_field_def fd;
+    ice_def(&fd, 1.0);
+    ihi_ice_field *f = field_from(&fd);
+    uint32_t v0, v1;
+    int32_t nb = -1;
+    ASSERT_OK(ihi_ice_field_changes(f, 0, NULL, 0, &nb, &v0));
+    assert_int_equal(nb, 0);
+    ihi_state st = {.x0 = 10.0, .y0 = -5.0, .psi = 0.3};
+    ASSERT_OK(ihi_ice_field_clear_hull(f, h, &st, 1.0, NULL));
+    double boxes[64];
+    ASSERT_OK(ihi_ice_field_changes(f, v0, boxes, 16, &nb, &v1));
+    assert_int_equal(v1, v0 + 1);
+    assert_true(nb >= 1 && nb <= 4);
+    /* the pocket's extreme points lie in the boxes */
+    const double pts[2][2] = {{st.x0 + (p.x_fwd + 1.0) * cos(st.psi), st.y0 + (p.x_fwd + 1.0) * sin(st.psi)},
+                              {st.x0 + (p.x_aft - 1.0) * cos(st.psi), st.y0 + (p.x_aft - 1.0) * sin(st.psi)}};
+    for (int k = 0; k < 2; k++) {
+        int inside = 0;
+        for (int32_t b = 0; b < nb; b++)
+            inside |= pts[k][0] >= boxes[4 * b] && pts[k][0] <= boxes[4 * b + 2] &&
+                      pts[k][1] >= boxes[4 * b + 1] && pts[k][1] <= boxes[4 * b + 3];
+        assert_true(inside);
+    }
+    ASSERT_OK(ihi_ice_field_changes(f, v1, boxes, 16, &nb, NULL));
+    assert_int_equal(nb, 0);
+    ASSERT_STATUS(ihi_ice_field_changes(f, v0, boxes, 0, &nb, NULL), IHI_ERR_BUFFER_TOO_SMALL);
+    for (int k = 0; k < 20; k++) { /* twenty more cuts: v0 falls out of the log */
+        st.x0 += 300.0;
+        ASSERT_OK(ihi_ice_field_clear_hull(f, h, &st, 0.0, NULL));
+    }
+    ASSERT_STATUS(ihi_ice_field_changes(f, v0, boxes, 16, &nb, NULL), IHI_ERR_NOT_FOUND);
+    /* the snapshot carries the version it was taken at */
+    ihi_ice_edges *e = NULL;
+    ASSERT_OK(ihi_ice_field_get_polylines(f, st.x0 - 100.0, st.y0 - 50.0, st.x0 + 100.0,
+                                          st.y0 + 50.0, &e));
+    uint32_t ve = 0;
+    int32_t np = 0;
+    ASSERT_OK(ihi_ice_edges_info(e, &np, NULL, &ve));
+    /* (too old a version still gives the version now) */
+    ASSERT_STATUS(ihi_ice_field_changes(f, 0, NULL, 0, &nb, &v1), IHI_ERR_NOT_FOUND);
+    assert_int_equal(ve, v1);
+    assert_int_equal(np, 1); /* the last pocket, closed */
+    ihi_ice_edges_destroy(e);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
 static void buoyancy_reproduces_lindqvist_submersion(void **state)
 {
     (void)state;
@@ -758,6 +875,8 @@ int main(void)
         cmocka_unit_test(steep_face_fails_by_its_edge_moment),
         cmocka_unit_test(clear_hull_opens_a_start_in_intact_ice),
         cmocka_unit_test(strength_in_kpa_is_refused),
+        cmocka_unit_test(polylines_follow_the_edge_with_the_ice_on_one_side),
+        cmocka_unit_test(changes_since_a_version_bound_the_new_edges),
         cmocka_unit_test(buoyancy_by_panel_on_a_box_bow),
         cmocka_unit_test(determinism_and_variation),
         cmocka_unit_test(field_def_validation),

@@ -120,8 +120,71 @@ static void threads_match_serial_bits(void **state)
     ihi_hull_destroy(healy);
 }
 
+typedef struct reader {
+    const ihi_ice_edges *e;
+    int rounds;
+    double sum; /* of every coordinate, every round */
+    int32_t status;
+} reader;
+
+static void *read_edges(void *arg)
+{
+    reader *r = arg;
+    int32_t np = 0;
+    r->status = ihi_ice_edges_info(r->e, &np, NULL, NULL);
+    for (int k = 0; k < r->rounds && r->status == IHI_OK; k++)
+        for (int32_t i = 0; i < np && r->status == IHI_OK; i++) {
+            const double *xy;
+            int32_t n;
+            r->status = ihi_ice_edges_polyline(r->e, i, &xy, &n, NULL);
+            for (int32_t q = 0; q < 2 * n; q++)
+                r->sum += xy[q];
+        }
+    return NULL;
+}
+
+/* A snapshot of the edges is read on another thread while the field it came from steps on: a
+ * renderer's thread. Under TSan any shared write would fail; the sums agree with a serial read. */
+static void edges_snapshot_read_while_stepping(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    ihi_ice_field_def fd;
+    level_ice_def(&fd, 1.0);
+    fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 1.0;
+    ihi_ice_field *f = NULL;
+    ASSERT_OK(ihi_ice_field_create(&fd, &f));
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("healy", h, &sd));
+    sd.initial.u = 3.0;
+    ihi_ship *s = NULL;
+    ASSERT_OK(ihi_ship_create(&sd, &s));
+    for (int i = 0; i < 500; i++)
+        ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
+    ihi_ice_edges *e = NULL;
+    ASSERT_OK(ihi_ice_field_get_polylines(f, -100.0, -100.0, 200.0, 100.0, &e));
+    reader serial = {e, 50, 0.0, 0}, other = {e, 50, 0.0, 0};
+    read_edges(&serial);
+    pthread_t th;
+    assert_int_equal(pthread_create(&th, NULL, read_edges, &other), 0);
+    for (int i = 0; i < 500; i++) /* the field steps on meanwhile */
+        ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
+    assert_int_equal(pthread_join(th, NULL), 0);
+    ASSERT_OK(serial.status);
+    ASSERT_OK(other.status);
+    assert_true(serial.sum != 0.0);
+    ASSERT_NEAR(other.sum, serial.sum, 0.0);
+    ihi_ice_edges_destroy(e);
+    ihi_ship_destroy(s);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(threads_match_serial_bits)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(threads_match_serial_bits),
+                                       cmocka_unit_test(edges_snapshot_read_while_stepping)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
