@@ -40,6 +40,10 @@ ihi_api_test(test_reliability)
 ihi_api_test(test_def_fields)
 ihi_internal_test(test_ice_cache)
 ihi_internal_test(test_core_internal)
+add_test(NAME api_docs_cover_header
+         COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/ihi
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/api.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_api_docs.cmake)
 add_test(NAME bad_input_covers_header
          COMMAND ${CMAKE_COMMAND} -DHEADERS=${PROJECT_SOURCE_DIR}/include/ihi
                  -DTABLE=${CMAKE_CURRENT_SOURCE_DIR}/unit/test_bad_input.c

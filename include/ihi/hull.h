@@ -73,7 +73,7 @@ typedef struct ihi_hull_def {
     double transom_area;        ///< immersed transom area A_T at rest, m^2, >= 0
     double stern_coefficient;   ///< Holtrop C_stern: -25 pram, -10 V, 0 normal, +10 U sections
     double half_entrance_angle; ///< Holtrop i_E, rad; 0 = Holtrop 1984 estimate
-    double water_density;       ///< kg/m^3, > 0; default 1025; sets the mass rho * volume
+    double water_density;       ///< kg/m^3, [900, 1100]; default 1025; sets the mass rho * volume
     int32_t waterline_kind;     ///< IHI_WATERLINE_PARAMETRIC or IHI_WATERLINE_OFFSETS
     ihi_bow_def bow;            ///< used when waterline_kind is PARAMETRIC
     ihi_offsets_table offsets;  ///< used when waterline_kind is OFFSETS

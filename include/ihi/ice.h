@@ -1,5 +1,5 @@
 /// @file ice.h
-/// The IHI static ice-force solver (seed: "Ice force prediction module"):
+/// The IHI static ice-force solver (the "Ice force prediction module" of OSIS-IHI):
 /// the ice field handle with its channel geometry, the force query at one
 /// pose and velocity (breaking, buoyancy, clearing), the explicit commit of
 /// the breaks found at an accepted state, closed-form ice resistance
@@ -42,32 +42,34 @@ enum {
 
 /// Empirical constants of the ice model, each with its default and source in
 /// docs/theory.md section 11. ihi_ice_field_def_init() writes the defaults.
+/// "(recalled)": a value from the literature, recalled rather than read in its
+/// source; "(a design value)": chosen for this model, with the reason there.
 typedef struct ihi_ice_params {
-    double bending_coefficient;   ///< C_f in P_f = C_f (theta/pi)^2 sigma_f h^2; default 3.0 [R]
-    double cusp_length_coefficient; ///< C_l in R = C_l l_c (1 + C_v v_n) (mean cusp radius); default 0.375 [D: calibrated on the Agulhas II against Lindqvist and Riska]
+    double bending_coefficient;   ///< C_f in P_f = C_f (theta/pi)^2 sigma_f h^2; default 3.0 (recalled)
+    double cusp_length_coefficient; ///< C_l in R = C_l l_c (1 + C_v v_n) (mean cusp radius); default 0.375 (calibrated on the Agulhas II against Lindqvist and Riska)
     double cusp_speed_coefficient;  ///< C_v, s/m; default 0 (speed acts through bending_speed_coefficient; Wang 2001 and Su et al. 2010 use -0.1)
-    double cusp_min_fraction;     ///< R >= this * l_c; default 0.05 [D]
-    double cusp_max_fraction;     ///< R <= this * l_c; default 1.0 [D]
-    double cusp_scatter;          ///< R *= 1 + scatter * U(-1, 1), seeded; default 0.5 [D]; 0 = every cusp alike
-    double pressure_area_exponent; ///< ex in p = sigma_c (A/A_0)^ex over a contact zone's area A, in [-1, 0]; default -0.1 (the process pressure-area exponent of the IACS Polar Class rules, Daley) [R]; 0 = constant pressure
-    double pressure_area_reference; ///< A_0, m^2: the area at which p = sigma_c; default 1.0 [D]
-    double min_opening_angle;     ///< lower bound of the edge opening angle theta, rad; default pi/6 [D]
-    double friction_speed_floor;  ///< m/s, regularises the friction direction at rest; default 1e-3 [D]
-    double crush_clearance;       ///< ice crushed through its thickness is cleared this much nearer the hull than d_sat, m; default 0 [D]
+    double cusp_min_fraction;     ///< R >= this * l_c; default 0.05 (a design value)
+    double cusp_max_fraction;     ///< R <= this * l_c; default 1.0 (a design value)
+    double cusp_scatter;          ///< R *= 1 + scatter * U(-1, 1), seeded; default 0.5; a design value; 0 = every cusp alike
+    double pressure_area_exponent; ///< ex in p = sigma_c (A/A_0)^ex over a contact zone's area A, in [-1, 0]; default -0.1 (the process pressure-area exponent of the IACS Polar Class rules, Daley) (recalled); 0 = constant pressure
+    double pressure_area_reference; ///< A_0, m^2: the area at which p = sigma_c; default 1.0 (a design value)
+    double min_opening_angle;     ///< lower bound of the edge opening angle theta, rad; default pi/6 (a design value)
+    double friction_speed_floor;  ///< m/s, regularises the friction direction at rest; default 1e-3 (a design value)
+    double crush_clearance;       ///< ice crushed through its thickness is cleared this much nearer the hull than d_sat, m; default 0 (a design value)
     int32_t buoyancy;             ///< IHI_ICE_BUOYANCY_PANELS (default), _LINDQVIST or _OFF
     double coverage_distance;     ///< ice within this distance outward of a panel counts as around the hull, m; 0 = 0.25 B of the hull
     int32_t clearing;             ///< 1 = include the clearing term (default), 0 = none
-    double clearing_added_mass;   ///< C_a of a floe accelerated to V/cos(phi); default 1.0 [R]
-    double clearing_drag;         ///< C_d of floes sliding along the hull; default 1.0 [R]
-    double clearing_wave;         ///< added-water-mass coefficient of bow-wave pressure; default 0 [R]
-    double clearing_ventilation;  ///< added-water-mass coefficient of ventilation; default 0 [R]
-    double clearing_max_stem_angle; ///< stem angle used in V / cos(phi) is at most this, rad; default 70 deg [D]
+    double clearing_added_mass;   ///< C_a of a floe accelerated to V/cos(phi); default 1.0 (recalled)
+    double clearing_drag;         ///< C_d of floes sliding along the hull; default 1.0 (recalled)
+    double clearing_wave;         ///< added-water-mass coefficient of bow-wave pressure; default 0 (recalled)
+    double clearing_ventilation;  ///< added-water-mass coefficient of ventilation; default 0 (recalled)
+    double clearing_max_stem_angle; ///< stem angle used in V / cos(phi) is at most this, rad; default 70 deg (a design value)
     double bending_speed_coefficient; ///< C_dyn in P_f (1 + C_dyn |v_n| / sqrt(g h)), the dynamic bending capacity; default 1.4 (Lindqvist 1989's speed factor); 0 = static
-    double crushing_gate_speed;   ///< v_g, m/s: crushing is plastic; a face takes the crushing force in proportion to its normal speed into the ice, v_n / v_g, all of it from v_n = v_g on, none at rest or moving out; default 0.05 [D]; 0 = a step at v_n = 0
-    double opening_angle_radius;  ///< the edge opening angle theta is measured on a circle of this fraction of l_c (or half the zone's chord if longer); default 0.075 [D]
-    double steep_depth;           ///< m: a face whose full thickness comes into contact within a penetration h / tan(phi) below this is steep: it touches the full thickness at once, and a commit clears its whole overlap; default 0.5 [D]; 0 = none is
-    double steep_contact_tolerance; ///< m: a steep face within this of the edge is in contact; default 0.01 [D]
-    double crushing_eccentricity; ///< eta: the horizontal crushing force acts eta h off the sheet's middle plane, and its moment bends the edge as a vertical load F_H eta h / (e^(-pi/4) l_c) would (Hetenyi), in [0, 0.5]; default 1/6 (the middle-third limit) [D]; 0 = only the vertical force bends
+    double crushing_gate_speed;   ///< v_g, m/s: crushing is plastic; a face takes the crushing force in proportion to its normal speed into the ice, v_n / v_g, all of it from v_n = v_g on, none at rest or moving out; default 0.05; a design value; 0 = a step at v_n = 0
+    double opening_angle_radius;  ///< the edge opening angle theta is measured on a circle of this fraction of l_c (or half the zone's chord if longer); default 0.075 (a design value)
+    double steep_depth;           ///< m: a face whose full thickness comes into contact within a penetration h / tan(phi) below this is steep: it touches the full thickness at once, and a commit clears its whole overlap; default 0.5; a design value; 0 = none is
+    double steep_contact_tolerance; ///< m: a steep face within this of the edge is in contact; default 0.01 (a design value)
+    double crushing_eccentricity; ///< eta: the horizontal crushing force acts eta h off the sheet's middle plane, and its moment bends the edge as a vertical load F_H eta h / (e^(-pi/4) l_c) would (Hetenyi), in [0, 0.5]; default 1/6 (the middle-third limit); a design value; 0 = only the vertical force bends
 } ihi_ice_params;
 
 /// Optional spatial variation of thickness and strength. It must be a function
@@ -95,7 +97,7 @@ typedef struct ihi_ice_field_def {
     double friction;             ///< ice-hull friction mu, [0, 1); default 0.1
     int32_t extent;              ///< IHI_ICE_EVERYWHERE or IHI_ICE_HALF_PLANE
     double edge_x, edge_y;       ///< a point on the initial ice edge, m (half plane)
-    double edge_nx, edge_ny;     ///< normal pointing into the ice (normalised at create)
+    double edge_nx, edge_ny;     ///< normal pointing into the ice (normalised at create); default (1, 0): ice to the north of the edge
     const double *channel_x, *channel_y; ///< optional pre-broken channel centreline, m (copied)
     int32_t channel_points;      ///< 0, or >= 2
     double channel_width;        ///< m, > 0 when a channel is given
@@ -179,7 +181,9 @@ IHI_API int32_t ihi_ice_characteristic_length(double youngs_modulus, double thic
                                               double *out);
 
 /// Ice forces on `hull` at `state` (pose and u, v, r; other fields ignored),
-/// without changing the field. nodes (optional) receives per-panel detail:
+/// without changing the field's geometry. The field is const to say so, but
+/// the query works in the field's scratch memory, so it holds the field for
+/// its duration: a concurrent call on the field is IHI_ERR_BUSY. nodes (optional) receives per-panel detail:
 /// capacity must be at least ihi_hull_waterline_count(hull).
 IHI_API int32_t ihi_ice_field_query(const ihi_ice_field *field, const ihi_hull *hull,
                                     const ihi_state *state, ihi_ice_forces *out,
@@ -267,7 +271,7 @@ IHI_API int32_t ihi_ice_edges_polyline(const ihi_ice_edges *edges, int32_t index
 IHI_API int32_t ihi_ice_field_changes(const ihi_ice_field *field, uint32_t since, double *boxes,
                                       int32_t capacity, int32_t *count, uint32_t *version);
 
-/// Closed-form ice resistance (THEORY 9).
+/// Closed-form ice resistance (docs/theory.md section 13).
 typedef struct ihi_ice_resistance {
     uint32_t struct_size;
     double crushing;   ///< Lindqvist R_c (static), N
@@ -296,7 +300,7 @@ IHI_API int32_t ihi_riska_resistance(double length, double beam, double draft,
                                      double stem_angle, double thickness, double speed,
                                      ihi_ice_resistance *out);
 
-/// Captive (imposed) motions (seed: "captive run conditions").
+/// Captive (imposed) motions, as OSIS-IHI's "captive run conditions".
 enum {
     IHI_CAPTIVE_STRAIGHT = 0,   ///< u = speed, straight along psi0
     IHI_CAPTIVE_PURE_SWAY = 1,  ///< v = a omega cos(omega t) (sway amplitude a, m)

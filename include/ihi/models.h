@@ -13,7 +13,7 @@
 extern "C" {
 #endif
 
-/// Holtrop resistance components at one speed (THEORY 4), all in SI.
+/// Holtrop resistance components at one speed (docs/theory.md section 6), all in SI.
 typedef struct ihi_holtrop_result {
     uint32_t struct_size;
     double speed;          ///< V, m/s
@@ -50,8 +50,9 @@ IHI_API int32_t ihi_holtrop_resistance(const ihi_hull *hull, int32_t model,
 IHI_API int32_t ihi_ittc57_cf(double reynolds, double *cf);
 
 /// Wageningen B-series K_T and K_Q at advance ratio J for P/D, A_E/A_0 and Z
-/// blades (Oosterveld & van Oossanen 1975). reynolds > 2e6 applies their
-/// Reynolds correction; 0 means none (Rn = 2e6).
+/// blades (Oosterveld & van Oossanen 1975), within the polynomials' range: J in
+/// [0, 2], P/D [0.5, 1.4], A_E/A_0 [0.3, 1.05], Z [2, 7] (IHI_ERR_OUT_OF_RANGE
+/// beyond). reynolds > 2e6 applies their Reynolds correction; 0 means none.
 IHI_API int32_t ihi_bseries(double j, double pitch_ratio, double area_ratio, int32_t blades,
                             double reynolds, double *kt, double *kq);
 

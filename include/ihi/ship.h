@@ -2,7 +2,7 @@
 /// The ship handle: a hull plus its manoeuvring model (hull hydrodynamic
 /// derivatives, resistance, propellers, rudders), its state (pose,
 /// velocities, actuators, time) and its controls; the step and force-query
-/// functions of the motion solver (seed Figure 1, "OSIS").
+/// functions of the motion solver ("OSIS" in OSIS-IHI's Figure 1).
 ///
 /// Equations of motion (MMG form, body frame at midship):
 ///   (m + m_x) du/dt - (m + m_y) v r - x_G m r^2        = X
@@ -22,15 +22,15 @@ extern "C" {
 /// Opaque ship handle. Holds a reference on its hull.
 typedef struct ihi_ship ihi_ship;
 
-/// Hull hydrodynamic derivatives (THEORY 3). Non-dimensional (MMG primes,
+/// Hull hydrodynamic derivatives (docs/theory.md section 5). Non-dimensional (MMG primes,
 /// forces on 0.5 rho L d U^2, moments on 0.5 rho L^2 d U^2, v' = v/U,
 /// r' = r L/U, added masses on 0.5 rho L^2 d and 0.5 rho L^4 d) unless
 /// `dimensional` is 1: then each coefficient is the dimensional derivative of
-/// the seed's eq. 2 (N, N m per power of m/s and rad/s, added masses in kg and
+/// OSIS-IHI's eq. 2 (N, N m per power of m/s and rad/s, added masses in kg and
 /// kg m^2) measured at speed `u_ref`, converted to primes at create.
 typedef struct ihi_hydro_def {
     int32_t dimensional; ///< 0 = non-dimensional primes, 1 = dimensional at u_ref
-    int32_t estimate;    ///< 1 = estimate those of mx, my, jz, yv, yr, nv, nr that are 0 (Clarke, Inoue)
+    int32_t estimate;    ///< 1 (the default) = estimate those of mx, my, jz, yv, yr, nv, nr that are 0 (Clarke, Inoue); 0 = take them as given
     double u_ref;        ///< m/s, > 0 when dimensional
     double mx, my, jz;   ///< added mass in surge, sway; added yaw inertia
     double xvv, xvr, xrr, xvvvv;
@@ -38,7 +38,7 @@ typedef struct ihi_hydro_def {
     double nv, nr, nvvv, nvvr, nvrr, nrrr, nvav, nrar;
 } ihi_hydro_def;
 
-/// Straight-ahead resistance models for R_0 (THEORY 4).
+/// Straight-ahead resistance models for R_0 (docs/theory.md section 6).
 enum {
     IHI_RESISTANCE_HOLTROP_1984 = 0, ///< Holtrop 1984
     IHI_RESISTANCE_HOLTROP_1982 = 1, ///< Holtrop & Mennen 1982
@@ -58,7 +58,7 @@ typedef struct ihi_resistance_def {
     double kinematic_viscosity;  ///< nu, m^2/s; default 1.18831e-6 (sea water 15 deg C)
 } ihi_resistance_def;
 
-/// Open-water K_T/K_Q models (THEORY 5).
+/// Open-water K_T/K_Q models (docs/theory.md section 7).
 enum {
     IHI_PROPELLER_QUADRATIC = 0, ///< K_T = k0 + k1 J + k2 J^2, K_Q = q0 + q1 J + q2 J^2
     IHI_PROPELLER_TABLE = 1,     ///< user table of (J, K_T, K_Q), linear
@@ -92,7 +92,7 @@ typedef struct ihi_propeller_def {
     double wake_c1, wake_c2_pos, wake_c2_neg; ///< MMG drift wake constants
     double eta_r;              ///< relative rotative efficiency; default 1
     double eta_s;              ///< shafting efficiency; default 0.98
-    double astern_kt_ratio;    ///< astern bollard thrust as a fraction of K_T(0) ahead; default 0.7 [R]
+    double astern_kt_ratio;    ///< astern bollard thrust as a fraction of K_T(0) ahead; default 0.7 (recalled)
     double max_rps;            ///< |n| limit, rev/s, > 0 (an order beyond it is an error)
     double rps_rate;           ///< |dn/dt| limit, rev/s^2; 0 = instantaneous
     int32_t pitch_control;     ///< IHI_PITCH_FIXED (default) or IHI_PITCH_CONTROLLABLE (B-series only)
@@ -131,7 +131,7 @@ typedef struct ihi_rudder_def {
 typedef struct ihi_state {
     double t;            ///< time, s
     double x0, y0;       ///< position of midship, m (x0 north, y0 east)
-    double psi;          ///< heading, rad
+    double psi;          ///< heading, rad, clockwise from north (from x0 toward y0), not wrapped
     double u, v, r;      ///< surge m/s, sway at midship m/s, yaw rate rad/s
     double rudder;       ///< rudder angle, rad (positive turns to starboard)
     double rps;          ///< propeller revolutions, rev/s
@@ -145,7 +145,7 @@ typedef struct ihi_state {
 typedef int32_t (*ihi_external_force_fn)(const ihi_state *state, double *x, double *y, double *n,
                                          void *user_data);
 
-/// Integrators (THEORY 7).
+/// Integrators (docs/theory.md section 9).
 enum {
     IHI_INTEGRATOR_RK4 = 0,                 ///< classical 4th-order Runge-Kutta (default)
     IHI_INTEGRATOR_SEMI_IMPLICIT_EULER = 1  ///< 1st-order symplectic Euler
@@ -161,7 +161,7 @@ typedef struct ihi_ship_def {
     ihi_rudder_def rudder;
     int32_t integrator;     ///< IHI_INTEGRATOR_*
     double low_speed_floor; ///< m/s; U used to scale v', r' in terms of order > 2; 0 = 0.005 sqrt(g L)
-    double max_dt;          ///< largest accepted step, s; 0 = 0.02 L / max(U, 1 m/s) at create
+    double max_dt;          ///< largest accepted step, s; 0 = 0.1 sqrt(L_pp / g) at create
     ihi_state initial;      ///< initial state (time, pose, velocities, actuators)
     ihi_external_force_fn external_force; ///< optional
     void *external_user_data;
@@ -197,7 +197,7 @@ typedef struct ihi_forces {
     double effective_power;      ///< P_E = R_0 U, W
     double delivered_power;      ///< P_D = 2 pi n Q, all propellers, W
     double shaft_power;          ///< P_S = P_D / eta_S, W
-    double shaft_power_eq6;      ///< seed eq. 6: P_E (1 - w) / ((1 - t) eta_0 eta_R eta_S), W
+    double shaft_power_eq6;      ///< OSIS-IHI's eq. 6: P_E (1 - w) / ((1 - t) eta_0 eta_R eta_S), W
     double rudder_angle;         ///< delta, rad
     double rudder_inflow_u, rudder_inflow_v; ///< u_R, v_R, m/s
     double rudder_attack_angle;  ///< alpha_R, rad
