@@ -200,7 +200,8 @@ static int32_t validate(const ihi_hull_def *d, ihi_hull_particulars *p, char *m,
             TRY(ihi__check_range(m, c, what, o->slope[i], 0.0, 0.5 * IHI__PI, 1, 0));
             if (i > 0 && !(o->x[i] > o->x[i - 1]))
                 return ihi__fail(m, c, IHI_ERR_NOT_MONOTONIC,
-                                 "offsets.x must increase strictly: x[%d] = %g after x[%d] = %g",
+                                 "offsets.x must increase strictly (stations from aft to forward, "
+                                 "x forward positive): x[%d] = %g after x[%d] = %g",
                                  (int)i, o->x[i], (int)(i - 1), o->x[i - 1]);
             if (i > 0 && i + 1 < o->count && o->half_breadth[i] == 0.0)
                 return ihi__fail(m, c, IHI_ERR_SELF_INTERSECTING,
@@ -208,6 +209,16 @@ static int32_t validate(const ihi_hull_def *d, ihi_hull_particulars *p, char *m,
                                  "waterline pinches and touches itself",
                                  (int)i);
         }
+        /* a pointed aft end and a forward end blunter than half the beam: the transom forward,
+         * as a table written with x aft-positive, bow first, comes out */
+        if (o->half_breadth[0] == 0.0 && o->half_breadth[o->count - 1] > 0.25 * d->beam)
+            return ihi__fail(m, c, IHI_ERR_INCONSISTENT,
+                             "offsets: the aft end x[0] = %g m is pointed and the forward end "
+                             "x[%d] = %g m is %g m wide, more than half the beam: the transom is "
+                             "forward, as a table with x aft-positive comes out; x is forward "
+                             "positive, stations from aft to forward",
+                             o->x[0], (int)(o->count - 1), o->x[o->count - 1],
+                             2.0 * o->half_breadth[o->count - 1]);
         /* x is measured from midship, forward positive: a table from the aft perpendicular (0
          * to L_pp), or one shifted far along, would put the hull beside the ship */
         double x0 = o->x[0], x1 = o->x[o->count - 1];

@@ -9,6 +9,8 @@ static const double box_s[] = {1.5707963267948966, 1.5707963267948966, 1.5707963
 /* the same box measured from the aft perpendicular, and one spread over 1.6 L_pp */
 static const double ap_x[] = {0.0, 50.0, 100.0};
 static const double wide_x[] = {-80.0, 0.0, 80.0};
+/* a wedge bow and a transom, written with x aft-positive (bow first): the transom comes out forward */
+static const double rev_y[] = {0.0, 10.0, 10.0};
 
 typedef struct bad_case {
     const char *name;
@@ -79,6 +81,7 @@ static void m_off_beam(ihi_hull_def *d) { use_offsets(d, box_x, narrow_y, box_s,
 static void m_off_slope(ihi_hull_def *d) { use_offsets(d, box_x, box_y, flat_s, 3); }
 static void m_off_ap(ihi_hull_def *d) { use_offsets(d, ap_x, box_y, box_s, 3); }
 static void m_off_wide(ihi_hull_def *d) { use_offsets(d, wide_x, box_y, box_s, 3); }
+static void m_off_reversed(ihi_hull_def *d) { use_offsets(d, box_x, rev_y, box_s, 3); }
 static void m_off_lwl(ihi_hull_def *d)
 {
     use_offsets(d, box_x, box_y, box_s, 3);
@@ -134,6 +137,7 @@ static const bad_case cases[] = {
     {"offsets span differs from lwl", m_off_lwl, IHI_ERR_INCONSISTENT, "lwl"},
     {"offsets from the aft perpendicular", m_off_ap, IHI_ERR_OUT_OF_RANGE, "measured from midship"},
     {"offsets beyond 0.75 L_pp", m_off_wide, IHI_ERR_OUT_OF_RANGE, "beyond 0.75 L_pp"},
+    {"offsets with the transom forward", m_off_reversed, IHI_ERR_INCONSISTENT, "transom is"},
 };
 
 static void each_bad_field(void **state)
