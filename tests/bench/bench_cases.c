@@ -1,0 +1,167 @@
+/* bench_cases: the cost of what users run, beside bench_ice's straight hour. Each case sails the
+ * USCGC Healy preset (sigma_f 500 kPa, sigma_c 1.28 MPa, mu 0.1, RK4, dt 0.01 s, one commit per
+ * step) for `seconds` of simulated time (default 600) and reports the real-time factor on
+ * process CPU time and the cost per step:
+ *   straight_1m      full power straight ahead into 1.0 m ice (bench_ice's case)
+ *   turning_fresh    a 5 deg rudder in 1.0 m ice: a circle of some 2 km, fresh ice all the way
+ *   zigzag_1m        a 10/10 zig-zag in 1.0 m ice
+ *   straight_0.3m    full power in 0.3 m ice (the thin ice, where the cell is finer)
+ *   straight_2m      full power against 2.0 m ice, which the Healy cannot break (it stops)
+ *   captive_1m       a captive straight tow at 2 m/s in 1.0 m ice (ihi_captive_run)
+ *   convoy_16        16 Healys abreast, 60 m apart, in one field (ihi_fleet_step), against the
+ *                    same 16 each in its own field: the ratio says what sharing costs
+ * Figures, never a failure on a slow machine. Last stdout line: JSON.
+ *   usage: bench_cases [seconds]   (default 600) */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "bench_util.h"
+
+#define DT 0.01
+
+static int32_t make_field(double h, double edge_x, ihi_ice_field **f)
+{
+    ihi_ice_field_def fd;
+    ihi_ice_field_def_init(&fd);
+    fd.thickness = h, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+    fd.friction = 0.1, fd.seed = 1;
+    fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = edge_x;
+    return ihi_ice_field_create(&fd, f);
+}
+
+static int32_t make_ship(const ihi_hull *hull, double y0, ihi_ship **s)
+{
+    ihi_ship_def sd;
+    double P;
+    int32_t st;
+    if ((st = ihi_preset_ship_def("healy", hull, &sd)) || (st = ihi_preset_power("healy", &P)))
+        return st;
+    sd.initial.u = 2.0, sd.initial.y0 = y0;
+    if ((st = ihi_ship_create(&sd, s)))
+        return st;
+    return ihi_ship_set_propulsion(*s, IHI_PROPULSION_POWER, P);
+}
+
+/* Free running: rudder order (deg) or a 10/10 zig-zag; returns the real-time factor. */
+static double free_run(const ihi_hull *hull, double x_fwd, double h, double seconds, int zigzag,
+                       double rudder_deg, double *us_per_step)
+{
+    ihi_ship *s = NULL;
+    ihi_ice_field *f = NULL;
+    if (make_ship(hull, 0.0, &s) || make_field(h, x_fwd + 0.5, &f))
+        return -1.0;
+    int steps = (int)(seconds / DT);
+    double t0 = cpu_now();
+    if (zigzag) {
+        ihi_run_def rd;
+        ihi_run_def_init(&rd, IHI_MANOEUVRE_ZIGZAG);
+        rd.dt = DT, rd.max_time = seconds, rd.ice = f;
+        rd.rudder_angle = 10.0 * IHI_DEG, rd.heading_change = 10.0 * IHI_DEG;
+        ihi_run_result r = IHI_OUT_INIT(ihi_run_result);
+        if (ihi_ship_run(s, &rd, &r) != IHI_OK)
+            return -1.0;
+    } else {
+        ihi_ship_set_rudder_order(s, rudder_deg * IHI_DEG);
+        for (int i = 0; i < steps; i++)
+            if (ihi_ship_step_in_ice(s, f, DT) != IHI_OK)
+                return -1.0;
+    }
+    double cpu = cpu_now() - t0;
+    *us_per_step = 1e6 * cpu / steps;
+    ihi_ship_destroy(s);
+    ihi_ice_field_destroy(f);
+    return seconds / cpu;
+}
+
+static double captive(const ihi_hull *hull, double x_fwd, double seconds, double *us_per_step)
+{
+    ihi_ice_field *f = NULL;
+    if (make_field(1.0, x_fwd + 0.5, &f))
+        return -1.0;
+    ihi_captive_def cd;
+    ihi_captive_def_init(&cd, IHI_CAPTIVE_STRAIGHT);
+    cd.speed = 2.0, cd.duration = seconds, cd.dt = DT;
+    ihi_captive_result r = IHI_OUT_INIT(ihi_captive_result);
+    double t0 = cpu_now();
+    if (ihi_captive_run(hull, f, &cd, &r) != IHI_OK)
+        return -1.0;
+    double cpu = cpu_now() - t0;
+    *us_per_step = 1e6 * cpu / (seconds / DT);
+    ihi_ice_field_destroy(f);
+    return seconds / cpu;
+}
+
+/* 16 ships 60 m apart: in one field by fleet steps (shared = 1) or each in its own field. */
+static double convoy(const ihi_hull *hull, double x_fwd, double seconds, int shared,
+                     double *us_per_ship_step)
+{
+    enum { N = 16 };
+    ihi_ship *s[N] = {NULL};
+    ihi_ice_field *f[N] = {NULL};
+    for (int k = 0; k < N; k++) {
+        if (make_ship(hull, 60.0 * (k - 0.5 * (N - 1)), &s[k]))
+            return -1.0;
+        if ((shared ? k == 0 : 1) && make_field(1.0, x_fwd + 0.5, &f[k]))
+            return -1.0;
+    }
+    int steps = (int)(seconds / DT);
+    double t0 = cpu_now();
+    for (int i = 0; i < steps; i++) {
+        if (shared) {
+            if (ihi_fleet_step(s, N, f[0], DT) != IHI_OK)
+                return -1.0;
+        } else {
+            for (int k = 0; k < N; k++)
+                if (ihi_ship_step_in_ice(s[k], f[k], DT) != IHI_OK)
+                    return -1.0;
+        }
+    }
+    double cpu = cpu_now() - t0;
+    *us_per_ship_step = 1e6 * cpu / ((double)steps * N);
+    for (int k = 0; k < N; k++) {
+        ihi_ship_destroy(s[k]);
+        ihi_ice_field_destroy(f[k]);
+    }
+    return seconds / cpu; /* for the whole convoy */
+}
+
+int main(int argc, char **argv)
+{
+    double seconds = argc > 1 ? atof(argv[1]) : 600.0;
+    if (!(seconds >= 10.0 && seconds <= 36000.0))
+        seconds = 600.0;
+    ihi_hull_def hd;
+    ihi_hull *hull = NULL;
+    if (ihi_preset_hull_def("healy", &hd) != IHI_OK || ihi_hull_create(&hd, &hull) != IHI_OK)
+        return 1;
+    ihi_hull_particulars p = IHI_OUT_INIT(ihi_hull_particulars);
+    ihi_hull_get_particulars(hull, &p);
+    double us[9], rtf[9];
+    rtf[0] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 0.0, &us[0]);
+    rtf[1] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 5.0, &us[1]);
+    rtf[2] = free_run(hull, p.x_fwd, 1.0, seconds, 1, 0.0, &us[2]);
+    rtf[3] = free_run(hull, p.x_fwd, 0.3, seconds, 0, 0.0, &us[3]);
+    rtf[4] = free_run(hull, p.x_fwd, 2.0, seconds, 0, 0.0, &us[4]);
+    rtf[5] = captive(hull, p.x_fwd, seconds, &us[5]);
+    double conv_s = seconds / 10.0; /* 16 ships: a tenth of the time */
+    rtf[6] = convoy(hull, p.x_fwd, conv_s, 1, &us[6]);
+    rtf[7] = convoy(hull, p.x_fwd, conv_s, 0, &us[7]);
+    static const char *names[8] = {"straight_1m", "turning_fresh", "zigzag_1m", "straight_0.3m",
+                                   "straight_2m", "captive_1m", "convoy_16_shared",
+                                   "convoy_16_separate"};
+    printf("USCGC Healy preset, RK4, dt %.2f s, %.0f s simulated a case (the convoys %.0f s)\n",
+           DT, seconds, conv_s);
+    for (int k = 0; k < 8; k++)
+        printf("  %-19s real-time factor %8.0f, %7.2f us per %s\n", names[k], rtf[k], us[k],
+               k >= 6 ? "ship-step" : "step");
+    double ratio = us[6] / us[7];
+    printf("  convoy: one shared field costs %.2f times 16 separate fields per ship-step\n", ratio);
+    printf("{");
+    for (int k = 0; k < 8; k++)
+        printf("\"rtf_%s\":%.0f,", names[k], rtf[k]);
+    printf("\"convoy_shared_over_separate\":%.3f,\"peak_rss_mib\":%.1f}\n", ratio, peak_rss_mib());
+    ihi_hull_destroy(hull);
+    return 0;
+}
