@@ -46,6 +46,7 @@ typedef struct ihi_bow_def {
     double stern_length;            ///< m, > 0 (0 means 0.20 L_wl): aft end of midbody to transom
     double stern_angle;             ///< waterline half-angle at the transom, rad, [0, pi/2); default 20 deg
     double transom_breadth_ratio;   ///< transom half-breadth / (B/2), [0, 1); default 0.6
+    double stern_slope;             ///< an icebreaking stern's slope from the horizontal at the transom, rad, [0, pi/2] (a double-acting ship's stern); along the stern run it is Lindqvist's normal angle of it, as on the bow; default 0 = the side slope (a vertical stern)
 } ihi_bow_def;
 
 /// Everything needed to create a hull. Fill with ihi_hull_def_init(), then

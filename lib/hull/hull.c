@@ -49,6 +49,7 @@ static const ihi__field hull_fields[] = {
     IHI__FIELD_IN(ihi_hull_def, bow.stern_length, 0.0, 1e3),
     IHI__FIELD(ihi_hull_def, bow.stern_angle),
     IHI__FIELD(ihi_hull_def, bow.transom_breadth_ratio),
+    IHI__FIELD(ihi_hull_def, bow.stern_slope),
     IHI__FIELD_IN(ihi_hull_def, node_spacing, 0.0, 100.0),
 };
 
@@ -177,6 +178,7 @@ static int32_t validate(const ihi_hull_def *d, ihi_hull_particulars *p, char *m,
         TRY(ihi__check_range(m, c, "bow.stern_angle", w->stern_angle, 0.0, 0.5 * IHI__PI, 0, 1));
         TRY(ihi__check_range(m, c, "bow.transom_breadth_ratio", w->transom_breadth_ratio, 0.0,
                              1.0, 0, 1));
+        TRY(ihi__check_range(m, c, "bow.stern_slope", w->stern_slope, 0.0, 0.5 * IHI__PI, 0, 0));
     } else if (d->waterline_kind == IHI_WATERLINE_OFFSETS) {
         const ihi_offsets_table *o = &d->offsets;
         if (!o->x || !o->half_breadth || !o->slope)

@@ -139,11 +139,15 @@ static int32_t build_parametric(const ihi_hull_def *def, double lwl, double ds, 
     double ks = ls * tan(b->stern_angle) / (hb - yt); /* >= 0; 0 is the smoothstep */
     double X[DENSE], Y[DENSE], S[DENSE];
 
+    /* an icebreaking stern: its slope at the transom, and along the stern run Lindqvist's normal
+     * angle of it (as on the bow); 0: the side slope */
+    const double sslope = b->stern_slope > 0.0 ? fmin(b->stern_slope, side) : side;
+    const double tstern = tan(sslope);
     /* transom: (x_aft, 0) -> (x_aft, yt) */
-    vl_push(half, x_aft, 0.0, side);
+    vl_push(half, x_aft, 0.0, sslope);
     if (yt > 0.0) {
-        X[0] = x_aft, Y[0] = 0.0, S[0] = side;
-        X[1] = x_aft, Y[1] = yt, S[1] = side;
+        X[0] = x_aft, Y[0] = 0.0, S[0] = sslope;
+        X[1] = x_aft, Y[1] = yt, S[1] = sslope;
         add_piece(half, X, Y, S, 2, ds);
     }
     /* stern run: y = yt + (hb - yt) f(1 - t), t from 0 at transom to 1 at midbody */
@@ -151,7 +155,14 @@ static int32_t build_parametric(const ihi_hull_def *def, double lwl, double ds, 
         double t = (double)i / (DENSE - 1);
         X[i] = x_aft + t * ls;
         Y[i] = yt + (hb - yt) * shape_f(1.0 - t, ks);
-        S[i] = side;
+        if (b->stern_slope > 0.0) {
+            double alpha = atan(fabs((hb - yt) * shape_df(1.0 - t, ks)) / ls);
+            double sa = sin(alpha);
+            double psi = sa > 0.0 ? atan(tstern / sa) : 0.5 * IHI__PI;
+            S[i] = psi < side ? psi : side;
+        } else {
+            S[i] = side;
+        }
     }
     add_piece(half, X, Y, S, DENSE, ds);
     /* parallel midbody */

@@ -47,6 +47,7 @@ static const field_row hull_fields[] = {
     FIELD(ihi_hull_def, bow.stern_length),
     FIELD(ihi_hull_def, bow.stern_angle),
     FIELD(ihi_hull_def, bow.transom_breadth_ratio),
+    FIELD(ihi_hull_def, bow.stern_slope),
     FIELD(ihi_hull_def, node_spacing),
 };
 

@@ -704,6 +704,49 @@ static void changes_since_a_version_bound_the_new_edges(void **state)
     ihi_hull_destroy(h);
 }
 
+/* Stern first: a fore-aft symmetric icebreaker (its stern shaped like its bow, with an
+ * icebreaking stern slope) meets the same breaking resistance going astern into ice as going
+ * ahead, within the statistics: the ice acts wherever an advancing panel meets it. Breaking only
+ * (buoyancy and clearing act at the bow). */
+static void stern_first_breaks_like_the_bow_when_shaped_like_it(void **state)
+{
+    (void)state;
+    ihi_hull_def hd;
+    ihi_hull_def_init(&hd);
+    hd.lpp = 100, hd.beam = 20, hd.draft_fore = hd.draft_aft = 7, hd.cb = 0.6, hd.cm = 0.95;
+    hd.cwp = 0.8, hd.node_spacing = 0.5;
+    hd.bow.stem_angle = deg(25), hd.bow.entrance_angle = deg(30);
+    hd.bow.parallel_midbody_length = 40, hd.bow.stern_length = 30;
+    hd.bow.stern_angle = deg(30), hd.bow.transom_breadth_ratio = 0.0, hd.bow.stern_slope = deg(25);
+    double mean[2] = {0.0, 0.0}, ci[2] = {0.0, 0.0};
+    enum { SEEDS = 4 };
+    ihi_hull *h = NULL;
+    ASSERT_OK(ihi_hull_create(&hd, &h));
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    for (int dir = 0; dir < 2; dir++)
+        for (int k = 1; k <= SEEDS; k++) {
+            ihi_ice_field_def fd;
+            ice_def(&fd, 0.8);
+            fd.seed = (uint64_t)k, fd.params.buoyancy = 0, fd.params.clearing = 0;
+            fd.extent = IHI_ICE_HALF_PLANE;
+            fd.edge_x = dir ? p.x_aft - 1.0 : p.x_fwd + 1.0, fd.edge_nx = dir ? -1.0 : 1.0;
+            ihi_ice_field *f = field_from(&fd);
+            ihi_captive_def cd;
+            ihi_captive_def_init(&cd, IHI_CAPTIVE_STRAIGHT);
+            cd.speed = dir ? -2.0 : 2.0, cd.window_start = 60.0, cd.duration = 160.0, cd.dt = 0.02;
+            ihi_captive_result r = {.struct_size = sizeof r};
+            ASSERT_OK(ihi_captive_run(h, f, &cd, &r));
+            assert_true(r.breaks > 50);
+            mean[dir] += r.mean[0] / SEEDS, ci[dir] += r.ci95[0] / SEEDS;
+            ihi_ice_field_destroy(f);
+        }
+    assert_true(mean[0] < -2e5 && mean[1] > 2e5); /* resisting either way */
+    /* equal and opposite within the runs' uncertainty */
+    assert_true(fabs(mean[0] + mean[1]) < sqrt(ci[0] * ci[0] + ci[1] * ci[1]));
+    ihi_hull_destroy(h);
+}
+
 static void buoyancy_reproduces_lindqvist_submersion(void **state)
 {
     (void)state;
@@ -877,6 +920,7 @@ int main(void)
         cmocka_unit_test(strength_in_kpa_is_refused),
         cmocka_unit_test(polylines_follow_the_edge_with_the_ice_on_one_side),
         cmocka_unit_test(changes_since_a_version_bound_the_new_edges),
+        cmocka_unit_test(stern_first_breaks_like_the_bow_when_shaped_like_it),
         cmocka_unit_test(buoyancy_by_panel_on_a_box_bow),
         cmocka_unit_test(determinism_and_variation),
         cmocka_unit_test(field_def_validation),
