@@ -19,6 +19,10 @@
     <elf-symbol name='ihi_hull_get_waterline' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_hull_waterline_count' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_characteristic_length' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ice_edges_destroy' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ice_edges_info' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ice_edges_polyline' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ice_field_changes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_clear_hull' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_commit' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_create' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -27,6 +31,7 @@
     <elf-symbol name='ihi_ice_field_destroy' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_distance' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_get_edges' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ice_field_get_polylines' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_get_stats' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_last_error' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_query' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -47,6 +52,7 @@
     <elf-symbol name='ihi_ship_def_init' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_destroy' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_get_hydro' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ship_get_last_forces' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_get_state' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_last_error' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_query_forces' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -65,110 +71,110 @@
     <elf-symbol name='ihi_version_number' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_version_string' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
   </elf-function-symbols>
-  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <type-decl name='long long int' size-in-bits='64' id='type-id-1'/>
-    <class-decl name='ihi_captive_def' size-in-bits='1216' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='269' column='1' id='type-id-2'>
+    <class-decl name='ihi_captive_def' size-in-bits='1216' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='314' column='1' id='type-id-2'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='270' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='315' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='271' column='1'/>
+        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='316' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='272' column='1'/>
+        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='317' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='273' column='1'/>
+        <var-decl name='amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='318' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='yaw_amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='274' column='1'/>
+        <var-decl name='yaw_amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='319' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='period' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='275' column='1'/>
+        <var-decl name='period' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='320' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='276' column='1'/>
+        <var-decl name='radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='321' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='277' column='1'/>
+        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='322' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='277' column='1'/>
+        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='322' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='psi0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='277' column='1'/>
+        <var-decl name='psi0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='322' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='278' column='1'/>
+        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='323' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='duration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='279' column='1'/>
+        <var-decl name='duration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='324' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='window_start' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='280' column='1'/>
+        <var-decl name='window_start' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='325' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='series_t' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='281' column='1'/>
+        <var-decl name='series_t' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='326' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='series_a' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='282' column='1'/>
+        <var-decl name='series_a' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='327' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='series_b' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='282' column='1'/>
+        <var-decl name='series_b' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='327' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='series_c' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='282' column='1'/>
+        <var-decl name='series_c' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='327' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='series_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='283' column='1'/>
+        <var-decl name='series_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='328' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='record' type-id='type-id-7' visibility='default' filepath='/work/main/include/ihi/ice.h' line='284' column='1'/>
+        <var-decl name='record' type-id='type-id-7' visibility='default' filepath='/work/main/include/ihi/ice.h' line='329' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='record_capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='285' column='1'/>
+        <var-decl name='record_capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='330' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_captive_result' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='288' column='1' id='type-id-8'>
+    <class-decl name='ihi_captive_result' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='333' column='1' id='type-id-8'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='289' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='334' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='290' column='1'/>
+        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='335' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='recorded' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='290' column='1'/>
+        <var-decl name='recorded' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='335' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='96'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='290' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='335' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='mean' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='291' column='1'/>
+        <var-decl name='mean' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='336' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='peak' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='292' column='1'/>
+        <var-decl name='peak' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='337' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='mean_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='293' column='1'/>
+        <var-decl name='mean_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='338' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='mean_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='293' column='1'/>
+        <var-decl name='mean_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='338' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='mean_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='293' column='1'/>
+        <var-decl name='mean_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='338' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='std' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='294' column='1'/>
+        <var-decl name='std' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='339' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='ci95' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='295' column='1'/>
+        <var-decl name='ci95' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='340' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='batches' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='296' column='1'/>
+        <var-decl name='batches' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='341' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_captive_def' type-id='type-id-2' filepath='/work/main/include/ihi/ice.h' line='286' column='1' id='type-id-10'/>
-    <typedef-decl name='ihi_captive_result' type-id='type-id-8' filepath='/work/main/include/ihi/ice.h' line='297' column='1' id='type-id-11'/>
+    <typedef-decl name='ihi_captive_def' type-id='type-id-2' filepath='/work/main/include/ihi/ice.h' line='331' column='1' id='type-id-10'/>
+    <typedef-decl name='ihi_captive_result' type-id='type-id-8' filepath='/work/main/include/ihi/ice.h' line='342' column='1' id='type-id-11'/>
     <qualified-type-def type-id='type-id-10' const='yes' id='type-id-12'/>
     <pointer-type-def type-id='type-id-12' size-in-bits='64' id='type-id-13'/>
     <pointer-type-def type-id='type-id-10' size-in-bits='64' id='type-id-14'/>
@@ -290,7 +296,7 @@
       <parameter type-id='type-id-7'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_commit' filepath='/work/main/lib/ice_forces/ice_internal.h' line='280' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_commit' filepath='/work/main/lib/ice_forces/ice_internal.h' line='283' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-27'/>
@@ -298,7 +304,7 @@
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <function-decl name='floor' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='165' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -322,7 +328,7 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <type-decl name='char' size-in-bits='8' id='type-id-31'/>
     <type-decl name='int' size-in-bits='32' id='type-id-17'/>
     <class-decl name='__va_list_tag' size-in-bits='192' is-struct='yes' visibility='default' id='type-id-32'>
@@ -393,7 +399,7 @@
       <parameter type-id='type-id-23'/>
       <return type-id='type-id-18'/>
     </function-decl>
-    <function-decl name='ihi_status_string' filepath='/work/main/include/ihi/common.h' line='75' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi_status_string' filepath='/work/main/include/ihi/common.h' line='90' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-4'/>
       <return type-id='type-id-23'/>
     </function-decl>
@@ -401,13 +407,13 @@
       <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <function-decl name='ihi_status_name' mangled-name='ihi_status_name' filepath='/work/main/lib/core/status.c' line='17' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_status_name'>
       <parameter type-id='type-id-4' name='status' filepath='/work/main/lib/core/status.c' line='17' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <typedef-decl name='__uint32_t' type-id='type-id-33' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='42' column='1' id='type-id-39'/>
     <typedef-decl name='uint32_t' type-id='type-id-39' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='26' column='1' id='type-id-3'/>
     <function-decl name='ihi_version_number' mangled-name='ihi_version_number' filepath='/work/main/lib/core/version.c' line='5' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_version_number'>
@@ -417,7 +423,7 @@
       <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <type-decl name='double' size-in-bits='64' id='type-id-5'/>
     <class-decl name='ihi__field' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='103' column='1' id='type-id-40'>
       <data-member access='public' layout-offset-in-bits='0'>
@@ -456,15 +462,15 @@
         <var-decl name='stem_slope' type-id='type-id-5' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='14' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_allocator' size-in-bits='128' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/common.h' line='106' column='1' id='type-id-42'>
+    <class-decl name='ihi_allocator' size-in-bits='128' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/common.h' line='121' column='1' id='type-id-42'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='realloc_fn' type-id='type-id-43' visibility='default' filepath='/work/main/include/ihi/common.h' line='107' column='1'/>
+        <var-decl name='realloc_fn' type-id='type-id-43' visibility='default' filepath='/work/main/include/ihi/common.h' line='122' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/common.h' line='108' column='1'/>
+        <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/common.h' line='123' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_bow_def' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='41' column='1' id='type-id-44'>
+    <class-decl name='ihi_bow_def' size-in-bits='512' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='41' column='1' id='type-id-44'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='42' column='1'/>
       </data-member>
@@ -486,203 +492,206 @@
       <data-member access='public' layout-offset-in-bits='384'>
         <var-decl name='transom_breadth_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='48' column='1'/>
       </data-member>
+      <data-member access='public' layout-offset-in-bits='448'>
+        <var-decl name='stern_slope' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='49' column='1'/>
+      </data-member>
     </class-decl>
-    <class-decl name='ihi_hull' size-in-bits='4608' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='17' column='1' id='type-id-45'>
+    <class-decl name='ihi_hull' size-in-bits='4672' is-struct='yes' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='17' column='1' id='type-id-45'>
       <data-member access='public' layout-offset-in-bits='64'>
         <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='19' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
         <var-decl name='def' type-id='type-id-47' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='20' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='2496'>
+      <data-member access='public' layout-offset-in-bits='2560'>
         <var-decl name='part' type-id='type-id-48' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='21' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='4416'>
+      <data-member access='public' layout-offset-in-bits='4480'>
         <var-decl name='nodes' type-id='type-id-49' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='22' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='4480'>
+      <data-member access='public' layout-offset-in-bits='4544'>
         <var-decl name='n_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='23' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='4544'>
+      <data-member access='public' layout-offset-in-bits='4608'>
         <var-decl name='trig' type-id='type-id-50' visibility='default' filepath='/work/main/lib/hull/hull_internal.h' line='24' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_hull_def' size-in-bits='2304' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='54' column='1' id='type-id-51'>
+    <class-decl name='ihi_hull_def' size-in-bits='2368' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='55' column='1' id='type-id-51'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/hull.h' line='55' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/hull.h' line='56' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/hull.h' line='56' column='1'/>
+        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/hull.h' line='57' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='lpp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='57' column='1'/>
+        <var-decl name='lpp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='58' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='lwl' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='58' column='1'/>
+        <var-decl name='lwl' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='59' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='beam' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='59' column='1'/>
+        <var-decl name='beam' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='60' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='draft_fore' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='60' column='1'/>
+        <var-decl name='draft_fore' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='61' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='draft_aft' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='61' column='1'/>
+        <var-decl name='draft_aft' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='depth' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='62' column='1'/>
+        <var-decl name='depth' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='displacement_volume' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='63' column='1'/>
+        <var-decl name='displacement_volume' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='cb' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='64' column='1'/>
+        <var-decl name='cb' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='65' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='cm' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='65' column='1'/>
+        <var-decl name='cm' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='66' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='cwp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='66' column='1'/>
+        <var-decl name='cwp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='67' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='lcb' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='67' column='1'/>
+        <var-decl name='lcb' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='xg' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='68' column='1'/>
+        <var-decl name='xg' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='69' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='kzz' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='69' column='1'/>
+        <var-decl name='kzz' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='70' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='wetted_surface' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='70' column='1'/>
+        <var-decl name='wetted_surface' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='71' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='bulb_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='71' column='1'/>
+        <var-decl name='bulb_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='72' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='bulb_centre_height' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='72' column='1'/>
+        <var-decl name='bulb_centre_height' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='73' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='transom_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='73' column='1'/>
+        <var-decl name='transom_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='74' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='stern_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='74' column='1'/>
+        <var-decl name='stern_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='75' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='half_entrance_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='75' column='1'/>
+        <var-decl name='half_entrance_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='76' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='water_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='76' column='1'/>
+        <var-decl name='water_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='77' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='waterline_kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='77' column='1'/>
+        <var-decl name='waterline_kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='78' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='bow' type-id='type-id-52' visibility='default' filepath='/work/main/include/ihi/hull.h' line='78' column='1'/>
+        <var-decl name='bow' type-id='type-id-52' visibility='default' filepath='/work/main/include/ihi/hull.h' line='79' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='offsets' type-id='type-id-53' visibility='default' filepath='/work/main/include/ihi/hull.h' line='79' column='1'/>
+      <data-member access='public' layout-offset-in-bits='2048'>
+        <var-decl name='offsets' type-id='type-id-53' visibility='default' filepath='/work/main/include/ihi/hull.h' line='80' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='2240'>
-        <var-decl name='node_spacing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='80' column='1'/>
+      <data-member access='public' layout-offset-in-bits='2304'>
+        <var-decl name='node_spacing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='81' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_hull_particulars' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='95' column='1' id='type-id-54'>
+    <class-decl name='ihi_hull_particulars' size-in-bits='1920' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='96' column='1' id='type-id-54'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/hull.h' line='96' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/hull.h' line='97' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='lpp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='97' column='1'/>
+        <var-decl name='lpp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='98' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='lwl' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='97' column='1'/>
+        <var-decl name='lwl' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='98' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='beam' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='97' column='1'/>
+        <var-decl name='beam' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='98' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='draft_fore' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='98' column='1'/>
+        <var-decl name='draft_fore' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='draft_aft' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='98' column='1'/>
+        <var-decl name='draft_aft' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='draft_mean' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='99' column='1'/>
+        <var-decl name='draft_mean' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='displacement_volume' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='100' column='1'/>
+        <var-decl name='displacement_volume' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='mass' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='101' column='1'/>
+        <var-decl name='mass' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='102' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='cb' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='102' column='1'/>
+        <var-decl name='cb' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='cm' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='102' column='1'/>
+        <var-decl name='cm' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='cwp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='102' column='1'/>
+        <var-decl name='cwp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='cp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='102' column='1'/>
+        <var-decl name='cp' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='lcb' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='103' column='1'/>
+        <var-decl name='lcb' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='104' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='xg' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='104' column='1'/>
+        <var-decl name='xg' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='105' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='kzz' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='105' column='1'/>
+        <var-decl name='kzz' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='106' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='izz' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='106' column='1'/>
+        <var-decl name='izz' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='wetted_surface' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='107' column='1'/>
+        <var-decl name='wetted_surface' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='108' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='half_entrance_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='108' column='1'/>
+        <var-decl name='half_entrance_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='109' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='bow_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='109' column='1'/>
+        <var-decl name='bow_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='110' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='parallel_midbody_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='110' column='1'/>
+        <var-decl name='parallel_midbody_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='111' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='stern_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='111' column='1'/>
+        <var-decl name='stern_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='112' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='waterline_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='112' column='1'/>
+        <var-decl name='waterline_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='113' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='x_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='113' column='1'/>
+        <var-decl name='x_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='114' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='x_aft' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='113' column='1'/>
+        <var-decl name='x_aft' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='114' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1600'>
-        <var-decl name='stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='114' column='1'/>
+        <var-decl name='stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='115' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='node_spacing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='115' column='1'/>
+        <var-decl name='node_spacing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='116' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='node_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='116' column='1'/>
+        <var-decl name='node_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='117' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1760'>
-        <var-decl name='wetted_surface_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='117' column='1'/>
+        <var-decl name='wetted_surface_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='118' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='cm_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='118' column='1'/>
+        <var-decl name='cm_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='119' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1824'>
-        <var-decl name='cwp_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='119' column='1'/>
+        <var-decl name='cwp_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='120' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='entrance_angle_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='120' column='1'/>
+        <var-decl name='entrance_angle_estimated' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='121' column='1'/>
       </data-member>
     </class-decl>
     <class-decl name='ihi_offsets_table' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='30' column='1' id='type-id-55'>
@@ -699,41 +708,41 @@
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/hull.h' line='34' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_waterline_node' size-in-bits='512' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='86' column='1' id='type-id-56'>
+    <class-decl name='ihi_waterline_node' size-in-bits='512' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/hull.h' line='87' column='1' id='type-id-56'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='87' column='1'/>
+        <var-decl name='x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='88' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='y' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='87' column='1'/>
+        <var-decl name='y' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='88' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='nx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='88' column='1'/>
+        <var-decl name='nx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='ny' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='88' column='1'/>
+        <var-decl name='ny' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='tx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='89' column='1'/>
+        <var-decl name='tx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='ty' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='89' column='1'/>
+        <var-decl name='ty' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='90' column='1'/>
+        <var-decl name='length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='91' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='slope' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='91' column='1'/>
+        <var-decl name='slope' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/hull.h' line='92' column='1'/>
       </data-member>
     </class-decl>
     <typedef-decl name='ihi__field' type-id='type-id-40' filepath='/work/main/lib/core/core.h' line='107' column='1' id='type-id-57'/>
     <typedef-decl name='ihi__wl_info' type-id='type-id-41' filepath='/work/main/lib/hull/hull_internal.h' line='15' column='1' id='type-id-58'/>
-    <typedef-decl name='ihi_allocator' type-id='type-id-42' filepath='/work/main/include/ihi/common.h' line='109' column='1' id='type-id-46'/>
-    <typedef-decl name='ihi_bow_def' type-id='type-id-44' filepath='/work/main/include/ihi/hull.h' line='49' column='1' id='type-id-52'/>
+    <typedef-decl name='ihi_allocator' type-id='type-id-42' filepath='/work/main/include/ihi/common.h' line='124' column='1' id='type-id-46'/>
+    <typedef-decl name='ihi_bow_def' type-id='type-id-44' filepath='/work/main/include/ihi/hull.h' line='50' column='1' id='type-id-52'/>
     <typedef-decl name='ihi_hull' type-id='type-id-45' filepath='/work/main/include/ihi/hull.h' line='20' column='1' id='type-id-59'/>
-    <typedef-decl name='ihi_hull_def' type-id='type-id-51' filepath='/work/main/include/ihi/hull.h' line='81' column='1' id='type-id-47'/>
-    <typedef-decl name='ihi_hull_particulars' type-id='type-id-54' filepath='/work/main/include/ihi/hull.h' line='121' column='1' id='type-id-48'/>
+    <typedef-decl name='ihi_hull_def' type-id='type-id-51' filepath='/work/main/include/ihi/hull.h' line='82' column='1' id='type-id-47'/>
+    <typedef-decl name='ihi_hull_particulars' type-id='type-id-54' filepath='/work/main/include/ihi/hull.h' line='122' column='1' id='type-id-48'/>
     <typedef-decl name='ihi_offsets_table' type-id='type-id-55' filepath='/work/main/include/ihi/hull.h' line='35' column='1' id='type-id-53'/>
-    <typedef-decl name='ihi_waterline_node' type-id='type-id-56' filepath='/work/main/include/ihi/hull.h' line='92' column='1' id='type-id-60'/>
+    <typedef-decl name='ihi_waterline_node' type-id='type-id-56' filepath='/work/main/include/ihi/hull.h' line='93' column='1' id='type-id-60'/>
     <qualified-type-def type-id='type-id-5' const='yes' id='type-id-61'/>
     <pointer-type-def type-id='type-id-61' size-in-bits='64' id='type-id-6'/>
     <qualified-type-def type-id='type-id-57' const='yes' id='type-id-62'/>
@@ -754,6 +763,11 @@
     <pointer-type-def type-id='type-id-49' size-in-bits='64' id='type-id-71'/>
     <pointer-type-def type-id='type-id-4' size-in-bits='64' id='type-id-72'/>
     <pointer-type-def type-id='type-id-73' size-in-bits='64' id='type-id-43'/>
+    <function-decl name='atan2' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='59' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <return type-id='type-id-5'/>
+    </function-decl>
     <function-decl name='tan' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='66' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -790,35 +804,35 @@
       <parameter type-id='type-id-69' name='def' filepath='/work/main/lib/hull/hull.c' line='9' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_hull_def_check' mangled-name='ihi_hull_def_check' filepath='/work/main/lib/hull/hull.c' line='304' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_def_check'>
-      <parameter type-id='type-id-66' name='def' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
-      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/hull/hull.c' line='304' column='1'/>
+    <function-decl name='ihi_hull_def_check' mangled-name='ihi_hull_def_check' filepath='/work/main/lib/hull/hull.c' line='367' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_def_check'>
+      <parameter type-id='type-id-66' name='def' filepath='/work/main/lib/hull/hull.c' line='367' column='1'/>
+      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/hull/hull.c' line='367' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/hull/hull.c' line='367' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_hull_create' mangled-name='ihi_hull_create' filepath='/work/main/lib/hull/hull.c' line='312' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_create'>
-      <parameter type-id='type-id-66' name='def' filepath='/work/main/lib/hull/hull.c' line='312' column='1'/>
-      <parameter type-id='type-id-68' name='out' filepath='/work/main/lib/hull/hull.c' line='312' column='1'/>
+    <function-decl name='ihi_hull_create' mangled-name='ihi_hull_create' filepath='/work/main/lib/hull/hull.c' line='375' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_create'>
+      <parameter type-id='type-id-66' name='def' filepath='/work/main/lib/hull/hull.c' line='375' column='1'/>
+      <parameter type-id='type-id-68' name='out' filepath='/work/main/lib/hull/hull.c' line='375' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_hull_destroy' mangled-name='ihi_hull_destroy' filepath='/work/main/lib/hull/hull.c' line='390' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_destroy'>
-      <parameter type-id='type-id-25' name='hull' filepath='/work/main/lib/hull/hull.c' line='390' column='1'/>
+    <function-decl name='ihi_hull_destroy' mangled-name='ihi_hull_destroy' filepath='/work/main/lib/hull/hull.c' line='453' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_destroy'>
+      <parameter type-id='type-id-25' name='hull' filepath='/work/main/lib/hull/hull.c' line='453' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_hull_get_particulars' mangled-name='ihi_hull_get_particulars' filepath='/work/main/lib/hull/hull.c' line='392' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_particulars'>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='392' column='1'/>
-      <parameter type-id='type-id-70' name='out' filepath='/work/main/lib/hull/hull.c' line='392' column='1'/>
+    <function-decl name='ihi_hull_get_particulars' mangled-name='ihi_hull_get_particulars' filepath='/work/main/lib/hull/hull.c' line='455' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_particulars'>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='455' column='1'/>
+      <parameter type-id='type-id-70' name='out' filepath='/work/main/lib/hull/hull.c' line='455' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_hull_waterline_count' mangled-name='ihi_hull_waterline_count' filepath='/work/main/lib/hull/hull.c' line='408' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_waterline_count'>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='408' column='1'/>
+    <function-decl name='ihi_hull_waterline_count' mangled-name='ihi_hull_waterline_count' filepath='/work/main/lib/hull/hull.c' line='471' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_waterline_count'>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='471' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_hull_get_waterline' mangled-name='ihi_hull_get_waterline' filepath='/work/main/lib/hull/hull.c' line='436' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_waterline'>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
-      <parameter type-id='type-id-49' name='nodes' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/hull/hull.c' line='436' column='1'/>
-      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/hull/hull.c' line='437' column='1'/>
+    <function-decl name='ihi_hull_get_waterline' mangled-name='ihi_hull_get_waterline' filepath='/work/main/lib/hull/hull.c' line='499' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_hull_get_waterline'>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/hull/hull.c' line='499' column='1'/>
+      <parameter type-id='type-id-49' name='nodes' filepath='/work/main/lib/hull/hull.c' line='499' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/hull/hull.c' line='499' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/hull/hull.c' line='500' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__waterline_build' filepath='/work/main/lib/hull/hull_internal.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -841,7 +855,7 @@
       <return type-id='type-id-16'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <function-decl name='atan' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -852,7 +866,7 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <class-decl name='ihi_hydro_def' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='31' column='1' id='type-id-74'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='dimensional' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='32' column='1'/>
@@ -941,7 +955,7 @@
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <qualified-type-def type-id='type-id-77' const='yes' id='type-id-78'/>
     <pointer-type-def type-id='type-id-78' size-in-bits='64' id='type-id-79'/>
     <pointer-type-def type-id='type-id-80' size-in-bits='64' id='type-id-81'/>
@@ -967,15 +981,15 @@
       <parameter type-id='type-id-83'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='289' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_buoyancy_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='292' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_bottom_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='290' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_bottom_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='293' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy_panels' filepath='/work/main/lib/ice_forces/ice_internal.h' line='295' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_buoyancy_panels' filepath='/work/main/lib/ice_forces/ice_internal.h' line='298' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-27'/>
@@ -985,24 +999,24 @@
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_sample_areas' filepath='/work/main/lib/ice_forces/ice_internal.h' line='299' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_sample_areas' filepath='/work/main/lib/ice_forces/ice_internal.h' line='302' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_sample_weights' filepath='/work/main/lib/ice_forces/ice_internal.h' line='305' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_sample_weights' filepath='/work/main/lib/ice_forces/ice_internal.h' line='308' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_clearing_cos2' filepath='/work/main/lib/ice_forces/ice_internal.h' line='307' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_clearing_cos2' filepath='/work/main/lib/ice_forces/ice_internal.h' line='310' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy' filepath='/work/main/lib/ice_forces/ice_internal.h' line='308' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_buoyancy' filepath='/work/main/lib/ice_forces/ice_internal.h' line='311' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-27'/>
@@ -1012,7 +1026,7 @@
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_clearing' filepath='/work/main/lib/ice_forces/ice_internal.h' line='310' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_clearing' filepath='/work/main/lib/ice_forces/ice_internal.h' line='313' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-27'/>
@@ -1023,18 +1037,18 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <qualified-type-def type-id='type-id-60' const='yes' id='type-id-84'/>
     <pointer-type-def type-id='type-id-84' size-in-bits='64' id='type-id-85'/>
     <qualified-type-def type-id='type-id-4' const='yes' id='type-id-86'/>
     <pointer-type-def type-id='type-id-86' size-in-bits='64' id='type-id-87'/>
-    <function-decl name='ihi__ice_thickness' filepath='/work/main/lib/ice_forces/ice_internal.h' line='282' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_thickness' filepath='/work/main/lib/ice_forces/ice_internal.h' line='285' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__block_extremes' filepath='/work/main/lib/ice_forces/ice_internal.h' line='301' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__block_extremes' filepath='/work/main/lib/ice_forces/ice_internal.h' line='304' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-85'/>
       <parameter type-id='type-id-87'/>
       <parameter type-id='type-id-4'/>
@@ -1042,12 +1056,108 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <class-decl name='ihi__lookup' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='62' column='1' id='type-id-88'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/edges.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <class-decl name='ihi_ice_edges' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='9' column='1' id='type-id-88'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='work' type-id='type-id-89' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='63' column='1'/>
+        <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='10' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='128'>
+        <var-decl name='version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='11' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='160'>
+        <var-decl name='npoly' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='12' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='192'>
+        <var-decl name='npts' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='12' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='256'>
+        <var-decl name='xy' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='13' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='320'>
+        <var-decl name='first' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='14' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='384'>
+        <var-decl name='closed' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='15' column='1'/>
+      </data-member>
+    </class-decl>
+    <typedef-decl name='ihi__segment_fn' type-id='type-id-89' filepath='/work/main/lib/channel_geometry/channel.h' line='96' column='1' id='type-id-90'/>
+    <typedef-decl name='ihi_ice_edges' type-id='type-id-88' filepath='/work/main/include/ihi/ice.h' line='236' column='1' id='type-id-91'/>
+    <pointer-type-def type-id='type-id-6' size-in-bits='64' id='type-id-92'/>
+    <qualified-type-def type-id='type-id-91' const='yes' id='type-id-93'/>
+    <pointer-type-def type-id='type-id-93' size-in-bits='64' id='type-id-94'/>
+    <pointer-type-def type-id='type-id-91' size-in-bits='64' id='type-id-95'/>
+    <pointer-type-def type-id='type-id-95' size-in-bits='64' id='type-id-96'/>
+    <pointer-type-def type-id='type-id-97' size-in-bits='64' id='type-id-89'/>
+    <function-decl name='ihi__channel_contour' filepath='/work/main/lib/channel_geometry/channel.h' line='98' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-82'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-90'/>
+      <parameter type-id='type-id-16'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi_ice_field_get_polylines' mangled-name='ihi_ice_field_get_polylines' filepath='/work/main/lib/ice_forces/edges.c' line='171' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_polylines'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/edges.c' line='171' column='1'/>
+      <parameter type-id='type-id-5' name='x_min' filepath='/work/main/lib/ice_forces/edges.c' line='171' column='1'/>
+      <parameter type-id='type-id-5' name='y_min' filepath='/work/main/lib/ice_forces/edges.c' line='171' column='1'/>
+      <parameter type-id='type-id-5' name='x_max' filepath='/work/main/lib/ice_forces/edges.c' line='172' column='1'/>
+      <parameter type-id='type-id-5' name='y_max' filepath='/work/main/lib/ice_forces/edges.c' line='172' column='1'/>
+      <parameter type-id='type-id-96' name='out' filepath='/work/main/lib/ice_forces/edges.c' line='172' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ice_edges_destroy' mangled-name='ihi_ice_edges_destroy' filepath='/work/main/lib/ice_forces/edges.c' line='189' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_edges_destroy'>
+      <parameter type-id='type-id-95' name='e' filepath='/work/main/lib/ice_forces/edges.c' line='189' column='1'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi_ice_edges_info' mangled-name='ihi_ice_edges_info' filepath='/work/main/lib/ice_forces/edges.c' line='191' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_edges_info'>
+      <parameter type-id='type-id-94' name='e' filepath='/work/main/lib/ice_forces/edges.c' line='191' column='1'/>
+      <parameter type-id='type-id-72' name='polylines' filepath='/work/main/lib/ice_forces/edges.c' line='191' column='1'/>
+      <parameter type-id='type-id-72' name='points' filepath='/work/main/lib/ice_forces/edges.c' line='191' column='1'/>
+      <parameter type-id='type-id-98' name='version' filepath='/work/main/lib/ice_forces/edges.c' line='192' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ice_edges_polyline' mangled-name='ihi_ice_edges_polyline' filepath='/work/main/lib/ice_forces/edges.c' line='206' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_edges_polyline'>
+      <parameter type-id='type-id-94' name='e' filepath='/work/main/lib/ice_forces/edges.c' line='206' column='1'/>
+      <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/ice_forces/edges.c' line='206' column='1'/>
+      <parameter type-id='type-id-92' name='xy' filepath='/work/main/lib/ice_forces/edges.c' line='206' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/edges.c' line='207' column='1'/>
+      <parameter type-id='type-id-72' name='closed' filepath='/work/main/lib/ice_forces/edges.c' line='207' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ice_field_changes' mangled-name='ihi_ice_field_changes' filepath='/work/main/lib/ice_forces/edges.c' line='260' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_changes'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/edges.c' line='260' column='1'/>
+      <parameter type-id='type-id-3' name='since' filepath='/work/main/lib/ice_forces/edges.c' line='260' column='1'/>
+      <parameter type-id='type-id-50' name='boxes' filepath='/work/main/lib/ice_forces/edges.c' line='260' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/edges.c' line='261' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/edges.c' line='261' column='1'/>
+      <parameter type-id='type-id-98' name='version' filepath='/work/main/lib/ice_forces/edges.c' line='261' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__ice_check_box' filepath='/work/main/lib/ice_forces/ice_internal.h' line='280' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-type size-in-bits='64' id='type-id-97'>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-6'/>
+      <parameter type-id='type-id-6'/>
+      <parameter type-id='type-id-99'/>
+      <parameter type-id='type-id-99'/>
+      <return type-id='type-id-19'/>
+    </function-type>
+  </abi-instr>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <class-decl name='ihi__lookup' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='62' column='1' id='type-id-100'>
+      <data-member access='public' layout-offset-in-bits='0'>
+        <var-decl name='work' type-id='type-id-101' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
         <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
@@ -1059,118 +1169,118 @@
         <var-decl name='has' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='t' type-id='type-id-90' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1'/>
+        <var-decl name='t' type-id='type-id-102' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_clear_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='194' column='1' id='type-id-91'>
+    <class-decl name='ihi_ice_clear_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='198' column='1' id='type-id-103'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='195' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='199' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='embedded_panels' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='196' column='1'/>
+        <var-decl name='embedded_panels' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='200' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='197' column='1'/>
+        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='201' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='boxes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='198' column='1'/>
+        <var-decl name='boxes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='202' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field_stats' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='157' column='1' id='type-id-92'>
+    <class-decl name='ihi_ice_field_stats' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='159' column='1' id='type-id-104'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='158' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='160' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='bytes' type-id='type-id-89' visibility='default' filepath='/work/main/include/ihi/ice.h' line='159' column='1'/>
+        <var-decl name='bytes' type-id='type-id-101' visibility='default' filepath='/work/main/include/ihi/ice.h' line='161' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='160' column='1'/>
+        <var-decl name='tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='162' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='160'>
-        <var-decl name='broken_tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='161' column='1'/>
+        <var-decl name='broken_tiles' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='163' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='162' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='164' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='224'>
-        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='163' column='1'/>
+        <var-decl name='commits' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='165' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='164' column='1'/>
+        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='166' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='characteristic_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='165' column='1'/>
+        <var-decl name='characteristic_length' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='167' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_node' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='116' column='1' id='type-id-93'>
+    <class-decl name='ihi_ice_node' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='118' column='1' id='type-id-105'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='117' column='1'/>
+        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='119' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='117' column='1'/>
+        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='119' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='contact' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='118' column='1'/>
+        <var-decl name='contact' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='120' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='160'>
-        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='119' column='1'/>
+        <var-decl name='zone' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='121' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='broken' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='120' column='1'/>
+        <var-decl name='broken' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='122' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='224'>
-        <var-decl name='reserved' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='121' column='1'/>
+        <var-decl name='reserved' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='123' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='122' column='1'/>
+        <var-decl name='penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='124' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='123' column='1'/>
+        <var-decl name='area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='125' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='124' column='1'/>
+        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='126' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='vertical' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='125' column='1'/>
+        <var-decl name='vertical' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='127' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='capacity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='126' column='1'/>
+        <var-decl name='capacity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='128' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='127' column='1'/>
+        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='129' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='timespec' size-in-bits='128' is-struct='yes' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='11' column='1' id='type-id-94'>
+    <class-decl name='timespec' size-in-bits='128' is-struct='yes' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='11' column='1' id='type-id-106'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='tv_sec' type-id='type-id-95' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='16' column='1'/>
+        <var-decl name='tv_sec' type-id='type-id-107' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='16' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='tv_nsec' type-id='type-id-96' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='21' column='1'/>
+        <var-decl name='tv_nsec' type-id='type-id-108' visibility='default' filepath='/usr/include/x86_64-linux-gnu/bits/types/struct_timespec.h' line='21' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='__syscall_slong_t' type-id='type-id-97' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='197' column='1' id='type-id-96'/>
-    <typedef-decl name='__time_t' type-id='type-id-97' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='160' column='1' id='type-id-95'/>
-    <typedef-decl name='ihi__lookup' type-id='type-id-88' filepath='/work/main/lib/channel_geometry/channel.h' line='66' column='1' id='type-id-98'/>
-    <typedef-decl name='ihi__sd_fn' type-id='type-id-99' filepath='/work/main/lib/channel_geometry/channel.h' line='46' column='1' id='type-id-100'/>
-    <typedef-decl name='ihi_ice_clear_result' type-id='type-id-91' filepath='/work/main/include/ihi/ice.h' line='199' column='1' id='type-id-101'/>
-    <typedef-decl name='ihi_ice_field_stats' type-id='type-id-92' filepath='/work/main/include/ihi/ice.h' line='166' column='1' id='type-id-102'/>
-    <typedef-decl name='ihi_ice_node' type-id='type-id-93' filepath='/work/main/include/ihi/ice.h' line='128' column='1' id='type-id-103'/>
-    <qualified-type-def type-id='type-id-104' const='yes' id='type-id-105'/>
-    <pointer-type-def type-id='type-id-105' size-in-bits='64' id='type-id-82'/>
-    <qualified-type-def type-id='type-id-106' const='yes' id='type-id-107'/>
-    <pointer-type-def type-id='type-id-107' size-in-bits='64' id='type-id-90'/>
-    <qualified-type-def type-id='type-id-108' const='yes' id='type-id-109'/>
-    <pointer-type-def type-id='type-id-109' size-in-bits='64' id='type-id-110'/>
-    <pointer-type-def type-id='type-id-104' size-in-bits='64' id='type-id-111'/>
-    <pointer-type-def type-id='type-id-98' size-in-bits='64' id='type-id-83'/>
-    <pointer-type-def type-id='type-id-101' size-in-bits='64' id='type-id-112'/>
-    <pointer-type-def type-id='type-id-21' size-in-bits='64' id='type-id-113'/>
-    <pointer-type-def type-id='type-id-108' size-in-bits='64' id='type-id-114'/>
-    <pointer-type-def type-id='type-id-102' size-in-bits='64' id='type-id-115'/>
-    <pointer-type-def type-id='type-id-103' size-in-bits='64' id='type-id-116'/>
-    <pointer-type-def type-id='type-id-94' size-in-bits='64' id='type-id-117'/>
+    <typedef-decl name='__syscall_slong_t' type-id='type-id-109' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='197' column='1' id='type-id-108'/>
+    <typedef-decl name='__time_t' type-id='type-id-109' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='160' column='1' id='type-id-107'/>
+    <typedef-decl name='ihi__lookup' type-id='type-id-100' filepath='/work/main/lib/channel_geometry/channel.h' line='66' column='1' id='type-id-110'/>
+    <typedef-decl name='ihi__sd_fn' type-id='type-id-111' filepath='/work/main/lib/channel_geometry/channel.h' line='46' column='1' id='type-id-112'/>
+    <typedef-decl name='ihi_ice_clear_result' type-id='type-id-103' filepath='/work/main/include/ihi/ice.h' line='203' column='1' id='type-id-113'/>
+    <typedef-decl name='ihi_ice_field_stats' type-id='type-id-104' filepath='/work/main/include/ihi/ice.h' line='168' column='1' id='type-id-114'/>
+    <typedef-decl name='ihi_ice_node' type-id='type-id-105' filepath='/work/main/include/ihi/ice.h' line='130' column='1' id='type-id-115'/>
+    <qualified-type-def type-id='type-id-116' const='yes' id='type-id-117'/>
+    <pointer-type-def type-id='type-id-117' size-in-bits='64' id='type-id-82'/>
+    <qualified-type-def type-id='type-id-118' const='yes' id='type-id-119'/>
+    <pointer-type-def type-id='type-id-119' size-in-bits='64' id='type-id-102'/>
+    <qualified-type-def type-id='type-id-120' const='yes' id='type-id-121'/>
+    <pointer-type-def type-id='type-id-121' size-in-bits='64' id='type-id-122'/>
+    <pointer-type-def type-id='type-id-116' size-in-bits='64' id='type-id-123'/>
+    <pointer-type-def type-id='type-id-110' size-in-bits='64' id='type-id-83'/>
+    <pointer-type-def type-id='type-id-113' size-in-bits='64' id='type-id-124'/>
+    <pointer-type-def type-id='type-id-21' size-in-bits='64' id='type-id-125'/>
+    <pointer-type-def type-id='type-id-120' size-in-bits='64' id='type-id-126'/>
+    <pointer-type-def type-id='type-id-114' size-in-bits='64' id='type-id-127'/>
+    <pointer-type-def type-id='type-id-115' size-in-bits='64' id='type-id-128'/>
+    <pointer-type-def type-id='type-id-106' size-in-bits='64' id='type-id-129'/>
     <function-decl name='timespec_get' filepath='/usr/include/time.h' line='383' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-117'/>
+      <parameter type-id='type-id-129'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-17'/>
     </function-decl>
@@ -1181,14 +1291,14 @@
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__channel_init' filepath='/work/main/lib/channel_geometry/channel.h' line='48' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-111'/>
+      <parameter type-id='type-id-123'/>
       <parameter type-id='type-id-30'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__channel_free' filepath='/work/main/lib/channel_geometry/channel.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-111'/>
+      <parameter type-id='type-id-123'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__channel_new_tiles' filepath='/work/main/lib/channel_geometry/channel.h' line='53' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -1197,22 +1307,22 @@
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-100'/>
+      <parameter type-id='type-id-112'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__channel_reserve' filepath='/work/main/lib/channel_geometry/channel.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-111'/>
+      <parameter type-id='type-id-123'/>
       <parameter type-id='type-id-4'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__channel_union' filepath='/work/main/lib/channel_geometry/channel.h' line='76' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-111'/>
+      <parameter type-id='type-id-123'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-100'/>
+      <parameter type-id='type-id-112'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-decl>
@@ -1234,7 +1344,7 @@
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__channel_edges' filepath='/work/main/lib/channel_geometry/channel.h' line='95' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_edges' filepath='/work/main/lib/channel_geometry/channel.h' line='103' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1246,91 +1356,91 @@
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__acquire' filepath='/work/main/lib/core/core.h' line='60' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-118'/>
+      <parameter type-id='type-id-130'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-17'/>
     </function-decl>
     <function-decl name='ihi__release' filepath='/work/main/lib/core/core.h' line='61' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-118'/>
+      <parameter type-id='type-id-130'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_ice_field_def_init' mangled-name='ihi_ice_field_def_init' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_init'>
-      <parameter type-id='type-id-114' name='d' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1'/>
+      <parameter type-id='type-id-126' name='d' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_def_check' mangled-name='ihi_ice_field_def_check' filepath='/work/main/lib/ice_forces/ice_field.c' line='209' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_check'>
-      <parameter type-id='type-id-110' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='209' column='1'/>
-      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/ice_forces/ice_field.c' line='209' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='209' column='1'/>
+    <function-decl name='ihi_ice_field_def_check' mangled-name='ihi_ice_field_def_check' filepath='/work/main/lib/ice_forces/ice_field.c' line='216' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_check'>
+      <parameter type-id='type-id-122' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='216' column='1'/>
+      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/ice_forces/ice_field.c' line='216' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='216' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_characteristic_length' mangled-name='ihi_ice_characteristic_length' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_characteristic_length'>
-      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
-      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
-      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
-      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
-      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='219' column='1'/>
+    <function-decl name='ihi_ice_characteristic_length' mangled-name='ihi_ice_characteristic_length' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_characteristic_length'>
+      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
+      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
+      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
+      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
+      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_destroy' mangled-name='ihi_ice_field_destroy' filepath='/work/main/lib/ice_forces/ice_field.c' line='253' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_destroy'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='253' column='1'/>
+    <function-decl name='ihi_ice_field_destroy' mangled-name='ihi_ice_field_destroy' filepath='/work/main/lib/ice_forces/ice_field.c' line='260' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_destroy'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='260' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_create' mangled-name='ihi_ice_field_create' filepath='/work/main/lib/ice_forces/ice_field.c' line='312' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_create'>
-      <parameter type-id='type-id-110' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='312' column='1'/>
-      <parameter type-id='type-id-113' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='312' column='1'/>
+    <function-decl name='ihi_ice_field_create' mangled-name='ihi_ice_field_create' filepath='/work/main/lib/ice_forces/ice_field.c' line='319' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_create'>
+      <parameter type-id='type-id-122' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='319' column='1'/>
+      <parameter type-id='type-id-125' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='319' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_last_error' mangled-name='ihi_ice_field_last_error' filepath='/work/main/lib/ice_forces/ice_field.c' line='421' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_last_error'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='421' column='1'/>
+    <function-decl name='ihi_ice_field_last_error' mangled-name='ihi_ice_field_last_error' filepath='/work/main/lib/ice_forces/ice_field.c' line='428' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_last_error'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='428' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='444' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='444' column='1'/>
-      <parameter type-id='type-id-115' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='444' column='1'/>
+    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='451' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='451' column='1'/>
+      <parameter type-id='type-id-127' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='451' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='549' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
-      <parameter type-id='type-id-26' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='549' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='549' column='1'/>
-      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='549' column='1'/>
-      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='550' column='1'/>
-      <parameter type-id='type-id-116' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='550' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='550' column='1'/>
+    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='556' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
+      <parameter type-id='type-id-26' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='556' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='556' column='1'/>
+      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='556' column='1'/>
+      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='557' column='1'/>
+      <parameter type-id='type-id-128' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='557' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='557' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='810' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='810' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='810' column='1'/>
-      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='810' column='1'/>
-      <parameter type-id='type-id-29' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='811' column='1'/>
+    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='817' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='817' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='817' column='1'/>
+      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='817' column='1'/>
+      <parameter type-id='type-id-29' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='818' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_clear_hull' mangled-name='ihi_ice_field_clear_hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='913' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_clear_hull'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='913' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='913' column='1'/>
-      <parameter type-id='type-id-27' name='pose' filepath='/work/main/lib/ice_forces/ice_field.c' line='913' column='1'/>
-      <parameter type-id='type-id-5' name='margin' filepath='/work/main/lib/ice_forces/ice_field.c' line='914' column='1'/>
-      <parameter type-id='type-id-112' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='914' column='1'/>
+    <function-decl name='ihi_ice_field_clear_hull' mangled-name='ihi_ice_field_clear_hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='920' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_clear_hull'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='920' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='920' column='1'/>
+      <parameter type-id='type-id-27' name='pose' filepath='/work/main/lib/ice_forces/ice_field.c' line='920' column='1'/>
+      <parameter type-id='type-id-5' name='margin' filepath='/work/main/lib/ice_forces/ice_field.c' line='921' column='1'/>
+      <parameter type-id='type-id-124' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='921' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='942' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='942' column='1'/>
-      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='942' column='1'/>
-      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='942' column='1'/>
-      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='942' column='1'/>
+    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1'/>
+      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1'/>
+      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1'/>
+      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='985' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='985' column='1'/>
-      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='985' column='1'/>
-      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='985' column='1'/>
-      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='985' column='1'/>
-      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='986' column='1'/>
-      <parameter type-id='type-id-50' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='986' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='986' column='1'/>
-      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='986' column='1'/>
+    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1'/>
+      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1'/>
+      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1'/>
+      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1'/>
+      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='999' column='1'/>
+      <parameter type-id='type-id-50' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='999' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='999' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='999' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__ice_evaluate' filepath='/work/main/lib/ice_forces/ice_internal.h' line='246' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -1343,46 +1453,46 @@
       <parameter type-id='type-id-72'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__char_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='284' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__char_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='287' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-119'>
+    <function-type size-in-bits='64' id='type-id-131'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <class-decl name='ihi_ice_resistance' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='230' column='1' id='type-id-120'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <class-decl name='ihi_ice_resistance' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='275' column='1' id='type-id-132'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='231' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='276' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='232' column='1'/>
+        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='277' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='bending' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='233' column='1'/>
+        <var-decl name='bending' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='278' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='submersion' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='234' column='1'/>
+        <var-decl name='submersion' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='279' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='235' column='1'/>
+        <var-decl name='total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='280' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='c1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='236' column='1'/>
+        <var-decl name='c1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='281' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='c2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='236' column='1'/>
+        <var-decl name='c2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='281' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_ice_resistance' type-id='type-id-120' filepath='/work/main/include/ihi/ice.h' line='237' column='1' id='type-id-121'/>
-    <pointer-type-def type-id='type-id-121' size-in-bits='64' id='type-id-122'/>
+    <typedef-decl name='ihi_ice_resistance' type-id='type-id-132' filepath='/work/main/include/ihi/ice.h' line='282' column='1' id='type-id-133'/>
+    <pointer-type-def type-id='type-id-133' size-in-bits='64' id='type-id-134'/>
     <function-decl name='ihi_lindqvist_resistance' mangled-name='ihi_lindqvist_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_lindqvist_resistance'>
       <parameter type-id='type-id-5' name='L' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
       <parameter type-id='type-id-5' name='B' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
@@ -1397,7 +1507,7 @@
       <parameter type-id='type-id-5' name='rho_i' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
       <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
       <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
-      <parameter type-id='type-id-122' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
+      <parameter type-id='type-id-134' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_riska_resistance' mangled-name='ihi_riska_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_riska_resistance'>
@@ -1409,12 +1519,12 @@
       <parameter type-id='type-id-5' name='phi' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1'/>
       <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
       <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
-      <parameter type-id='type-id-122' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
+      <parameter type-id='type-id-134' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <class-decl name='ihi__stepper' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='15' column='1' id='type-id-123'>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <class-decl name='ihi__stepper' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='15' column='1' id='type-id-135'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='name' type-id='type-id-23' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='16' column='1'/>
       </data-member>
@@ -1428,24 +1538,24 @@
         <var-decl name='evals' type-id='type-id-4' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='19' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='step' type-id='type-id-124' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='22' column='1'/>
+        <var-decl name='step' type-id='type-id-136' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='22' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__deriv_fn' type-id='type-id-125' filepath='/work/main/lib/integrators/integrator.h' line='13' column='1' id='type-id-126'/>
-    <typedef-decl name='ihi__stepper' type-id='type-id-123' filepath='/work/main/lib/integrators/integrator.h' line='24' column='1' id='type-id-127'/>
-    <qualified-type-def type-id='type-id-127' const='yes' id='type-id-128'/>
-    <pointer-type-def type-id='type-id-129' size-in-bits='64' id='type-id-125'/>
-    <pointer-type-def type-id='type-id-130' size-in-bits='64' id='type-id-124'/>
-    <var-decl name='ihi__stepper_rk4' type-id='type-id-128' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='26' column='1'/>
-    <function-type size-in-bits='64' id='type-id-129'>
+    <typedef-decl name='ihi__deriv_fn' type-id='type-id-137' filepath='/work/main/lib/integrators/integrator.h' line='13' column='1' id='type-id-138'/>
+    <typedef-decl name='ihi__stepper' type-id='type-id-135' filepath='/work/main/lib/integrators/integrator.h' line='24' column='1' id='type-id-139'/>
+    <qualified-type-def type-id='type-id-139' const='yes' id='type-id-140'/>
+    <pointer-type-def type-id='type-id-141' size-in-bits='64' id='type-id-137'/>
+    <pointer-type-def type-id='type-id-142' size-in-bits='64' id='type-id-136'/>
+    <var-decl name='ihi__stepper_rk4' type-id='type-id-140' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='26' column='1'/>
+    <function-type size-in-bits='64' id='type-id-141'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-6'/>
       <parameter type-id='type-id-50'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-130'>
-      <parameter type-id='type-id-126'/>
+    <function-type size-in-bits='64' id='type-id-142'>
+      <parameter type-id='type-id-138'/>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1456,23 +1566,18 @@
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <var-decl name='ihi__stepper_semi_implicit_euler' type-id='type-id-128' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='27' column='1'/>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <var-decl name='ihi__stepper_semi_implicit_euler' type-id='type-id-140' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='27' column='1'/>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <function-decl name='atan2' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='59' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-5'/>
-      <return type-id='type-id-5'/>
-    </function-decl>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <function-decl name='fmod' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='168' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <class-decl name='ihi__los' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='17' column='1' id='type-id-131'>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <class-decl name='ihi__los' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='17' column='1' id='type-id-143'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='wx' type-id='type-id-6' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='18' column='1'/>
       </data-member>
@@ -1495,7 +1600,7 @@
         <var-decl name='done' type-id='type-id-4' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='21' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__pid' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='10' column='1' id='type-id-132'>
+    <class-decl name='ihi__pid' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='10' column='1' id='type-id-144'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='kp' type-id='type-id-5' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='11' column='1'/>
       </data-member>
@@ -1512,7 +1617,7 @@
         <var-decl name='limit' type-id='type-id-5' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='11' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_run_def' size-in-bits='1984' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='51' column='1' id='type-id-133'>
+    <class-decl name='ihi_run_def' size-in-bits='1984' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='51' column='1' id='type-id-145'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='52' column='1'/>
       </data-member>
@@ -1595,7 +1700,7 @@
         <var-decl name='steady_window' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='75' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='buffer' type-id='type-id-134' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='77' column='1'/>
+        <var-decl name='buffer' type-id='type-id-146' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='77' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
         <var-decl name='capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='78' column='1'/>
@@ -1604,7 +1709,7 @@
         <var-decl name='stride' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='79' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='observer' type-id='type-id-135' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='80' column='1'/>
+        <var-decl name='observer' type-id='type-id-147' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='80' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
         <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='81' column='1'/>
@@ -1613,7 +1718,7 @@
         <var-decl name='ice' type-id='type-id-21' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='82' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_run_result' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='85' column='1' id='type-id-136'>
+    <class-decl name='ihi_run_result' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='85' column='1' id='type-id-148'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='86' column='1'/>
       </data-member>
@@ -1699,24 +1804,24 @@
         <var-decl name='final_cross_track' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='109' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__los' type-id='type-id-131' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='22' column='1' id='type-id-137'/>
-    <typedef-decl name='ihi__pid' type-id='type-id-132' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='12' column='1' id='type-id-138'/>
-    <typedef-decl name='ihi_observer_fn' type-id='type-id-139' filepath='/work/main/include/ihi/manoeuvre.h' line='49' column='1' id='type-id-135'/>
-    <typedef-decl name='ihi_run_def' type-id='type-id-133' filepath='/work/main/include/ihi/manoeuvre.h' line='83' column='1' id='type-id-140'/>
-    <typedef-decl name='ihi_run_result' type-id='type-id-136' filepath='/work/main/include/ihi/manoeuvre.h' line='110' column='1' id='type-id-141'/>
-    <qualified-type-def type-id='type-id-140' const='yes' id='type-id-142'/>
-    <pointer-type-def type-id='type-id-142' size-in-bits='64' id='type-id-143'/>
-    <pointer-type-def type-id='type-id-137' size-in-bits='64' id='type-id-144'/>
-    <pointer-type-def type-id='type-id-138' size-in-bits='64' id='type-id-145'/>
-    <pointer-type-def type-id='type-id-140' size-in-bits='64' id='type-id-146'/>
-    <pointer-type-def type-id='type-id-141' size-in-bits='64' id='type-id-147'/>
-    <pointer-type-def type-id='type-id-148' size-in-bits='64' id='type-id-139'/>
+    <typedef-decl name='ihi__los' type-id='type-id-143' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='22' column='1' id='type-id-149'/>
+    <typedef-decl name='ihi__pid' type-id='type-id-144' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='12' column='1' id='type-id-150'/>
+    <typedef-decl name='ihi_observer_fn' type-id='type-id-151' filepath='/work/main/include/ihi/manoeuvre.h' line='49' column='1' id='type-id-147'/>
+    <typedef-decl name='ihi_run_def' type-id='type-id-145' filepath='/work/main/include/ihi/manoeuvre.h' line='83' column='1' id='type-id-152'/>
+    <typedef-decl name='ihi_run_result' type-id='type-id-148' filepath='/work/main/include/ihi/manoeuvre.h' line='110' column='1' id='type-id-153'/>
+    <qualified-type-def type-id='type-id-152' const='yes' id='type-id-154'/>
+    <pointer-type-def type-id='type-id-154' size-in-bits='64' id='type-id-155'/>
+    <pointer-type-def type-id='type-id-149' size-in-bits='64' id='type-id-156'/>
+    <pointer-type-def type-id='type-id-150' size-in-bits='64' id='type-id-157'/>
+    <pointer-type-def type-id='type-id-152' size-in-bits='64' id='type-id-158'/>
+    <pointer-type-def type-id='type-id-153' size-in-bits='64' id='type-id-159'/>
+    <pointer-type-def type-id='type-id-160' size-in-bits='64' id='type-id-151'/>
     <function-decl name='ihi__downgrade' filepath='/work/main/lib/core/core.h' line='64' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-118'/>
+      <parameter type-id='type-id-130'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__upgrade' filepath='/work/main/lib/core/core.h' line='65' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-118'/>
+      <parameter type-id='type-id-130'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__field_put' filepath='/work/main/lib/ice_forces/ice_internal.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -1724,14 +1829,14 @@
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__pid_rudder' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='13' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-145'/>
+      <parameter type-id='type-id-157'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__los_heading' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='23' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-144'/>
+      <parameter type-id='type-id-156'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-50'/>
@@ -1742,49 +1847,49 @@
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi_run_def_init' mangled-name='ihi_run_def_init' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_init'>
-      <parameter type-id='type-id-146' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
+      <parameter type-id='type-id-158' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
       <parameter type-id='type-id-4' name='kind' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_run_def_check' mangled-name='ihi_run_def_check' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_check'>
-      <parameter type-id='type-id-149' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
-      <parameter type-id='type-id-143' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
+      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
+      <parameter type-id='type-id-155' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
       <parameter type-id='type-id-22' name='m' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
       <parameter type-id='type-id-18' name='c' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_ship_run' mangled-name='ihi_ship_run' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_run'>
-      <parameter type-id='type-id-150' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
-      <parameter type-id='type-id-143' name='def' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
-      <parameter type-id='type-id-147' name='res' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
+      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
+      <parameter type-id='type-id-155' name='def' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
+      <parameter type-id='type-id-159' name='res' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_enter' filepath='/work/main/lib/motion_solver/ship_internal.h' line='56' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-150'/>
+    <function-decl name='ihi__ship_enter' filepath='/work/main/lib/motion_solver/ship_internal.h' line='64' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_leave' filepath='/work/main/lib/motion_solver/ship_internal.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-150'/>
+    <function-decl name='ihi__ship_leave' filepath='/work/main/lib/motion_solver/ship_internal.h' line='65' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ship_step' filepath='/work/main/lib/motion_solver/ship_internal.h' line='68' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-150'/>
+    <function-decl name='ihi__ship_step' filepath='/work/main/lib/motion_solver/ship_internal.h' line='76' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-148'>
-      <parameter type-id='type-id-149'/>
+    <function-type size-in-bits='64' id='type-id-160'>
+      <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/fleet.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <qualified-type-def type-id='type-id-150' const='yes' id='type-id-151'/>
-    <pointer-type-def type-id='type-id-151' size-in-bits='64' id='type-id-152'/>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/fleet.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <qualified-type-def type-id='type-id-162' const='yes' id='type-id-163'/>
+    <pointer-type-def type-id='type-id-163' size-in-bits='64' id='type-id-164'/>
     <function-decl name='ihi__panel_cache_bind' filepath='/work/main/lib/ice_forces/ice_internal.h' line='221' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-28'/>
       <parameter type-id='type-id-26'/>
@@ -1802,46 +1907,51 @@
       <parameter type-id='type-id-21'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_fleet_step' mangled-name='ihi_fleet_step' filepath='/work/main/lib/motion_solver/fleet.c' line='56' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_fleet_step'>
-      <parameter type-id='type-id-152' name='ships' filepath='/work/main/lib/motion_solver/fleet.c' line='56' column='1'/>
-      <parameter type-id='type-id-4' name='count' filepath='/work/main/lib/motion_solver/fleet.c' line='56' column='1'/>
-      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/fleet.c' line='56' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/fleet.c' line='56' column='1'/>
+    <function-decl name='ihi_fleet_step' mangled-name='ihi_fleet_step' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_fleet_step'>
+      <parameter type-id='type-id-164' name='ships' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1'/>
+      <parameter type-id='type-id-4' name='count' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1'/>
+      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_check_dt' filepath='/work/main/lib/motion_solver/ship_internal.h' line='102' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-150'/>
+    <function-decl name='ihi__ship_settle' filepath='/work/main/lib/motion_solver/ship_internal.h' line='110' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-162'/>
+      <parameter type-id='type-id-26'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__ship_check_dt' filepath='/work/main/lib/motion_solver/ship_internal.h' line='114' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_advance' filepath='/work/main/lib/motion_solver/ship_internal.h' line='103' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-150'/>
+    <function-decl name='ihi__ship_advance' filepath='/work/main/lib/motion_solver/ship_internal.h' line='115' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-134'/>
+      <parameter type-id='type-id-146'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <array-type-def dimensions='1' type-id='type-id-153' size-in-bits='17408' id='type-id-154'>
-      <subrange length='16' type-id='type-id-35' id='type-id-155'/>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <array-type-def dimensions='1' type-id='type-id-165' size-in-bits='17408' id='type-id-166'>
+      <subrange length='16' type-id='type-id-35' id='type-id-167'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-31' size-in-bits='4096' id='type-id-156'>
-      <subrange length='512' type-id='type-id-35' id='type-id-157'/>
+    <array-type-def dimensions='1' type-id='type-id-31' size-in-bits='4096' id='type-id-168'>
+      <subrange length='512' type-id='type-id-35' id='type-id-169'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='256' id='type-id-158'>
-      <subrange length='4' type-id='type-id-35' id='type-id-159'/>
+    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='256' id='type-id-170'>
+      <subrange length='4' type-id='type-id-35' id='type-id-171'/>
     </array-type-def>
-    <array-type-def dimensions='2' type-id='type-id-5' size-in-bits='1024' id='type-id-160'>
-      <subrange length='4' type-id='type-id-35' id='type-id-159'/>
-      <subrange length='4' type-id='type-id-35' id='type-id-159'/>
+    <array-type-def dimensions='2' type-id='type-id-5' size-in-bits='1024' id='type-id-172'>
+      <subrange length='4' type-id='type-id-35' id='type-id-171'/>
+      <subrange length='4' type-id='type-id-35' id='type-id-171'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='384' id='type-id-161'>
-      <subrange length='6' type-id='type-id-35' id='type-id-162'/>
+    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='384' id='type-id-173'>
+      <subrange length='6' type-id='type-id-35' id='type-id-174'/>
     </array-type-def>
-    <type-decl name='long int' size-in-bits='64' id='type-id-97'/>
-    <type-decl name='short int' size-in-bits='16' id='type-id-163'/>
-    <class-decl name='ihi__box' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='83' column='1' id='type-id-164'>
+    <type-decl name='long int' size-in-bits='64' id='type-id-109'/>
+    <type-decl name='short int' size-in-bits='16' id='type-id-175'/>
+    <class-decl name='ihi__box' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='83' column='1' id='type-id-176'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
@@ -1861,7 +1971,7 @@
         <var-decl name='hw' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__channel' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='26' column='1' id='type-id-165'>
+    <class-decl name='ihi__channel' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='26' column='1' id='type-id-177'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='27' column='1'/>
       </data-member>
@@ -1893,7 +2003,7 @@
         <var-decl name='eny' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='30' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='slots' type-id='type-id-166' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
+        <var-decl name='slots' type-id='type-id-178' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
         <var-decl name='cap' type-id='type-id-3' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='32' column='1'/>
@@ -1908,10 +2018,10 @@
         <var-decl name='collapsed' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='33' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='bytes' type-id='type-id-89' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='34' column='1'/>
+        <var-decl name='bytes' type-id='type-id-101' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='34' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='pool' type-id='type-id-167' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='35' column='1'/>
+        <var-decl name='pool' type-id='type-id-179' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='35' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
         <var-decl name='pool_n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='36' column='1'/>
@@ -1920,7 +2030,7 @@
         <var-decl name='pool_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='36' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__disc' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='80' column='1' id='type-id-168'>
+    <class-decl name='ihi__disc' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='80' column='1' id='type-id-180'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
       </data-member>
@@ -1931,8 +2041,8 @@
         <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__handle' size-in-bits='64' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='50' column='1' id='type-id-169'/>
-    <class-decl name='ihi__node_tmp' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1' id='type-id-170'>
+    <class-decl name='ihi__handle' size-in-bits='64' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='50' column='1' id='type-id-181'/>
+    <class-decl name='ihi__node_tmp' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1' id='type-id-182'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='px' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
@@ -1972,7 +2082,7 @@
         <var-decl name='field' type-id='type-id-26' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='166' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='field_uid' type-id='type-id-171' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='167' column='1'/>
+        <var-decl name='field_uid' type-id='type-id-99' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='167' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
         <var-decl name='has_last' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='168' column='1'/>
@@ -2050,7 +2160,7 @@
         <var-decl name='ir' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='182' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='qg' type-id='type-id-172' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='183' column='1'/>
+        <var-decl name='qg' type-id='type-id-98' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='183' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
         <var-decl name='brc' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='187' column='1'/>
@@ -2062,22 +2172,22 @@
         <var-decl name='bbs' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='187' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='inm' type-id='type-id-172' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='188' column='1'/>
+        <var-decl name='inm' type-id='type-id-98' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='188' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2048'>
-        <var-decl name='qgb' type-id='type-id-172' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='188' column='1'/>
+        <var-decl name='qgb' type-id='type-id-98' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='188' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2112'>
-        <var-decl name='unk' type-id='type-id-172' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='189' column='1'/>
+        <var-decl name='unk' type-id='type-id-98' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='189' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2176'>
-        <var-decl name='flm' type-id='type-id-172' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='191' column='1'/>
+        <var-decl name='flm' type-id='type-id-98' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='191' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2240'>
         <var-decl name='nin' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='192' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2304'>
-        <var-decl name='skip' type-id='type-id-173' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='193' column='1'/>
+        <var-decl name='skip' type-id='type-id-183' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='193' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2368'>
         <var-decl name='sj' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='194' column='1'/>
@@ -2092,10 +2202,10 @@
         <var-decl name='bco' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='199' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2624'>
-        <var-decl name='cvm' type-id='type-id-172' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='200' column='1'/>
+        <var-decl name='cvm' type-id='type-id-98' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='200' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2688'>
-        <var-decl name='bsm' type-id='type-id-172' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='200' column='1'/>
+        <var-decl name='bsm' type-id='type-id-98' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='200' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2752'>
         <var-decl name='swt' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='201' column='1'/>
@@ -2119,15 +2229,15 @@
         <var-decl name='memo_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='210' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3136'>
-        <var-decl name='memo_pose' type-id='type-id-161' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='211' column='1'/>
+        <var-decl name='memo_pose' type-id='type-id-173' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='211' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3520'>
-        <var-decl name='memo' type-id='type-id-174' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='212' column='1'/>
+        <var-decl name='memo' type-id='type-id-184' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='212' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__prop' size-in-bits='3392' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='20' column='1' id='type-id-175'>
+    <class-decl name='ihi__prop' size-in-bits='3392' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='20' column='1' id='type-id-185'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='d' type-id='type-id-176' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='21' column='1'/>
+        <var-decl name='d' type-id='type-id-186' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='21' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2240'>
         <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='22' column='1'/>
@@ -2154,10 +2264,10 @@
         <var-decl name='kq0' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='24' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2752'>
-        <var-decl name='ktc' type-id='type-id-158' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
+        <var-decl name='ktc' type-id='type-id-170' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3008'>
-        <var-decl name='kqc' type-id='type-id-158' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
+        <var-decl name='kqc' type-id='type-id-170' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3264'>
         <var-decl name='j0t' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
@@ -2166,7 +2276,7 @@
         <var-decl name='j0q' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rps_memo' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='17' column='1' id='type-id-177'>
+    <class-decl name='ihi__rps_memo' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='17' column='1' id='type-id-187'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='18' column='1'/>
       </data-member>
@@ -2183,21 +2293,21 @@
         <var-decl name='n' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='19' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__shape' size-in-bits='704' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='98' column='1' id='type-id-178'>
+    <class-decl name='ihi__shape' size-in-bits='704' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='98' column='1' id='type-id-188'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='is_box' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='disc' type-id='type-id-179' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='100' column='1'/>
+        <var-decl name='disc' type-id='type-id-189' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='box' type-id='type-id-180' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='101' column='1'/>
+        <var-decl name='box' type-id='type-id-190' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
         <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='102' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__tile' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='20' column='1' id='type-id-181'>
+    <class-decl name='ihi__tile' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='20' column='1' id='type-id-191'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='21' column='1'/>
       </data-member>
@@ -2208,10 +2318,10 @@
         <var-decl name='state' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='22' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='v' type-id='type-id-182' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='23' column='1'/>
+        <var-decl name='v' type-id='type-id-192' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='23' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__zone' size-in-bits='832' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='88' column='1' id='type-id-183'>
+    <class-decl name='ihi__zone' size-in-bits='832' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='88' column='1' id='type-id-193'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='first' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='89' column='1'/>
       </data-member>
@@ -2255,7 +2365,7 @@
         <var-decl name='failing' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='94' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_forces' size-in-bits='3456' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='178' column='1' id='type-id-184'>
+    <class-decl name='ihi_forces' size-in-bits='3456' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='178' column='1' id='type-id-194'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='179' column='1'/>
       </data-member>
@@ -2356,12 +2466,12 @@
         <var-decl name='ice_failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='209' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field' size-in-bits='27456' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='105' column='1' id='type-id-185'>
+    <class-decl name='ihi_ice_field' size-in-bits='27456' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='105' column='1' id='type-id-195'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='106' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='def' type-id='type-id-108' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='107' column='1'/>
+        <var-decl name='def' type-id='type-id-120' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3712'>
         <var-decl name='channel_copy' type-id='type-id-50' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='108' column='1'/>
@@ -2376,16 +2486,16 @@
         <var-decl name='grid_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='109' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3968'>
-        <var-decl name='ch' type-id='type-id-104' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='110' column='1'/>
+        <var-decl name='ch' type-id='type-id-116' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='110' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5056'>
         <var-decl name='lc' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='111' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5120'>
-        <var-decl name='seed' type-id='type-id-171' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='112' column='1'/>
+        <var-decl name='seed' type-id='type-id-99' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='112' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5184'>
-        <var-decl name='uid' type-id='type-id-171' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='113' column='1'/>
+        <var-decl name='uid' type-id='type-id-99' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='113' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5248'>
         <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='114' column='1'/>
@@ -2397,25 +2507,25 @@
         <var-decl name='version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='118' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5376'>
-        <var-decl name='log' type-id='type-id-154' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='122' column='1'/>
+        <var-decl name='log' type-id='type-id-166' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='122' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22784'>
-        <var-decl name='h' type-id='type-id-186' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='123' column='1'/>
+        <var-decl name='h' type-id='type-id-196' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='123' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22912'>
-        <var-decl name='tmp' type-id='type-id-187' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='126' column='1'/>
+        <var-decl name='tmp' type-id='type-id-197' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='126' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22976'>
-        <var-decl name='flag' type-id='type-id-173' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='127' column='1'/>
+        <var-decl name='flag' type-id='type-id-183' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='127' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23040'>
         <var-decl name='clist' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='128' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23104'>
-        <var-decl name='zones' type-id='type-id-188' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='129' column='1'/>
+        <var-decl name='zones' type-id='type-id-198' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='129' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23168'>
-        <var-decl name='shapes' type-id='type-id-189' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='130' column='1'/>
+        <var-decl name='shapes' type-id='type-id-199' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='130' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23232'>
         <var-decl name='nshapes' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='131' column='1'/>
@@ -2427,229 +2537,229 @@
         <var-decl name='scratch_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='132' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23328'>
-        <var-decl name='err' type-id='type-id-156' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='133' column='1'/>
+        <var-decl name='err' type-id='type-id-168' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='133' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field_def' size-in-bits='3584' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='85' column='1' id='type-id-190'>
+    <class-decl name='ihi_ice_field_def' size-in-bits='3584' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='87' column='1' id='type-id-200'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='86' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='88' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/ice.h' line='87' column='1'/>
+        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/ice.h' line='89' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='88' column='1'/>
+        <var-decl name='thickness' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='flexural_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='89' column='1'/>
+        <var-decl name='flexural_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='91' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='crushing_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='90' column='1'/>
+        <var-decl name='crushing_strength' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='92' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='youngs_modulus' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='91' column='1'/>
+        <var-decl name='youngs_modulus' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='93' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='poisson_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='92' column='1'/>
+        <var-decl name='poisson_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='94' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='ice_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='93' column='1'/>
+        <var-decl name='ice_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='95' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='water_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='94' column='1'/>
+        <var-decl name='water_density' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='96' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='friction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='95' column='1'/>
+        <var-decl name='friction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='97' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='extent' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='96' column='1'/>
+        <var-decl name='extent' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='98' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='edge_x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='97' column='1'/>
+        <var-decl name='edge_x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='edge_y' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='97' column='1'/>
+        <var-decl name='edge_y' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='edge_nx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='98' column='1'/>
+        <var-decl name='edge_nx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='edge_ny' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='98' column='1'/>
+        <var-decl name='edge_ny' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='channel_x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
+        <var-decl name='channel_x' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='channel_y' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='99' column='1'/>
+        <var-decl name='channel_y' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='channel_points' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='100' column='1'/>
+        <var-decl name='channel_points' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='102' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='channel_width' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='101' column='1'/>
+        <var-decl name='channel_width' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='thickness_fn' type-id='type-id-191' visibility='default' filepath='/work/main/include/ihi/ice.h' line='102' column='1'/>
+        <var-decl name='thickness_fn' type-id='type-id-201' visibility='default' filepath='/work/main/include/ihi/ice.h' line='104' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='strength_fn' type-id='type-id-191' visibility='default' filepath='/work/main/include/ihi/ice.h' line='103' column='1'/>
+        <var-decl name='strength_fn' type-id='type-id-201' visibility='default' filepath='/work/main/include/ihi/ice.h' line='105' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='variation_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ice.h' line='104' column='1'/>
+        <var-decl name='variation_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ice.h' line='106' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='thickness_grid' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='105' column='1'/>
+        <var-decl name='thickness_grid' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='107' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='grid_nx' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='107' column='1'/>
+        <var-decl name='grid_nx' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1568'>
-        <var-decl name='grid_ny' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='107' column='1'/>
+        <var-decl name='grid_ny' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1600'>
-        <var-decl name='grid_x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='108' column='1'/>
+        <var-decl name='grid_x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='110' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='grid_y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='108' column='1'/>
+        <var-decl name='grid_y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='110' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='grid_dx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
+        <var-decl name='grid_dx' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='111' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='grid_dy' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='109' column='1'/>
+        <var-decl name='grid_dy' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='111' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='seed' type-id='type-id-171' visibility='default' filepath='/work/main/include/ihi/ice.h' line='110' column='1'/>
+        <var-decl name='seed' type-id='type-id-99' visibility='default' filepath='/work/main/include/ihi/ice.h' line='112' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1920'>
-        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='111' column='1'/>
+        <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='113' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='params' type-id='type-id-192' visibility='default' filepath='/work/main/include/ihi/ice.h' line='112' column='1'/>
+        <var-decl name='params' type-id='type-id-202' visibility='default' filepath='/work/main/include/ihi/ice.h' line='114' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_forces' size-in-bits='1280' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='131' column='1' id='type-id-193'>
+    <class-decl name='ihi_ice_forces' size-in-bits='1280' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='133' column='1' id='type-id-203'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='132' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='134' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='133' column='1'/>
+        <var-decl name='breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='135' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='134' column='1'/>
+        <var-decl name='buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='136' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='135' column='1'/>
+        <var-decl name='clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='137' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='136' column='1'/>
+        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='138' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='137' column='1'/>
+        <var-decl name='contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='139' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='864'>
-        <var-decl name='zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='138' column='1'/>
+        <var-decl name='zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='140' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='139' column='1'/>
+        <var-decl name='failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='141' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='928'>
-        <var-decl name='node_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='140' column='1'/>
+        <var-decl name='node_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='142' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='contact_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='141' column='1'/>
+        <var-decl name='contact_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='143' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='142' column='1'/>
+        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='144' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='vertical_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='143' column='1'/>
+        <var-decl name='vertical_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='145' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='coverage' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='144' column='1'/>
+        <var-decl name='coverage' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='146' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='cells_visited' type-id='type-id-89' visibility='default' filepath='/work/main/include/ihi/ice.h' line='145' column='1'/>
+        <var-decl name='cells_visited' type-id='type-id-101' visibility='default' filepath='/work/main/include/ihi/ice.h' line='147' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_params' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='45' column='1' id='type-id-194'>
+    <class-decl name='ihi_ice_params' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='47' column='1' id='type-id-204'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='bending_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='46' column='1'/>
+        <var-decl name='bending_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='48' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='cusp_length_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='47' column='1'/>
+        <var-decl name='cusp_length_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='49' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='cusp_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='48' column='1'/>
+        <var-decl name='cusp_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='50' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='cusp_min_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='49' column='1'/>
+        <var-decl name='cusp_min_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='51' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='cusp_max_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='50' column='1'/>
+        <var-decl name='cusp_max_fraction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='52' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='cusp_scatter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='51' column='1'/>
+        <var-decl name='cusp_scatter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='53' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='pressure_area_exponent' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='52' column='1'/>
+        <var-decl name='pressure_area_exponent' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='54' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='pressure_area_reference' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='53' column='1'/>
+        <var-decl name='pressure_area_reference' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='55' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='min_opening_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='54' column='1'/>
+        <var-decl name='min_opening_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='56' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='friction_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='55' column='1'/>
+        <var-decl name='friction_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='57' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='crush_clearance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='56' column='1'/>
+        <var-decl name='crush_clearance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='58' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='buoyancy' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='57' column='1'/>
+        <var-decl name='buoyancy' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='59' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='coverage_distance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='58' column='1'/>
+        <var-decl name='coverage_distance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='60' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='clearing' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='59' column='1'/>
+        <var-decl name='clearing' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='61' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='clearing_added_mass' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='60' column='1'/>
+        <var-decl name='clearing_added_mass' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='62' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='clearing_drag' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='61' column='1'/>
+        <var-decl name='clearing_drag' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='63' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='clearing_wave' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='62' column='1'/>
+        <var-decl name='clearing_wave' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='clearing_ventilation' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='63' column='1'/>
+        <var-decl name='clearing_ventilation' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='65' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='clearing_max_stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='64' column='1'/>
+        <var-decl name='clearing_max_stem_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='66' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='bending_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='65' column='1'/>
+        <var-decl name='bending_speed_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='67' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='crushing_gate_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='66' column='1'/>
+        <var-decl name='crushing_gate_speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='68' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='opening_angle_radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='67' column='1'/>
+        <var-decl name='opening_angle_radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='69' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='steep_depth' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='68' column='1'/>
+        <var-decl name='steep_depth' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='70' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='steep_contact_tolerance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='69' column='1'/>
+        <var-decl name='steep_contact_tolerance' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='71' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1536'>
-        <var-decl name='crushing_eccentricity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='70' column='1'/>
+        <var-decl name='crushing_eccentricity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='72' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_rudder_def' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='111' column='1' id='type-id-195'>
+    <class-decl name='ihi_rudder_def' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='111' column='1' id='type-id-205'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='112' column='1'/>
       </data-member>
@@ -2702,9 +2812,9 @@
         <var-decl name='rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='127' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship' size-in-bits='29952' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='22' column='1' id='type-id-196'>
+    <class-decl name='ihi_ship' size-in-bits='33664' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='22' column='1' id='type-id-206'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='h' type-id='type-id-186' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='23' column='1'/>
+        <var-decl name='h' type-id='type-id-196' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='23' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
         <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='24' column='1'/>
@@ -2713,7 +2823,7 @@
         <var-decl name='hull' type-id='type-id-25' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='25' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='def' type-id='type-id-197' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
+        <var-decl name='def' type-id='type-id-207' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6976'>
         <var-decl name='tables' type-id='type-id-50' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='27' column='1'/>
@@ -2761,16 +2871,16 @@
         <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='9472'>
-        <var-decl name='hin' type-id='type-id-198' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='32' column='1'/>
+        <var-decl name='hin' type-id='type-id-208' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='32' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='16256'>
-        <var-decl name='prop' type-id='type-id-199' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='33' column='1'/>
+        <var-decl name='prop' type-id='type-id-209' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='33' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='19648'>
-        <var-decl name='stepper' type-id='type-id-200' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='34' column='1'/>
+        <var-decl name='stepper' type-id='type-id-210' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='34' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='19712'>
-        <var-decl name='st' type-id='type-id-201' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='35' column='1'/>
+        <var-decl name='st' type-id='type-id-211' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='35' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='20352'>
         <var-decl name='rudder_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
@@ -2788,16 +2898,31 @@
         <var-decl name='ext' type-id='type-id-9' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='40' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='20800'>
-        <var-decl name='cache' type-id='type-id-202' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='41' column='1'/>
+        <var-decl name='cache' type-id='type-id-212' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='41' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='25600'>
-        <var-decl name='rps_memo' type-id='type-id-203' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='43' column='1'/>
+        <var-decl name='rps_memo' type-id='type-id-213' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='43' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='25856'>
-        <var-decl name='err' type-id='type-id-156' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='44' column='1'/>
+        <var-decl name='last' type-id='type-id-214' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='47' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='29312'>
+        <var-decl name='last_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='48' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='29376'>
+        <var-decl name='last_ice' type-id='type-id-26' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='49' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='29440'>
+        <var-decl name='last_uid' type-id='type-id-99' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='50' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='29504'>
+        <var-decl name='last_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='51' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='29536'>
+        <var-decl name='err' type-id='type-id-168' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='52' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship_def' size-in-bits='6720' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='154' column='1' id='type-id-204'>
+    <class-decl name='ihi_ship_def' size-in-bits='6720' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='154' column='1' id='type-id-215'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='155' column='1'/>
       </data-member>
@@ -2811,13 +2936,13 @@
         <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/include/ihi/ship.h' line='158' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='resistance' type-id='type-id-205' visibility='default' filepath='/work/main/include/ihi/ship.h' line='159' column='1'/>
+        <var-decl name='resistance' type-id='type-id-216' visibility='default' filepath='/work/main/include/ihi/ship.h' line='159' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='propeller' type-id='type-id-176' visibility='default' filepath='/work/main/include/ihi/ship.h' line='160' column='1'/>
+        <var-decl name='propeller' type-id='type-id-186' visibility='default' filepath='/work/main/include/ihi/ship.h' line='160' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4672'>
-        <var-decl name='rudder' type-id='type-id-206' visibility='default' filepath='/work/main/include/ihi/ship.h' line='161' column='1'/>
+        <var-decl name='rudder' type-id='type-id-217' visibility='default' filepath='/work/main/include/ihi/ship.h' line='161' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5760'>
         <var-decl name='integrator' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='162' column='1'/>
@@ -2829,16 +2954,16 @@
         <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='164' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5952'>
-        <var-decl name='initial' type-id='type-id-201' visibility='default' filepath='/work/main/include/ihi/ship.h' line='165' column='1'/>
+        <var-decl name='initial' type-id='type-id-211' visibility='default' filepath='/work/main/include/ihi/ship.h' line='165' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6592'>
-        <var-decl name='external_force' type-id='type-id-207' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1'/>
+        <var-decl name='external_force' type-id='type-id-218' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6656'>
         <var-decl name='external_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ship.h' line='167' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_state' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='131' column='1' id='type-id-208'>
+    <class-decl name='ihi_state' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='131' column='1' id='type-id-219'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='t' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='132' column='1'/>
       </data-member>
@@ -2870,72 +2995,72 @@
         <var-decl name='pitch' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='138' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='__anonymous_struct__' size-in-bits='1088' is-struct='yes' is-anonymous='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='119' column='1' id='type-id-153'>
+    <class-decl name='__anonymous_struct__' size-in-bits='1088' is-struct='yes' is-anonymous='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='119' column='1' id='type-id-165'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='120' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='box' type-id='type-id-160' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='121' column='1'/>
+        <var-decl name='box' type-id='type-id-172' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='121' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='__int16_t' type-id='type-id-163' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='39' column='1' id='type-id-209'/>
-    <typedef-decl name='__int64_t' type-id='type-id-97' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='44' column='1' id='type-id-210'/>
-    <typedef-decl name='__uint64_t' type-id='type-id-35' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='45' column='1' id='type-id-211'/>
-    <typedef-decl name='__uint8_t' type-id='type-id-212' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='38' column='1' id='type-id-213'/>
-    <typedef-decl name='ihi__box' type-id='type-id-164' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1' id='type-id-180'/>
-    <typedef-decl name='ihi__channel' type-id='type-id-165' filepath='/work/main/lib/channel_geometry/channel.h' line='37' column='1' id='type-id-104'/>
-    <typedef-decl name='ihi__disc' type-id='type-id-168' filepath='/work/main/lib/channel_geometry/channel.h' line='82' column='1' id='type-id-179'/>
-    <typedef-decl name='ihi__handle' type-id='type-id-169' filepath='/work/main/lib/core/core.h' line='53' column='1' id='type-id-186'/>
-    <typedef-decl name='ihi__node_tmp' type-id='type-id-170' filepath='/work/main/lib/ice_forces/ice_internal.h' line='65' column='1' id='type-id-214'/>
-    <typedef-decl name='ihi__panel_cache' type-id='type-id-80' filepath='/work/main/lib/ice_forces/ice_internal.h' line='213' column='1' id='type-id-202'/>
-    <typedef-decl name='ihi__prop' type-id='type-id-175' filepath='/work/main/lib/propulsion/propulsion.h' line='28' column='1' id='type-id-199'/>
-    <typedef-decl name='ihi__rps_memo' type-id='type-id-177' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1' id='type-id-203'/>
-    <typedef-decl name='ihi__shape' type-id='type-id-178' filepath='/work/main/lib/ice_forces/ice_internal.h' line='103' column='1' id='type-id-215'/>
-    <typedef-decl name='ihi__tile' type-id='type-id-181' filepath='/work/main/lib/channel_geometry/channel.h' line='24' column='1' id='type-id-106'/>
-    <typedef-decl name='ihi__zone' type-id='type-id-183' filepath='/work/main/lib/ice_forces/ice_internal.h' line='95' column='1' id='type-id-216'/>
-    <typedef-decl name='ihi_external_force_fn' type-id='type-id-217' filepath='/work/main/include/ihi/ship.h' line='145' column='1' id='type-id-207'/>
-    <typedef-decl name='ihi_forces' type-id='type-id-184' filepath='/work/main/include/ihi/ship.h' line='210' column='1' id='type-id-218'/>
-    <typedef-decl name='ihi_ice_field' type-id='type-id-185' filepath='/work/main/include/ihi/ship.h' line='257' column='1' id='type-id-219'/>
-    <typedef-decl name='ihi_ice_field_def' type-id='type-id-190' filepath='/work/main/include/ihi/ice.h' line='113' column='1' id='type-id-108'/>
-    <typedef-decl name='ihi_ice_forces' type-id='type-id-193' filepath='/work/main/include/ihi/ice.h' line='146' column='1' id='type-id-174'/>
-    <typedef-decl name='ihi_ice_params' type-id='type-id-194' filepath='/work/main/include/ihi/ice.h' line='71' column='1' id='type-id-192'/>
-    <typedef-decl name='ihi_ice_variation_fn' type-id='type-id-99' filepath='/work/main/include/ihi/ice.h' line='83' column='1' id='type-id-191'/>
-    <typedef-decl name='ihi_rudder_def' type-id='type-id-195' filepath='/work/main/include/ihi/ship.h' line='128' column='1' id='type-id-206'/>
-    <typedef-decl name='ihi_ship' type-id='type-id-196' filepath='/work/main/include/ihi/ship.h' line='23' column='1' id='type-id-220'/>
-    <typedef-decl name='ihi_ship_def' type-id='type-id-204' filepath='/work/main/include/ihi/ship.h' line='168' column='1' id='type-id-197'/>
-    <typedef-decl name='ihi_state' type-id='type-id-208' filepath='/work/main/include/ihi/ship.h' line='139' column='1' id='type-id-201'/>
-    <typedef-decl name='int16_t' type-id='type-id-209' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='25' column='1' id='type-id-221'/>
-    <typedef-decl name='int64_t' type-id='type-id-210' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='27' column='1' id='type-id-89'/>
-    <typedef-decl name='uint64_t' type-id='type-id-211' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='27' column='1' id='type-id-171'/>
-    <typedef-decl name='uint8_t' type-id='type-id-213' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='24' column='1' id='type-id-77'/>
-    <type-decl name='unsigned char' size-in-bits='8' id='type-id-212'/>
-    <pointer-type-def type-id='type-id-128' size-in-bits='64' id='type-id-200'/>
-    <qualified-type-def type-id='type-id-219' const='yes' id='type-id-222'/>
-    <pointer-type-def type-id='type-id-222' size-in-bits='64' id='type-id-26'/>
-    <qualified-type-def type-id='type-id-220' const='yes' id='type-id-223'/>
-    <pointer-type-def type-id='type-id-223' size-in-bits='64' id='type-id-149'/>
-    <qualified-type-def type-id='type-id-197' const='yes' id='type-id-224'/>
-    <pointer-type-def type-id='type-id-224' size-in-bits='64' id='type-id-225'/>
-    <qualified-type-def type-id='type-id-201' const='yes' id='type-id-226'/>
-    <pointer-type-def type-id='type-id-226' size-in-bits='64' id='type-id-27'/>
-    <pointer-type-def type-id='type-id-119' size-in-bits='64' id='type-id-99'/>
-    <pointer-type-def type-id='type-id-186' size-in-bits='64' id='type-id-118'/>
-    <pointer-type-def type-id='type-id-214' size-in-bits='64' id='type-id-187'/>
-    <pointer-type-def type-id='type-id-202' size-in-bits='64' id='type-id-28'/>
-    <pointer-type-def type-id='type-id-199' size-in-bits='64' id='type-id-227'/>
-    <pointer-type-def type-id='type-id-215' size-in-bits='64' id='type-id-189'/>
-    <pointer-type-def type-id='type-id-106' size-in-bits='64' id='type-id-166'/>
-    <pointer-type-def type-id='type-id-216' size-in-bits='64' id='type-id-188'/>
-    <pointer-type-def type-id='type-id-218' size-in-bits='64' id='type-id-228'/>
-    <pointer-type-def type-id='type-id-219' size-in-bits='64' id='type-id-21'/>
-    <pointer-type-def type-id='type-id-220' size-in-bits='64' id='type-id-150'/>
-    <pointer-type-def type-id='type-id-150' size-in-bits='64' id='type-id-229'/>
-    <pointer-type-def type-id='type-id-201' size-in-bits='64' id='type-id-134'/>
-    <pointer-type-def type-id='type-id-221' size-in-bits='64' id='type-id-182'/>
-    <pointer-type-def type-id='type-id-182' size-in-bits='64' id='type-id-167'/>
-    <pointer-type-def type-id='type-id-230' size-in-bits='64' id='type-id-217'/>
-    <pointer-type-def type-id='type-id-3' size-in-bits='64' id='type-id-172'/>
-    <pointer-type-def type-id='type-id-77' size-in-bits='64' id='type-id-173'/>
+    <typedef-decl name='__int16_t' type-id='type-id-175' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='39' column='1' id='type-id-220'/>
+    <typedef-decl name='__int64_t' type-id='type-id-109' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='44' column='1' id='type-id-221'/>
+    <typedef-decl name='__uint64_t' type-id='type-id-35' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='45' column='1' id='type-id-222'/>
+    <typedef-decl name='__uint8_t' type-id='type-id-223' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='38' column='1' id='type-id-224'/>
+    <typedef-decl name='ihi__box' type-id='type-id-176' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1' id='type-id-190'/>
+    <typedef-decl name='ihi__channel' type-id='type-id-177' filepath='/work/main/lib/channel_geometry/channel.h' line='37' column='1' id='type-id-116'/>
+    <typedef-decl name='ihi__disc' type-id='type-id-180' filepath='/work/main/lib/channel_geometry/channel.h' line='82' column='1' id='type-id-189'/>
+    <typedef-decl name='ihi__handle' type-id='type-id-181' filepath='/work/main/lib/core/core.h' line='53' column='1' id='type-id-196'/>
+    <typedef-decl name='ihi__node_tmp' type-id='type-id-182' filepath='/work/main/lib/ice_forces/ice_internal.h' line='65' column='1' id='type-id-225'/>
+    <typedef-decl name='ihi__panel_cache' type-id='type-id-80' filepath='/work/main/lib/ice_forces/ice_internal.h' line='213' column='1' id='type-id-212'/>
+    <typedef-decl name='ihi__prop' type-id='type-id-185' filepath='/work/main/lib/propulsion/propulsion.h' line='28' column='1' id='type-id-209'/>
+    <typedef-decl name='ihi__rps_memo' type-id='type-id-187' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1' id='type-id-213'/>
+    <typedef-decl name='ihi__shape' type-id='type-id-188' filepath='/work/main/lib/ice_forces/ice_internal.h' line='103' column='1' id='type-id-226'/>
+    <typedef-decl name='ihi__tile' type-id='type-id-191' filepath='/work/main/lib/channel_geometry/channel.h' line='24' column='1' id='type-id-118'/>
+    <typedef-decl name='ihi__zone' type-id='type-id-193' filepath='/work/main/lib/ice_forces/ice_internal.h' line='95' column='1' id='type-id-227'/>
+    <typedef-decl name='ihi_external_force_fn' type-id='type-id-228' filepath='/work/main/include/ihi/ship.h' line='145' column='1' id='type-id-218'/>
+    <typedef-decl name='ihi_forces' type-id='type-id-194' filepath='/work/main/include/ihi/ship.h' line='210' column='1' id='type-id-214'/>
+    <typedef-decl name='ihi_ice_field' type-id='type-id-195' filepath='/work/main/include/ihi/ship.h' line='263' column='1' id='type-id-229'/>
+    <typedef-decl name='ihi_ice_field_def' type-id='type-id-200' filepath='/work/main/include/ihi/ice.h' line='115' column='1' id='type-id-120'/>
+    <typedef-decl name='ihi_ice_forces' type-id='type-id-203' filepath='/work/main/include/ihi/ice.h' line='148' column='1' id='type-id-184'/>
+    <typedef-decl name='ihi_ice_params' type-id='type-id-204' filepath='/work/main/include/ihi/ice.h' line='73' column='1' id='type-id-202'/>
+    <typedef-decl name='ihi_ice_variation_fn' type-id='type-id-111' filepath='/work/main/include/ihi/ice.h' line='85' column='1' id='type-id-201'/>
+    <typedef-decl name='ihi_rudder_def' type-id='type-id-205' filepath='/work/main/include/ihi/ship.h' line='128' column='1' id='type-id-217'/>
+    <typedef-decl name='ihi_ship' type-id='type-id-206' filepath='/work/main/include/ihi/ship.h' line='23' column='1' id='type-id-230'/>
+    <typedef-decl name='ihi_ship_def' type-id='type-id-215' filepath='/work/main/include/ihi/ship.h' line='168' column='1' id='type-id-207'/>
+    <typedef-decl name='ihi_state' type-id='type-id-219' filepath='/work/main/include/ihi/ship.h' line='139' column='1' id='type-id-211'/>
+    <typedef-decl name='int16_t' type-id='type-id-220' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='25' column='1' id='type-id-231'/>
+    <typedef-decl name='int64_t' type-id='type-id-221' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='27' column='1' id='type-id-101'/>
+    <typedef-decl name='uint64_t' type-id='type-id-222' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='27' column='1' id='type-id-99'/>
+    <typedef-decl name='uint8_t' type-id='type-id-224' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='24' column='1' id='type-id-77'/>
+    <type-decl name='unsigned char' size-in-bits='8' id='type-id-223'/>
+    <pointer-type-def type-id='type-id-140' size-in-bits='64' id='type-id-210'/>
+    <qualified-type-def type-id='type-id-229' const='yes' id='type-id-232'/>
+    <pointer-type-def type-id='type-id-232' size-in-bits='64' id='type-id-26'/>
+    <qualified-type-def type-id='type-id-230' const='yes' id='type-id-233'/>
+    <pointer-type-def type-id='type-id-233' size-in-bits='64' id='type-id-161'/>
+    <qualified-type-def type-id='type-id-207' const='yes' id='type-id-234'/>
+    <pointer-type-def type-id='type-id-234' size-in-bits='64' id='type-id-235'/>
+    <qualified-type-def type-id='type-id-211' const='yes' id='type-id-236'/>
+    <pointer-type-def type-id='type-id-236' size-in-bits='64' id='type-id-27'/>
+    <pointer-type-def type-id='type-id-131' size-in-bits='64' id='type-id-111'/>
+    <pointer-type-def type-id='type-id-196' size-in-bits='64' id='type-id-130'/>
+    <pointer-type-def type-id='type-id-225' size-in-bits='64' id='type-id-197'/>
+    <pointer-type-def type-id='type-id-212' size-in-bits='64' id='type-id-28'/>
+    <pointer-type-def type-id='type-id-209' size-in-bits='64' id='type-id-237'/>
+    <pointer-type-def type-id='type-id-226' size-in-bits='64' id='type-id-199'/>
+    <pointer-type-def type-id='type-id-118' size-in-bits='64' id='type-id-178'/>
+    <pointer-type-def type-id='type-id-227' size-in-bits='64' id='type-id-198'/>
+    <pointer-type-def type-id='type-id-214' size-in-bits='64' id='type-id-238'/>
+    <pointer-type-def type-id='type-id-229' size-in-bits='64' id='type-id-21'/>
+    <pointer-type-def type-id='type-id-230' size-in-bits='64' id='type-id-162'/>
+    <pointer-type-def type-id='type-id-162' size-in-bits='64' id='type-id-239'/>
+    <pointer-type-def type-id='type-id-211' size-in-bits='64' id='type-id-146'/>
+    <pointer-type-def type-id='type-id-231' size-in-bits='64' id='type-id-192'/>
+    <pointer-type-def type-id='type-id-192' size-in-bits='64' id='type-id-179'/>
+    <pointer-type-def type-id='type-id-240' size-in-bits='64' id='type-id-228'/>
+    <pointer-type-def type-id='type-id-3' size-in-bits='64' id='type-id-98'/>
+    <pointer-type-def type-id='type-id-77' size-in-bits='64' id='type-id-183'/>
     <function-decl name='ihi__panel_cache_init' filepath='/work/main/lib/ice_forces/ice_internal.h' line='217' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-28'/>
       <parameter type-id='type-id-30'/>
@@ -2948,130 +3073,135 @@
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_ship_destroy' mangled-name='ihi_ship_destroy' filepath='/work/main/lib/motion_solver/ship.c' line='102' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_destroy'>
-      <parameter type-id='type-id-150' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='102' column='1'/>
+      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='102' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi_ship_last_error' mangled-name='ihi_ship_last_error' filepath='/work/main/lib/motion_solver/ship.c' line='131' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_last_error'>
-      <parameter type-id='type-id-149' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='131' column='1'/>
+      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='131' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi_ship_def_check' mangled-name='ihi_ship_def_check' filepath='/work/main/lib/motion_solver/ship.c' line='248' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_check'>
-      <parameter type-id='type-id-225' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='248' column='1'/>
-      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/motion_solver/ship.c' line='248' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/motion_solver/ship.c' line='248' column='1'/>
+    <function-decl name='ihi_ship_def_check' mangled-name='ihi_ship_def_check' filepath='/work/main/lib/motion_solver/ship.c' line='268' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_check'>
+      <parameter type-id='type-id-235' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='268' column='1'/>
+      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/motion_solver/ship.c' line='268' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/motion_solver/ship.c' line='268' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_create' mangled-name='ihi_ship_create' filepath='/work/main/lib/motion_solver/ship.c' line='254' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_create'>
-      <parameter type-id='type-id-225' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='254' column='1'/>
-      <parameter type-id='type-id-229' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='254' column='1'/>
+    <function-decl name='ihi_ship_create' mangled-name='ihi_ship_create' filepath='/work/main/lib/motion_solver/ship.c' line='274' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_create'>
+      <parameter type-id='type-id-235' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='274' column='1'/>
+      <parameter type-id='type-id-239' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='274' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_get_hydro' mangled-name='ihi_ship_get_hydro' filepath='/work/main/lib/motion_solver/ship.c' line='260' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_hydro'>
-      <parameter type-id='type-id-149' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='260' column='1'/>
-      <parameter type-id='type-id-76' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='260' column='1'/>
+    <function-decl name='ihi_ship_get_hydro' mangled-name='ihi_ship_get_hydro' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_hydro'>
+      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1'/>
+      <parameter type-id='type-id-76' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_get_state' mangled-name='ihi_ship_get_state' filepath='/work/main/lib/motion_solver/ship.c' line='265' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_state'>
-      <parameter type-id='type-id-149' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='265' column='1'/>
-      <parameter type-id='type-id-134' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='265' column='1'/>
+    <function-decl name='ihi_ship_get_state' mangled-name='ihi_ship_get_state' filepath='/work/main/lib/motion_solver/ship.c' line='285' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_state'>
+      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='285' column='1'/>
+      <parameter type-id='type-id-146' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='285' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_state' mangled-name='ihi_ship_set_state' filepath='/work/main/lib/motion_solver/ship.c' line='270' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_state'>
-      <parameter type-id='type-id-150' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='270' column='1'/>
-      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='270' column='1'/>
+    <function-decl name='ihi_ship_set_state' mangled-name='ihi_ship_set_state' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_state'>
+      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1'/>
+      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_rudder_order' mangled-name='ihi_ship_set_rudder_order' filepath='/work/main/lib/motion_solver/ship.c' line='275' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_rudder_order'>
-      <parameter type-id='type-id-150' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='275' column='1'/>
-      <parameter type-id='type-id-5' name='order' filepath='/work/main/lib/motion_solver/ship.c' line='275' column='1'/>
+    <function-decl name='ihi_ship_set_rudder_order' mangled-name='ihi_ship_set_rudder_order' filepath='/work/main/lib/motion_solver/ship.c' line='295' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_rudder_order'>
+      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='295' column='1'/>
+      <parameter type-id='type-id-5' name='order' filepath='/work/main/lib/motion_solver/ship.c' line='295' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_propulsion' mangled-name='ihi_ship_set_propulsion' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_propulsion'>
-      <parameter type-id='type-id-150' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1'/>
-      <parameter type-id='type-id-4' name='mode' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1'/>
-      <parameter type-id='type-id-5' name='value' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1'/>
+    <function-decl name='ihi_ship_set_propulsion' mangled-name='ihi_ship_set_propulsion' filepath='/work/main/lib/motion_solver/ship.c' line='300' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_propulsion'>
+      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='300' column='1'/>
+      <parameter type-id='type-id-4' name='mode' filepath='/work/main/lib/motion_solver/ship.c' line='300' column='1'/>
+      <parameter type-id='type-id-5' name='value' filepath='/work/main/lib/motion_solver/ship.c' line='300' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_pitch_order' mangled-name='ihi_ship_set_pitch_order' filepath='/work/main/lib/motion_solver/ship.c' line='285' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_pitch_order'>
-      <parameter type-id='type-id-150' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='285' column='1'/>
-      <parameter type-id='type-id-5' name='pitch_ratio' filepath='/work/main/lib/motion_solver/ship.c' line='285' column='1'/>
+    <function-decl name='ihi_ship_get_last_forces' mangled-name='ihi_ship_get_last_forces' filepath='/work/main/lib/motion_solver/ship.c' line='305' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_last_forces'>
+      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='305' column='1'/>
+      <parameter type-id='type-id-238' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='305' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_external_force' mangled-name='ihi_ship_set_external_force' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_external_force'>
-      <parameter type-id='type-id-150' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1'/>
-      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1'/>
-      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1'/>
-      <parameter type-id='type-id-5' name='n' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1'/>
+    <function-decl name='ihi_ship_set_pitch_order' mangled-name='ihi_ship_set_pitch_order' filepath='/work/main/lib/motion_solver/ship.c' line='310' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_pitch_order'>
+      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='310' column='1'/>
+      <parameter type-id='type-id-5' name='pitch_ratio' filepath='/work/main/lib/motion_solver/ship.c' line='310' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_query_forces_in_ice' mangled-name='ihi_ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='295' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces_in_ice'>
-      <parameter type-id='type-id-149' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='295' column='1'/>
-      <parameter type-id='type-id-26' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='295' column='1'/>
-      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='296' column='1'/>
-      <parameter type-id='type-id-228' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='296' column='1'/>
+    <function-decl name='ihi_ship_set_external_force' mangled-name='ihi_ship_set_external_force' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_external_force'>
+      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1'/>
+      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1'/>
+      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1'/>
+      <parameter type-id='type-id-5' name='n' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_query_forces' mangled-name='ihi_ship_query_forces' filepath='/work/main/lib/motion_solver/ship.c' line='301' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces'>
-      <parameter type-id='type-id-149' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='301' column='1'/>
-      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='301' column='1'/>
-      <parameter type-id='type-id-228' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='301' column='1'/>
+    <function-decl name='ihi_ship_query_forces_in_ice' mangled-name='ihi_ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='320' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces_in_ice'>
+      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='320' column='1'/>
+      <parameter type-id='type-id-26' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='320' column='1'/>
+      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='321' column='1'/>
+      <parameter type-id='type-id-238' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='321' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_step_in_ice' mangled-name='ihi_ship_step_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='306' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step_in_ice'>
-      <parameter type-id='type-id-150' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='306' column='1'/>
-      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='306' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='306' column='1'/>
+    <function-decl name='ihi_ship_query_forces' mangled-name='ihi_ship_query_forces' filepath='/work/main/lib/motion_solver/ship.c' line='326' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces'>
+      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='326' column='1'/>
+      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='326' column='1'/>
+      <parameter type-id='type-id-238' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='326' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_step' mangled-name='ihi_ship_step' filepath='/work/main/lib/motion_solver/ship.c' line='311' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step'>
-      <parameter type-id='type-id-150' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='311' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='311' column='1'/>
+    <function-decl name='ihi_ship_step_in_ice' mangled-name='ihi_ship_step_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='331' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step_in_ice'>
+      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='331' column='1'/>
+      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='331' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='331' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_self_propulsion_rps' mangled-name='ihi_ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship.c' line='313' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_self_propulsion_rps'>
-      <parameter type-id='type-id-149' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='313' column='1'/>
-      <parameter type-id='type-id-5' name='u' filepath='/work/main/lib/motion_solver/ship.c' line='313' column='1'/>
-      <parameter type-id='type-id-50' name='rps' filepath='/work/main/lib/motion_solver/ship.c' line='313' column='1'/>
+    <function-decl name='ihi_ship_step' mangled-name='ihi_ship_step' filepath='/work/main/lib/motion_solver/ship.c' line='336' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step'>
+      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='336' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='336' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_def_check' filepath='/work/main/lib/motion_solver/ship_internal.h' line='74' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-225'/>
+    <function-decl name='ihi_ship_self_propulsion_rps' mangled-name='ihi_ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship.c' line='338' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_self_propulsion_rps'>
+      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='338' column='1'/>
+      <parameter type-id='type-id-5' name='u' filepath='/work/main/lib/motion_solver/ship.c' line='338' column='1'/>
+      <parameter type-id='type-id-50' name='rps' filepath='/work/main/lib/motion_solver/ship.c' line='338' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__ship_def_check' filepath='/work/main/lib/motion_solver/ship_internal.h' line='82' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-235'/>
       <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_prepare' filepath='/work/main/lib/motion_solver/ship_internal.h' line='75' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-150'/>
-      <parameter type-id='type-id-225'/>
+    <function-decl name='ihi__ship_prepare' filepath='/work/main/lib/motion_solver/ship_internal.h' line='83' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-162'/>
+      <parameter type-id='type-id-235'/>
       <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_prop_bollard' filepath='/work/main/lib/motion_solver/ship_internal.h' line='76' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-227'/>
+    <function-decl name='ihi__ship_prop_bollard' filepath='/work/main/lib/motion_solver/ship_internal.h' line='84' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-237'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ship_check_state' filepath='/work/main/lib/motion_solver/ship_internal.h' line='77' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_check_state' filepath='/work/main/lib/motion_solver/ship_internal.h' line='85' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-225'/>
+      <parameter type-id='type-id-235'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship_internal.h' line='90' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-149'/>
+    <function-decl name='ihi__ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship_internal.h' line='98' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-228'/>
+      <parameter type-id='type-id-238'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-149'/>
+    <function-decl name='ihi__ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='100' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-230'>
+    <function-type size-in-bits='64' id='type-id-240'>
       <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-50'/>
       <parameter type-id='type-id-50'/>
@@ -3080,10 +3210,10 @@
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_def.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <qualified-type-def type-id='type-id-199' const='yes' id='type-id-231'/>
-    <pointer-type-def type-id='type-id-231' size-in-bits='64' id='type-id-232'/>
-    <pointer-type-def type-id='type-id-197' size-in-bits='64' id='type-id-233'/>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_def.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <qualified-type-def type-id='type-id-209' const='yes' id='type-id-241'/>
+    <pointer-type-def type-id='type-id-241' size-in-bits='64' id='type-id-242'/>
+    <pointer-type-def type-id='type-id-207' size-in-bits='64' id='type-id-243'/>
     <function-decl name='strcmp' filepath='/usr/include/string.h' line='156' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-23'/>
@@ -3104,18 +3234,18 @@
     </function-decl>
     <function-decl name='ihi__stepper_by_id' filepath='/work/main/lib/integrators/integrator.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-4'/>
-      <return type-id='type-id-200'/>
+      <return type-id='type-id-210'/>
     </function-decl>
     <function-decl name='ihi_ship_def_init' mangled-name='ihi_ship_def_init' filepath='/work/main/lib/motion_solver/ship_def.c' line='12' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_init'>
-      <parameter type-id='type-id-233' name='def' filepath='/work/main/lib/motion_solver/ship_def.c' line='12' column='1'/>
+      <parameter type-id='type-id-243' name='def' filepath='/work/main/lib/motion_solver/ship_def.c' line='12' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_prepare' filepath='/work/main/lib/propulsion/propulsion.h' line='32' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-227'/>
+      <parameter type-id='type-id-237'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_kt_kq' filepath='/work/main/lib/propulsion/propulsion.h' line='36' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-232'/>
+      <parameter type-id='type-id-242'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -3125,31 +3255,31 @@
     </function-decl>
     <function-decl name='ihi__holtrop_inputs' filepath='/work/main/lib/resistance/resistance.h' line='18' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-234'/>
-      <parameter type-id='type-id-235'/>
-      <parameter type-id='type-id-236'/>
+      <parameter type-id='type-id-244'/>
+      <parameter type-id='type-id-245'/>
+      <parameter type-id='type-id-246'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_check' filepath='/work/main/lib/resistance/resistance.h' line='22' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-237'/>
+      <parameter type-id='type-id-247'/>
       <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__holtrop' filepath='/work/main/lib/resistance/resistance.h' line='23' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-237'/>
+      <parameter type-id='type-id-247'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-238'/>
+      <parameter type-id='type-id-248'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_prepare' filepath='/work/main/lib/resistance/resistance.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-236'/>
+      <parameter type-id='type-id-246'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_forces.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <class-decl name='ihi__prop_out' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='46' column='1' id='type-id-239'>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_forces.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <class-decl name='ihi__prop_out' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='46' column='1' id='type-id-249'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='j' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
       </data-member>
@@ -3166,7 +3296,7 @@
         <var-decl name='torque' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rudder_in' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='8' column='1' id='type-id-240'>
+    <class-decl name='ihi__rudder_in' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='8' column='1' id='type-id-250'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='u' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='9' column='1'/>
       </data-member>
@@ -3204,7 +3334,7 @@
         <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='13' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rudder_out' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='16' column='1' id='type-id-241'>
+    <class-decl name='ihi__rudder_out' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='16' column='1' id='type-id-251'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='17' column='1'/>
       </data-member>
@@ -3227,20 +3357,20 @@
         <var-decl name='fn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='18' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__prop_out' type-id='type-id-239' filepath='/work/main/lib/propulsion/propulsion.h' line='48' column='1' id='type-id-242'/>
-    <typedef-decl name='ihi__rudder_in' type-id='type-id-240' filepath='/work/main/lib/rudder/rudder.h' line='14' column='1' id='type-id-243'/>
-    <typedef-decl name='ihi__rudder_out' type-id='type-id-241' filepath='/work/main/lib/rudder/rudder.h' line='19' column='1' id='type-id-244'/>
-    <qualified-type-def type-id='type-id-243' const='yes' id='type-id-245'/>
-    <pointer-type-def type-id='type-id-245' size-in-bits='64' id='type-id-246'/>
-    <qualified-type-def type-id='type-id-75' const='yes' id='type-id-247'/>
-    <pointer-type-def type-id='type-id-247' size-in-bits='64' id='type-id-248'/>
-    <qualified-type-def type-id='type-id-206' const='yes' id='type-id-249'/>
-    <pointer-type-def type-id='type-id-249' size-in-bits='64' id='type-id-250'/>
-    <pointer-type-def type-id='type-id-242' size-in-bits='64' id='type-id-251'/>
-    <pointer-type-def type-id='type-id-244' size-in-bits='64' id='type-id-252'/>
-    <pointer-type-def type-id='type-id-174' size-in-bits='64' id='type-id-7'/>
+    <typedef-decl name='ihi__prop_out' type-id='type-id-249' filepath='/work/main/lib/propulsion/propulsion.h' line='48' column='1' id='type-id-252'/>
+    <typedef-decl name='ihi__rudder_in' type-id='type-id-250' filepath='/work/main/lib/rudder/rudder.h' line='14' column='1' id='type-id-253'/>
+    <typedef-decl name='ihi__rudder_out' type-id='type-id-251' filepath='/work/main/lib/rudder/rudder.h' line='19' column='1' id='type-id-254'/>
+    <qualified-type-def type-id='type-id-253' const='yes' id='type-id-255'/>
+    <pointer-type-def type-id='type-id-255' size-in-bits='64' id='type-id-256'/>
+    <qualified-type-def type-id='type-id-75' const='yes' id='type-id-257'/>
+    <pointer-type-def type-id='type-id-257' size-in-bits='64' id='type-id-258'/>
+    <qualified-type-def type-id='type-id-217' const='yes' id='type-id-259'/>
+    <pointer-type-def type-id='type-id-259' size-in-bits='64' id='type-id-260'/>
+    <pointer-type-def type-id='type-id-252' size-in-bits='64' id='type-id-261'/>
+    <pointer-type-def type-id='type-id-254' size-in-bits='64' id='type-id-262'/>
+    <pointer-type-def type-id='type-id-184' size-in-bits='64' id='type-id-7'/>
     <function-decl name='ihi__hull_forces' filepath='/work/main/lib/hydrodynamics/hydrodynamics.h' line='13' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-248'/>
+      <parameter type-id='type-id-258'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -3252,112 +3382,112 @@
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_wake' filepath='/work/main/lib/propulsion/propulsion.h' line='40' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-232'/>
+      <parameter type-id='type-id-242'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_eval' filepath='/work/main/lib/propulsion/propulsion.h' line='49' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-232'/>
+      <parameter type-id='type-id-242'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-251'/>
+      <parameter type-id='type-id-261'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_eval_pitch' filepath='/work/main/lib/propulsion/propulsion.h' line='52' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-232'/>
+      <parameter type-id='type-id-242'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-251'/>
+      <parameter type-id='type-id-261'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_rps_for_power' filepath='/work/main/lib/propulsion/propulsion.h' line='65' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-232'/>
+      <parameter type-id='type-id-242'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_rps_for_thrust' filepath='/work/main/lib/propulsion/propulsion.h' line='66' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-232'/>
+      <parameter type-id='type-id-242'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__holtrop_total' filepath='/work/main/lib/resistance/resistance.h' line='31' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-237'/>
+      <parameter type-id='type-id-247'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__rudder_force' filepath='/work/main/lib/rudder/rudder.h' line='21' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-250'/>
+      <parameter type-id='type-id-260'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-246'/>
-      <parameter type-id='type-id-252'/>
+      <parameter type-id='type-id-256'/>
+      <parameter type-id='type-id-262'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_step.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
-    <class-decl name='ihi__kinematics' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='81' column='1' id='type-id-253'>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_step.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+    <class-decl name='ihi__kinematics' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='89' column='1' id='type-id-263'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='U' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='82' column='1'/>
+        <var-decl name='U' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='beta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='82' column='1'/>
+        <var-decl name='beta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='beta_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='82' column='1'/>
+        <var-decl name='beta_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='90' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='r_prime' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='82' column='1'/>
+        <var-decl name='r_prime' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='90' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_commit_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='149' column='1' id='type-id-254'>
+    <class-decl name='ihi_ice_commit_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='151' column='1' id='type-id-264'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='150' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='152' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='151' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='153' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='crush_clears' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='152' column='1'/>
+        <var-decl name='crush_clears' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='154' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='broken_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='153' column='1'/>
+        <var-decl name='broken_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='155' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__kinematics' type-id='type-id-253' filepath='/work/main/lib/motion_solver/ship_internal.h' line='83' column='1' id='type-id-255'/>
-    <typedef-decl name='ihi_ice_commit_result' type-id='type-id-254' filepath='/work/main/include/ihi/ice.h' line='154' column='1' id='type-id-256'/>
-    <qualified-type-def type-id='type-id-255' const='yes' id='type-id-257'/>
-    <pointer-type-def type-id='type-id-257' size-in-bits='64' id='type-id-258'/>
-    <pointer-type-def type-id='type-id-203' size-in-bits='64' id='type-id-259'/>
-    <pointer-type-def type-id='type-id-256' size-in-bits='64' id='type-id-29'/>
-    <function-decl name='ihi__ship_eval' filepath='/work/main/lib/motion_solver/ship_internal.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-149'/>
+    <typedef-decl name='ihi__kinematics' type-id='type-id-263' filepath='/work/main/lib/motion_solver/ship_internal.h' line='91' column='1' id='type-id-265'/>
+    <typedef-decl name='ihi_ice_commit_result' type-id='type-id-264' filepath='/work/main/include/ihi/ice.h' line='156' column='1' id='type-id-266'/>
+    <qualified-type-def type-id='type-id-265' const='yes' id='type-id-267'/>
+    <pointer-type-def type-id='type-id-267' size-in-bits='64' id='type-id-268'/>
+    <pointer-type-def type-id='type-id-213' size-in-bits='64' id='type-id-269'/>
+    <pointer-type-def type-id='type-id-266' size-in-bits='64' id='type-id-29'/>
+    <function-decl name='ihi__ship_eval' filepath='/work/main/lib/motion_solver/ship_internal.h' line='58' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-28'/>
-      <parameter type-id='type-id-259'/>
+      <parameter type-id='type-id-269'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-228'/>
+      <parameter type-id='type-id-238'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_kinematics' filepath='/work/main/lib/motion_solver/ship_internal.h' line='84' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-149'/>
+    <function-decl name='ihi__ship_kinematics' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-27'/>
-      <return type-id='type-id-255'/>
+      <return type-id='type-id-265'/>
     </function-decl>
-    <function-decl name='ihi__ship_prop_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='87' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-149'/>
+    <function-decl name='ihi__ship_prop_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='95' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-258'/>
+      <parameter type-id='type-id-268'/>
       <parameter type-id='type-id-50'/>
       <parameter type-id='type-id-50'/>
-      <parameter type-id='type-id-259'/>
+      <parameter type-id='type-id-269'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_pitch_for_power' filepath='/work/main/lib/propulsion/propulsion.h' line='59' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-232'/>
+      <parameter type-id='type-id-242'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -3365,36 +3495,36 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <function-decl name='cbrt' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='152' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi_preset_count' mangled-name='ihi_preset_count' filepath='/work/main/lib/presets/presets.c' line='252' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_count'>
+    <function-decl name='ihi_preset_count' mangled-name='ihi_preset_count' filepath='/work/main/lib/presets/presets.c' line='257' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_count'>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_preset_name' mangled-name='ihi_preset_name' filepath='/work/main/lib/presets/presets.c' line='254' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_name'>
-      <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/presets/presets.c' line='254' column='1'/>
+    <function-decl name='ihi_preset_name' mangled-name='ihi_preset_name' filepath='/work/main/lib/presets/presets.c' line='259' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_name'>
+      <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/presets/presets.c' line='259' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi_preset_notes' mangled-name='ihi_preset_notes' filepath='/work/main/lib/presets/presets.c' line='261' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_notes'>
-      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='261' column='1'/>
+    <function-decl name='ihi_preset_notes' mangled-name='ihi_preset_notes' filepath='/work/main/lib/presets/presets.c' line='266' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_notes'>
+      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='266' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi_preset_hull_def' mangled-name='ihi_preset_hull_def' filepath='/work/main/lib/presets/presets.c' line='280' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_hull_def'>
-      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='280' column='1'/>
-      <parameter type-id='type-id-69' name='out' filepath='/work/main/lib/presets/presets.c' line='280' column='1'/>
+    <function-decl name='ihi_preset_hull_def' mangled-name='ihi_preset_hull_def' filepath='/work/main/lib/presets/presets.c' line='285' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_hull_def'>
+      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='285' column='1'/>
+      <parameter type-id='type-id-69' name='out' filepath='/work/main/lib/presets/presets.c' line='285' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_preset_ship_def' mangled-name='ihi_preset_ship_def' filepath='/work/main/lib/presets/presets.c' line='300' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_ship_def'>
-      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
-      <parameter type-id='type-id-233' name='out' filepath='/work/main/lib/presets/presets.c' line='300' column='1'/>
+    <function-decl name='ihi_preset_ship_def' mangled-name='ihi_preset_ship_def' filepath='/work/main/lib/presets/presets.c' line='305' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_ship_def'>
+      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='305' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/presets/presets.c' line='305' column='1'/>
+      <parameter type-id='type-id-243' name='out' filepath='/work/main/lib/presets/presets.c' line='305' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_preset_power' mangled-name='ihi_preset_power' filepath='/work/main/lib/presets/presets.c' line='327' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_power'>
-      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='327' column='1'/>
-      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/presets/presets.c' line='327' column='1'/>
+    <function-decl name='ihi_preset_power' mangled-name='ihi_preset_power' filepath='/work/main/lib/presets/presets.c' line='332' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_power'>
+      <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='332' column='1'/>
+      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/presets/presets.c' line='332' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__bseries' filepath='/work/main/lib/propulsion/propulsion.h' line='11' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -3408,13 +3538,13 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <function-decl name='log10' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='107' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <function-decl name='ihi__bseries_cubic' filepath='/work/main/lib/propulsion/propulsion.h' line='15' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -3434,16 +3564,16 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
     <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='192' id='type-id-9'>
-      <subrange length='3' type-id='type-id-35' id='type-id-260'/>
+      <subrange length='3' type-id='type-id-35' id='type-id-270'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-261' size-in-bits='5120' id='type-id-262'>
-      <subrange length='2' type-id='type-id-35' id='type-id-263'/>
+    <array-type-def dimensions='1' type-id='type-id-271' size-in-bits='5120' id='type-id-272'>
+      <subrange length='2' type-id='type-id-35' id='type-id-273'/>
     </array-type-def>
-    <class-decl name='ihi__holtrop_in' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='9' column='1' id='type-id-264'>
+    <class-decl name='ihi__holtrop_in' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='9' column='1' id='type-id-274'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='10' column='1'/>
       </data-member>
@@ -3523,10 +3653,10 @@
         <var-decl name='nprop' type-id='type-id-4' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='14' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='pre' type-id='type-id-262' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='15' column='1'/>
+        <var-decl name='pre' type-id='type-id-272' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='15' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_holtrop_result' size-in-bits='2560' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/models.h' line='17' column='1' id='type-id-265'>
+    <class-decl name='ihi_holtrop_result' size-in-bits='2560' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/models.h' line='17' column='1' id='type-id-275'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/models.h' line='18' column='1'/>
       </data-member>
@@ -3648,7 +3778,7 @@
         <var-decl name='eta_r' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/models.h' line='36' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_propeller_def' size-in-bits='2240' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='74' column='1' id='type-id-266'>
+    <class-decl name='ihi_propeller_def' size-in-bits='2240' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='74' column='1' id='type-id-276'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='75' column='1'/>
       </data-member>
@@ -3749,7 +3879,7 @@
         <var-decl name='max_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='102' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_resistance_def' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='49' column='1' id='type-id-267'>
+    <class-decl name='ihi_resistance_def' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='49' column='1' id='type-id-277'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='model' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='50' column='1'/>
       </data-member>
@@ -3778,25 +3908,25 @@
         <var-decl name='kinematic_viscosity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='58' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__holtrop_in' type-id='type-id-264' filepath='/work/main/lib/resistance/resistance.h' line='16' column='1' id='type-id-198'/>
-    <typedef-decl name='ihi_holtrop_result' type-id='type-id-265' filepath='/work/main/include/ihi/models.h' line='37' column='1' id='type-id-261'/>
-    <typedef-decl name='ihi_propeller_def' type-id='type-id-266' filepath='/work/main/include/ihi/ship.h' line='103' column='1' id='type-id-176'/>
-    <typedef-decl name='ihi_resistance_def' type-id='type-id-267' filepath='/work/main/include/ihi/ship.h' line='59' column='1' id='type-id-205'/>
-    <qualified-type-def type-id='type-id-198' const='yes' id='type-id-268'/>
-    <pointer-type-def type-id='type-id-268' size-in-bits='64' id='type-id-237'/>
-    <qualified-type-def type-id='type-id-176' const='yes' id='type-id-269'/>
-    <pointer-type-def type-id='type-id-269' size-in-bits='64' id='type-id-235'/>
-    <qualified-type-def type-id='type-id-205' const='yes' id='type-id-270'/>
-    <pointer-type-def type-id='type-id-270' size-in-bits='64' id='type-id-234'/>
-    <pointer-type-def type-id='type-id-198' size-in-bits='64' id='type-id-236'/>
-    <pointer-type-def type-id='type-id-261' size-in-bits='64' id='type-id-238'/>
+    <typedef-decl name='ihi__holtrop_in' type-id='type-id-274' filepath='/work/main/lib/resistance/resistance.h' line='16' column='1' id='type-id-208'/>
+    <typedef-decl name='ihi_holtrop_result' type-id='type-id-275' filepath='/work/main/include/ihi/models.h' line='37' column='1' id='type-id-271'/>
+    <typedef-decl name='ihi_propeller_def' type-id='type-id-276' filepath='/work/main/include/ihi/ship.h' line='103' column='1' id='type-id-186'/>
+    <typedef-decl name='ihi_resistance_def' type-id='type-id-277' filepath='/work/main/include/ihi/ship.h' line='59' column='1' id='type-id-216'/>
+    <qualified-type-def type-id='type-id-208' const='yes' id='type-id-278'/>
+    <pointer-type-def type-id='type-id-278' size-in-bits='64' id='type-id-247'/>
+    <qualified-type-def type-id='type-id-186' const='yes' id='type-id-279'/>
+    <pointer-type-def type-id='type-id-279' size-in-bits='64' id='type-id-245'/>
+    <qualified-type-def type-id='type-id-216' const='yes' id='type-id-280'/>
+    <pointer-type-def type-id='type-id-280' size-in-bits='64' id='type-id-244'/>
+    <pointer-type-def type-id='type-id-208' size-in-bits='64' id='type-id-246'/>
+    <pointer-type-def type-id='type-id-271' size-in-bits='64' id='type-id-248'/>
     <function-decl name='ihi_holtrop_resistance' mangled-name='ihi_holtrop_resistance' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_holtrop_resistance'>
       <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
       <parameter type-id='type-id-4' name='model' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
-      <parameter type-id='type-id-234' name='opts' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
-      <parameter type-id='type-id-235' name='propeller' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
+      <parameter type-id='type-id-244' name='opts' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
+      <parameter type-id='type-id-245' name='propeller' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
       <parameter type-id='type-id-5' name='speed' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
-      <parameter type-id='type-id-238' name='out' filepath='/work/main/lib/resistance/models_api.c' line='39' column='1'/>
+      <parameter type-id='type-id-248' name='out' filepath='/work/main/lib/resistance/models_api.c' line='39' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_ittc57_cf' mangled-name='ihi_ittc57_cf' filepath='/work/main/lib/resistance/models_api.c' line='57' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ittc57_cf'>
@@ -3819,6 +3949,6 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.jbZvEhSaSj/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
   </abi-instr>
 </abi-corpus>
