@@ -27,6 +27,20 @@
 
 #define STATIONS 8
 
+/* Friction fk at each of STATIONS stations spread over len aft of x0, each against its local
+ * velocity, added to F (X, Y, N). */
+static void stations_friction(const ihi_state *s, double x0, double len, double fk, double vf,
+                              double F[3])
+{
+    for (int k = 0; k < STATIONS; k++) {
+        double x = x0 - len * (k + 0.5) / STATIONS;
+        double vx = s->u, vy = s->v + s->r * x;
+        double den = sqrt(vx * vx + vy * vy + vf * vf);
+        double fx = -fk * vx / den, fy = -fk * vy / den;
+        F[0] += fx, F[1] += fy, F[2] += x * fy;
+    }
+}
+
 double ihi__ice_buoyancy_length(const ihi_hull *h)
 {
     const ihi_hull_particulars *p = &h->part;
@@ -54,16 +68,7 @@ void ihi__ice_buoyancy(const ihi_ice_field *f, const ihi_hull *h, const ihi_stat
     out[0] = -coverage * pressure * su;
     out[1] = 0.0;
     out[2] = 0.0;
-    for (int k = 0; k < STATIONS; k++) {
-        double x = p->x_fwd - 0.7 * L * (k + 0.5) / STATIONS;
-        double vx = s->u, vy = s->v + s->r * x;
-        double den = sqrt(vx * vx + vy * vy + vf * vf);
-        double fk = coverage * friction / STATIONS;
-        double fx = -fk * vx / den, fy = -fk * vy / den;
-        out[0] += fx;
-        out[1] += fy;
-        out[2] += x * fy;
-    }
+    stations_friction(s, p->x_fwd, 0.7 * L, coverage * friction / STATIONS, vf, out);
 }
 
 double ihi__ice_bottom_length(const ihi_hull *h)
@@ -274,13 +279,7 @@ int32_t ihi__ice_buoyancy_panels(const ihi_ice_field *f, const ihi_hull *h, cons
         double hm = b.local ? b.hbreadth / breadth : d->thickness;
         double fk = mu * dg * hm * B * bottom / STATIONS;
         double x1 = h->part.x_fwd - (0.7 * h->part.lwl - bottom); /* the bow's foot */
-        for (int k = 0; k < STATIONS; k++) {
-            double x = x1 - bottom * (k + 0.5) / STATIONS;
-            double vx = s->u, vy = s->v + s->r * x;
-            double den = sqrt(vx * vx + vy * vy + vf * vf);
-            double fx = -fk * vx / den, fy = -fk * vy / den;
-            F[0] += fx, F[1] += fy, F[2] += x * fy;
-        }
+        stations_friction(s, x1, bottom, fk, vf, F);
     }
     out[0] = F[0], out[1] = F[1], out[2] = F[2];
     return IHI_OK;

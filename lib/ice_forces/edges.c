@@ -171,19 +171,9 @@ static int32_t get_polylines(const ihi_ice_field *f, double x0, double y0, doubl
 int32_t ihi_ice_field_get_polylines(const ihi_ice_field *f, double x_min, double y_min,
                                     double x_max, double y_max, ihi_ice_edges **out)
 {
-    ihi__begin();
     if (out)
         *out = NULL;
-    if (!f)
-        return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "field is NULL"));
-    ihi_ice_field *w = (ihi_ice_field *)f;
-    int32_t st = ihi__field_enter(w, IHI__FIELD_READ, NULL);
-    if (st)
-        return ihi__end(__func__, NULL, st);
-    st = ihi__end(__func__, ihi__own_msg(&w->h, w->err),
-                  get_polylines(f, x_min, y_min, x_max, y_max, out));
-    ihi__field_leave(w, IHI__FIELD_READ);
-    return st;
+    FIELD_READ_CALL(f, get_polylines(f, x_min, y_min, x_max, y_max, out));
 }
 
 void ihi_ice_edges_destroy(ihi_ice_edges *e) { edges_free(e); }
@@ -260,15 +250,5 @@ static int32_t changes(const ihi_ice_field *f, uint32_t since, double *boxes, in
 int32_t ihi_ice_field_changes(const ihi_ice_field *f, uint32_t since, double *boxes,
                               int32_t capacity, int32_t *count, uint32_t *version)
 {
-    ihi__begin();
-    if (!f)
-        return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "field is NULL"));
-    ihi_ice_field *w = (ihi_ice_field *)f;
-    int32_t st = ihi__field_enter(w, IHI__FIELD_READ, NULL);
-    if (st)
-        return ihi__end(__func__, NULL, st);
-    st = ihi__end(__func__, ihi__own_msg(&w->h, w->err),
-                  changes(f, since, boxes, capacity, count, version));
-    ihi__field_leave(w, IHI__FIELD_READ);
-    return st;
+    FIELD_READ_CALL(f, changes(f, since, boxes, capacity, count, version));
 }

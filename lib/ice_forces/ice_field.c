@@ -430,21 +430,6 @@ const char *ihi_ice_field_last_error(const ihi_ice_field *f)
     return f ? f->err : "field is NULL";
 }
 
-/* A public call that reads the field: held as one of its readers, the thread's message and
- * (when no other reader holds it) the field's set or cleared. */
-#define FIELD_READ_CALL(f, expr)                                                              \
-    do {                                                                                      \
-        ihi__begin();                                                                         \
-        if (!(f))                                                                             \
-            return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "field is NULL")); \
-        ihi_ice_field *w_ = (ihi_ice_field *)(f);                                             \
-        int32_t st_ = ihi__field_enter(w_, IHI__FIELD_READ, NULL);                            \
-        if (st_)                                                                              \
-            return ihi__end(__func__, NULL, st_);                                             \
-        st_ = ihi__end(__func__, ihi__own_msg(&w_->h, w_->err), (expr));                      \
-        ihi__field_leave(w_, IHI__FIELD_READ);                                                \
-        return st_;                                                                           \
-    } while (0)
 
 static int32_t get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out);
 

@@ -276,6 +276,22 @@ IHI__HIDDEN int ihi__ice_samples_in_ice(const ihi_ice_field *f, double x, double
 /* Break a disc out of the ice as one commit (the shapes pending are applied
  * with it). */
 IHI__HIDDEN int32_t ihi__ice_remove_disc(ihi_ice_field *f, double x, double y, double r);
+/* A public call that reads the field: held as one of its readers, the thread's message and
+ * (when no other reader holds it) the field's set or cleared. */
+#define FIELD_READ_CALL(f, expr)                                                              \
+    do {                                                                                      \
+        ihi__begin();                                                                         \
+        if (!(f))                                                                             \
+            return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "field is NULL")); \
+        ihi_ice_field *w_ = (ihi_ice_field *)(f);                                             \
+        int32_t st_ = ihi__field_enter(w_, IHI__FIELD_READ, NULL);                            \
+        if (st_)                                                                              \
+            return ihi__end(__func__, NULL, st_);                                             \
+        st_ = ihi__end(__func__, ihi__own_msg(&w_->h, w_->err), (expr));                      \
+        ihi__field_leave(w_, IHI__FIELD_READ);                                                \
+        return st_;                                                                           \
+    } while (0)
+
 /* A box asked for edges: finite, not empty, within the grid's reach and the edge budgets. */
 IHI__HIDDEN int32_t ihi__ice_check_box(const ihi_ice_field *f, double x0, double y0, double x1,
                                        double y1);
