@@ -8,6 +8,10 @@
 
 #include "ice_internal.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 /* directions of the samples of the circle that measures the edge opening
  * angle: cos and sin of 2 pi (k + 0.5) / 24 */
 static const double theta_dir[IHI__THETA_SAMPLES][2] = {
@@ -224,7 +228,18 @@ static inline uint64_t deadlines_due(const double *R, const double *K, int32_t a
                                      double St, double Sr)
 {
     uint64_t due = 0;
-    for (int32_t i = a; i < b; i++)
+    int32_t i = a;
+#if defined(__SSE2__)
+    /* two at a time: the same product, sum and comparison (cmpnlt is !(x < y), true for a
+     * NaN as the scalar test is), so the same bits */
+    const __m128d vs = _mm_set1_pd(St), vr = _mm_set1_pd(Sr);
+    for (; i + 2 <= b; i += 2) {
+        __m128d t = _mm_add_pd(vs, _mm_mul_pd(vr, _mm_loadu_pd(R + i)));
+        due |= (uint64_t)(unsigned)_mm_movemask_pd(_mm_cmpnlt_pd(t, _mm_loadu_pd(K + i)))
+               << (i - a);
+    }
+#endif
+    for (; i < b; i++)
         due |= (uint64_t)!(St + Sr * R[i] < K[i]) << (i - a);
     return due;
 }
