@@ -2,13 +2,15 @@
  * power in 1.0 m level ice all round (sigma_f 500 kPa, sigma_c 1.28 MPa, mu 0.1),
  * free running from a short pre-broken dock. Prints the IMO metrics, writes the track and the channel edges
  * after the full turn (plot: examples/plot_channel.py). Last line: JSON.
- *   usage: turning_in_ice [track.csv] [channel.csv] [seed] [cell_m] [panel_m] [h_m]
+ *   usage: turning_in_ice [track.csv] [channel.csv] [seed] [cell_m] [panel_m] [h_m] [coupling]
  *   (seed of the cusp draws, default 1; the channel cell and the panel length, default the
  *   library's: give them to check the convergence of the metrics; 0 keeps the default; the
- *   ice thickness, default 1.0 m)
+ *   ice thickness, default 1.0 m; the ice coupling, "stages" (default) or "linear", whose
+ *   agreement docs/validation.md shows)
  * A result in ice is one draw of the random breaking: run several seeds for its spread. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "ihi/ihi.h"
 
@@ -31,6 +33,9 @@ int main(int argc, char **argv)
     ihi_ship_def sd;
     ihi_preset_ship_def("healy", hull, &sd);
     sd.initial.u = 4.0;
+    if (argc > 7)
+        sd.ice_coupling = strcmp(argv[7], "linear") == 0 ? IHI_ICE_COUPLING_LINEAR
+                                                        : IHI_ICE_COUPLING_STAGES;
     ihi_ship *ship = NULL;
     double P;
     if (ihi_ship_create(&sd, &ship) != IHI_OK || ihi_preset_power("healy", &P) != IHI_OK)

@@ -151,6 +151,17 @@ enum {
     IHI_INTEGRATOR_SEMI_IMPLICIT_EULER = 1  ///< 1st-order symplectic Euler
 };
 
+/// How the ice forces enter an integrator step (docs/theory.md section 9, "Ice coupling").
+enum {
+    /// evaluated at every stage of the integrator, like every other force (default)
+    IHI_ICE_COUPLING_STAGES = 0,
+    /// evaluated at the step's start and at the integrator's next stage time (RK4: the middle
+    /// of the step), and taken linear in time through those two values at the other stages,
+    /// while the ship's own forces are evaluated at each: one ice evaluation a step instead of
+    /// three with RK4, second order in dt (docs/validation.md, "Ice coupling")
+    IHI_ICE_COUPLING_LINEAR = 1
+};
+
 typedef struct ihi_ship_def {
     uint32_t struct_size;   ///< set by ihi_ship_def_init()
     ihi_allocator allocator;
@@ -165,6 +176,7 @@ typedef struct ihi_ship_def {
     ihi_state initial;      ///< initial state (time, pose, velocities, actuators)
     ihi_external_force_fn external_force; ///< optional
     void *external_user_data;
+    int32_t ice_coupling;   ///< IHI_ICE_COUPLING_*; default IHI_ICE_COUPLING_STAGES
 } ihi_ship_def;
 
 /// Control modes of the propeller.

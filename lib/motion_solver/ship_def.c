@@ -405,6 +405,11 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
     if (!ihi__stepper_by_id(d->integrator))
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "integrator %d is not known",
                          (int)d->integrator);
+    if (d->ice_coupling != IHI_ICE_COUPLING_STAGES && d->ice_coupling != IHI_ICE_COUPLING_LINEAR)
+        return ihi__fail(m, c, IHI_ERR_INVALID_KIND,
+                         "ice_coupling %d is not known (IHI_ICE_COUPLING_STAGES 0, "
+                         "IHI_ICE_COUPLING_LINEAR 1)",
+                         (int)d->ice_coupling);
     TRY(ihi__check_nonneg(m, c, "low_speed_floor", d->low_speed_floor));
     TRY(ihi__check_nonneg(m, c, "max_dt", d->max_dt));
     TRY(ihi__ship_check_state(m, c, &d->initial, d));

@@ -64,6 +64,19 @@ double ihi__ship_prop_rps(const ihi_ship *s, const ihi_state *st, const ihi__kin
     return n;
 }
 
+/* The MMG equations of motion: f->accel from f->total at the state's velocities. */
+void ihi__ship_accel(const ihi_ship *s, const ihi_state *st, ihi_forces *f)
+{
+    double u = st->u, v = st->v, r = st->r;
+    double m = s->m, xg = s->xg;
+    f->accel[0] = (f->total[0] + (m + s->my) * v * r + xg * m * r * r) / (m + s->mx);
+    double a11 = m + s->my, a12 = xg * m, a22 = s->izg + xg * xg * m + s->jz;
+    double b1 = f->total[1] - (m + s->mx) * u * r, b2 = f->total[2] - xg * m * u * r;
+    double det = a11 * a22 - a12 * a12;
+    f->accel[1] = (b1 * a22 - a12 * b2) / det;
+    f->accel[2] = (a11 * b2 - a12 * b1) / det;
+}
+
 int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_cache *cache,
                        ihi__rps_memo *memo, const ihi_state *st, ihi_forces *f)
 {
@@ -148,14 +161,7 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
         f->total[k] = f->hull[k] + f->resistance[k] + f->propeller[k] + f->rudder[k] +
                       f->external[k] + f->ice[k];
 
-    /* MMG equations of motion */
-    double m = s->m, xg = s->xg;
-    f->accel[0] = (f->total[0] + (m + s->my) * v * r + xg * m * r * r) / (m + s->mx);
-    double a11 = m + s->my, a12 = xg * m, a22 = s->izg + xg * xg * m + s->jz;
-    double b1 = f->total[1] - (m + s->mx) * u * r, b2 = f->total[2] - xg * m * u * r;
-    double det = a11 * a22 - a12 * a12;
-    f->accel[1] = (b1 * a22 - a12 * b2) / det;
-    f->accel[2] = (a11 * b2 - a12 * b1) / det;
+    ihi__ship_accel(s, st, f);
 
     f->speed = U;
     f->drift = beta;

@@ -55,6 +55,8 @@ struct ihi_ship {
 /* Forces and accelerations at a full state (actuators included), in an ice
  * field or open water (ice NULL). The panel cache and the rps memo are the
  * stepping ship's own (NULL for a query, which must not write the ship). */
+/* f->accel from f->total at the state's velocities (the MMG equations of motion) */
+IHI__HIDDEN void ihi__ship_accel(const ihi_ship *s, const ihi_state *st, ihi_forces *f);
 IHI__HIDDEN int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice,
                                    ihi__panel_cache *cache, ihi__rps_memo *memo,
                                    const ihi_state *st, ihi_forces *f);

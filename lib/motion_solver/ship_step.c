@@ -24,7 +24,31 @@ typedef struct step_ctx {
     const ihi_ice_field *ice;
     ihi_state base;
     double pitch_target; /* the pitch order after the load control (controllable pitch) */
+    /* IHI_ICE_COUPLING_LINEAR: the ice forces at the step's start and at the next stage time
+     * evaluated, t_mid; nlin of them found so far */
+    int nlin;
+    double t_mid;
+    ihi_forces lin[2];
 } step_ctx;
+
+/* The ice parts of f: a + (b - a) w (b itself at w = 1) */
+static void ice_linear(const ihi_forces *a, const ihi_forces *b, double w, ihi_forces *f)
+{
+    for (int k = 0; k < 3; k++) {
+        f->ice[k] = w == 1.0 ? b->ice[k] : a->ice[k] + (b->ice[k] - a->ice[k]) * w;
+        f->ice_breaking[k] = w == 1.0 ? b->ice_breaking[k]
+                                      : a->ice_breaking[k] +
+                                            (b->ice_breaking[k] - a->ice_breaking[k]) * w;
+        f->ice_buoyancy[k] = w == 1.0 ? b->ice_buoyancy[k]
+                                      : a->ice_buoyancy[k] +
+                                            (b->ice_buoyancy[k] - a->ice_buoyancy[k]) * w;
+        f->ice_clearing[k] = w == 1.0 ? b->ice_clearing[k]
+                                      : a->ice_clearing[k] +
+                                            (b->ice_clearing[k] - a->ice_clearing[k]) * w;
+        f->total[k] += f->ice[k];
+    }
+    f->ice_contact_nodes = b->ice_contact_nodes, f->ice_failing_zones = b->ice_failing_zones;
+}
 
 static void stage_state(const step_ctx *c, double t, const double *y, ihi_state *st)
 {
@@ -71,11 +95,24 @@ static int32_t deriv(double t, const double *y, double *dy, void *ctx)
     ihi_forces f = {.struct_size = sizeof f};
     if (t == c->base.t && last_holds(c->s, c->ice, &st)) {
         f = c->s->last; /* found at the end of the last step, at this very state */
+    } else if (c->nlin == 2) {
+        /* the ship's own forces here, the ice forces on the line through the two found */
+        int32_t rc = ihi__ship_eval(c->s, NULL, NULL, &c->s->rps_memo, &st, &f);
+        if (rc)
+            return rc;
+        ice_linear(&c->lin[0], &c->lin[1], (t - c->base.t) / (c->t_mid - c->base.t), &f);
+        ihi__ship_accel(c->s, &st, &f);
     } else {
         int32_t rc =
             ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &c->s->rps_memo, &st, &f);
         if (rc)
             return rc;
+    }
+    if (c->ice && c->s->def.ice_coupling == IHI_ICE_COUPLING_LINEAR && c->nlin < 2) {
+        if (t == c->base.t)
+            c->lin[0] = f, c->nlin = 1; /* the step's start */
+        else if (c->nlin == 1)
+            c->lin[1] = f, c->t_mid = t, c->nlin = 2; /* the next stage time */
     }
     double cp, sp;
     ihi__cache_sincos(&c->s->cache, st.psi, &cp, &sp); /* shared with the ice forces' */
@@ -111,7 +148,7 @@ int32_t ihi__ship_check_dt(ihi_ship *s, double dt)
 /* Integrate one step into *nst without changing the ship or the field. */
 int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_state *nst)
 {
-    step_ctx c = {s, ice, s->st, s->pitch_order};
+    step_ctx c = {.s = s, .ice = ice, .base = s->st, .pitch_target = s->pitch_order};
     if (ihi__ship_cpp(s) && s->def.propeller.max_power > 0.0) {
         /* load control, decided once a step at its start: the pitch order falls to what takes
          * at most max_power at the revolutions and inflow there */

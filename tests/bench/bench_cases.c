@@ -10,6 +10,8 @@
  *   captive_1m       a captive straight tow at 2 m/s in 1.0 m ice (ihi_captive_run)
  *   convoy_16        16 Healys abreast, 60 m apart, in one field (ihi_fleet_step), against the
  *                    same 16 each in its own field: the ratio says what sharing costs
+ *   *_linear         the straight, fresh-turn and 0.3 m cases with IHI_ICE_COUPLING_LINEAR (the
+ *                    option that evaluates the ice once a step; docs/theory.md 9)
  * Figures, never a failure on a slow machine. Last stdout line: JSON.
  *   usage: bench_cases [seconds]   (default 600) */
 #define _POSIX_C_SOURCE 200809L
@@ -31,7 +33,7 @@ static int32_t make_field(double h, double edge_x, ihi_ice_field **f)
     return ihi_ice_field_create(&fd, f);
 }
 
-static int32_t make_ship(const ihi_hull *hull, double y0, ihi_ship **s)
+static int32_t make_ship(const ihi_hull *hull, double y0, int32_t coupling, ihi_ship **s)
 {
     ihi_ship_def sd;
     double P;
@@ -39,6 +41,7 @@ static int32_t make_ship(const ihi_hull *hull, double y0, ihi_ship **s)
     if ((st = ihi_preset_ship_def("healy", hull, &sd)) || (st = ihi_preset_power("healy", &P)))
         return st;
     sd.initial.u = 2.0, sd.initial.y0 = y0;
+    sd.ice_coupling = coupling;
     if ((st = ihi_ship_create(&sd, s)))
         return st;
     return ihi_ship_set_propulsion(*s, IHI_PROPULSION_POWER, P);
@@ -46,11 +49,11 @@ static int32_t make_ship(const ihi_hull *hull, double y0, ihi_ship **s)
 
 /* Free running: rudder order (deg) or a 10/10 zig-zag; returns the real-time factor. */
 static double free_run(const ihi_hull *hull, double x_fwd, double h, double seconds, int zigzag,
-                       double rudder_deg, double *us_per_step)
+                       double rudder_deg, int32_t coupling, double *us_per_step)
 {
     ihi_ship *s = NULL;
     ihi_ice_field *f = NULL;
-    if (make_ship(hull, 0.0, &s) || make_field(h, x_fwd + 0.5, &f))
+    if (make_ship(hull, 0.0, coupling, &s) || make_field(h, x_fwd + 0.5, &f))
         return -1.0;
     int steps = (int)(seconds / DT);
     double t0 = cpu_now();
@@ -101,7 +104,7 @@ static double convoy(const ihi_hull *hull, double x_fwd, double seconds, int sha
     ihi_ship *s[N] = {NULL};
     ihi_ice_field *f[N] = {NULL};
     for (int k = 0; k < N; k++) {
-        if (make_ship(hull, 60.0 * (k - 0.5 * (N - 1)), &s[k]))
+        if (make_ship(hull, 60.0 * (k - 0.5 * (N - 1)), IHI_ICE_COUPLING_STAGES, &s[k]))
             return -1.0;
         if ((shared ? k == 0 : 1) && make_field(1.0, x_fwd + 0.5, &f[k]))
             return -1.0;
@@ -138,28 +141,34 @@ int main(int argc, char **argv)
         return 1;
     ihi_hull_particulars p = IHI_OUT_INIT(ihi_hull_particulars);
     ihi_hull_get_particulars(hull, &p);
-    double us[9], rtf[9];
-    rtf[0] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 0.0, &us[0]);
-    rtf[1] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 5.0, &us[1]);
-    rtf[2] = free_run(hull, p.x_fwd, 1.0, seconds, 1, 0.0, &us[2]);
-    rtf[3] = free_run(hull, p.x_fwd, 0.3, seconds, 0, 0.0, &us[3]);
-    rtf[4] = free_run(hull, p.x_fwd, 2.0, seconds, 0, 0.0, &us[4]);
+    enum { NCASE = 11 };
+    const int32_t S = IHI_ICE_COUPLING_STAGES, L = IHI_ICE_COUPLING_LINEAR;
+    double us[NCASE], rtf[NCASE];
+    rtf[0] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 0.0, S, &us[0]);
+    rtf[1] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 5.0, S, &us[1]);
+    rtf[2] = free_run(hull, p.x_fwd, 1.0, seconds, 1, 0.0, S, &us[2]);
+    rtf[3] = free_run(hull, p.x_fwd, 0.3, seconds, 0, 0.0, S, &us[3]);
+    rtf[4] = free_run(hull, p.x_fwd, 2.0, seconds, 0, 0.0, S, &us[4]);
     rtf[5] = captive(hull, p.x_fwd, seconds, &us[5]);
     double conv_s = seconds / 10.0; /* 16 ships: a tenth of the time */
     rtf[6] = convoy(hull, p.x_fwd, conv_s, 1, &us[6]);
     rtf[7] = convoy(hull, p.x_fwd, conv_s, 0, &us[7]);
-    static const char *names[8] = {"straight_1m", "turning_fresh", "zigzag_1m", "straight_0.3m",
-                                   "straight_2m", "captive_1m", "convoy_16_shared",
-                                   "convoy_16_separate"};
+    rtf[8] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 0.0, L, &us[8]);
+    rtf[9] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 5.0, L, &us[9]);
+    rtf[10] = free_run(hull, p.x_fwd, 0.3, seconds, 0, 0.0, L, &us[10]);
+    static const char *names[NCASE] = {
+        "straight_1m",        "turning_fresh",        "zigzag_1m",          "straight_0.3m",
+        "straight_2m",        "captive_1m",           "convoy_16_shared",   "convoy_16_separate",
+        "straight_1m_linear", "turning_fresh_linear", "straight_0.3m_linear"};
     printf("USCGC Healy preset, RK4, dt %.2f s, %.0f s simulated a case (the convoys %.0f s)\n",
            DT, seconds, conv_s);
-    for (int k = 0; k < 8; k++)
-        printf("  %-19s real-time factor %8.0f, %7.2f us per %s\n", names[k], rtf[k], us[k],
-               k >= 6 ? "ship-step" : "step");
+    for (int k = 0; k < NCASE; k++)
+        printf("  %-20s real-time factor %8.0f, %7.2f us per %s\n", names[k], rtf[k], us[k],
+               k == 6 || k == 7 ? "ship-step" : "step");
     double ratio = us[6] / us[7];
     printf("  convoy: one shared field costs %.2f times 16 separate fields per ship-step\n", ratio);
     printf("{");
-    for (int k = 0; k < 8; k++)
+    for (int k = 0; k < NCASE; k++)
         printf("\"rtf_%s\":%.0f,", names[k], rtf[k]);
     printf("\"convoy_shared_over_separate\":%.3f,\"peak_rss_mib\":%.1f}\n", ratio, peak_rss_mib());
     ihi_hull_destroy(hull);

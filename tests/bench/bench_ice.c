@@ -52,12 +52,12 @@ typedef struct result {
     double wall, rtf, ratio, km, bytes, steps, panels;
 } result;
 
-static int run(const char *what, int turning, double duration, result *out)
+static int run(const char *what, int turning, int coupling, double duration, result *out)
 {
     ihi_hull *hull;
     ihi_ship *ship;
     ihi_ice_field *field;
-    int32_t st = healy_at_the_ice_edge(&hull, &ship, &field);
+    int32_t st = healy_at_the_ice_edge_coupled(&hull, &ship, &field, coupling);
     if (st != IHI_OK) {
         fprintf(stderr, "%s: setup failed: %s\n", what, ihi_status_name(st));
         return 1;
@@ -106,12 +106,13 @@ static int run(const char *what, int turning, double duration, result *out)
 
 /* Best of `repeats` runs (the least disturbed by other work on the machine);
  * every run's real-time factor is printed. */
-static int best_of(const char *what, int turning, double duration, int repeats, result *best)
+static int best_of(const char *what, int turning, int coupling, double duration, int repeats,
+                   result *best)
 {
     double rtf[16];
     for (int k = 0; k < repeats; k++) {
         result r;
-        if (run(what, turning, duration, &r))
+        if (run(what, turning, coupling, duration, &r))
             return 1;
         rtf[k] = r.rtf;
         if (k == 0 || r.wall < best->wall)
@@ -130,11 +131,13 @@ int main(int argc, char **argv)
     int repeats = argc > 2 ? atoi(argv[2]) : 3;
     if (!(duration > 0.0) || repeats < 1 || repeats > 16)
         return 2;
-    result a, b;
+    result a, b, c;
     printf("USCGC Healy preset, 1.0 m level ice (sigma_f 500 kPa, sigma_c 1.28 MPa), full power, "
            "RK4, dt 0.01 s, one ice commit per step\n");
-    if (best_of("straight", 0, duration, repeats, &a) ||
-        best_of("turning 35 deg", 1, duration, repeats, &b))
+    if (best_of("straight", 0, IHI_ICE_COUPLING_STAGES, duration, repeats, &a) ||
+        best_of("turning 35 deg", 1, IHI_ICE_COUPLING_STAGES, duration, repeats, &b) ||
+        best_of("straight, ice coupling linear (the option)", 0, IHI_ICE_COUPLING_LINEAR,
+                duration, repeats, &c))
         return 1;
     double rss = peak_rss_mib();
     double km = a.km + b.km;
@@ -145,7 +148,8 @@ int main(int argc, char **argv)
            ns, rss);
     printf("{\"rtf_straight\":%.0f,\"rtf_turning\":%.0f,\"cost_ratio_straight\":%.3f,"
            "\"cost_ratio_turning\":%.3f,\"ns_per_node\":%.2f,\"peak_rss_mib\":%.1f,"
-           "\"channel_km\":%.3f,\"bytes_per_channel_km\":%.0f}\n",
-           a.rtf, b.rtf, a.ratio, b.ratio, ns, rss, km, (a.bytes + b.bytes) / (km > 0 ? km : 1));
+           "\"channel_km\":%.3f,\"bytes_per_channel_km\":%.0f,\"rtf_straight_linear\":%.0f}\n",
+           a.rtf, b.rtf, a.ratio, b.ratio, ns, rss, km, (a.bytes + b.bytes) / (km > 0 ? km : 1),
+           c.rtf);
     return 0;
 }

@@ -25,9 +25,10 @@ static inline double peak_rss_mib(void)
 
 /* The USCGC Healy preset at 2 m/s and full power, its stem 0.5 m short of
  * the edge of a half plane of 1.0 m level ice (sigma_f 500 kPa, sigma_c
- * 1.28 MPa, friction 0.1, seed 1). Returns the first failing status. */
-static inline int32_t healy_at_the_ice_edge(ihi_hull **hull, ihi_ship **ship,
-                                            ihi_ice_field **field)
+ * 1.28 MPa, friction 0.1, seed 1), its ice forces coupled as given
+ * (IHI_ICE_COUPLING_*). Returns the first failing status. */
+static inline int32_t healy_at_the_ice_edge_coupled(ihi_hull **hull, ihi_ship **ship,
+                                                    ihi_ice_field **field, int32_t coupling)
 {
     *hull = NULL, *ship = NULL, *field = NULL;
     ihi_hull_def hd;
@@ -40,6 +41,7 @@ static inline int32_t healy_at_the_ice_edge(ihi_hull **hull, ihi_ship **ship,
         (st = ihi_preset_ship_def("healy", *hull, &sd)))
         return st;
     sd.initial.u = 2.0;
+    sd.ice_coupling = coupling;
     if ((st = ihi_ship_create(&sd, ship)) || (st = ihi_preset_power("healy", &P)) ||
         (st = ihi_ship_set_propulsion(*ship, IHI_PROPULSION_POWER, P)) ||
         (st = ihi_hull_get_particulars(*hull, &hp)))
@@ -49,6 +51,13 @@ static inline int32_t healy_at_the_ice_edge(ihi_hull **hull, ihi_ship **ship,
     fd.friction = 0.1, fd.seed = 1;
     fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = hp.x_fwd + 0.5;
     return ihi_ice_field_create(&fd, field);
+}
+
+/* The same with the default coupling (every integrator stage). */
+static inline int32_t healy_at_the_ice_edge(ihi_hull **hull, ihi_ship **ship,
+                                            ihi_ice_field **field)
+{
+    return healy_at_the_ice_edge_coupled(hull, ship, field, IHI_ICE_COUPLING_STAGES);
 }
 
 #endif

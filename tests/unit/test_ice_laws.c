@@ -234,12 +234,78 @@ static void captive_turn_converges_in_cell_and_panel(void **state)
         }
 }
 
+/* 1 m everywhere, counting the lookups (each evaluation of the ice forces makes some) */
+static double counted_metre(double x, double y, void *ud)
+{
+    (void)x, (void)y;
+    ++*(long *)ud;
+    return 1.0;
+}
+
+/* IHI_ICE_COUPLING_LINEAR: the ice forces found at a step's start and middle, linear in time
+ * through them at RK4's other stages. A Healy at full power against 1 m ice too strong to
+ * break (5 MPa), yawing: smooth crushing, so its end state after 10 s is a smooth function of
+ * dt. The coupling's difference from the per-stage default must be small and shrink at least
+ * as dt^2 (a factor 4 when dt halves; measured 6.5). */
+static void ice_coupling_linear_converges_to_stages(void **state)
+{
+    (void)state;
+    double x[2][2], psi[2][2];
+    long lookups[2][2] = {{0, 0}, {0, 0}};
+    for (int c = 0; c < 2; c++)
+        for (int k = 0; k < 2; k++) {
+            ihi_hull *h = preset_hull("healy");
+            ihi_hull_particulars p = {.struct_size = sizeof p};
+            ASSERT_OK(ihi_hull_get_particulars(h, &p));
+            ihi_ship_def sd;
+            ASSERT_OK(ihi_preset_ship_def("healy", h, &sd));
+            sd.initial.u = 2.0, sd.initial.r = 0.002;
+            sd.ice_coupling = c ? IHI_ICE_COUPLING_LINEAR : IHI_ICE_COUPLING_STAGES;
+            ihi_ship *s;
+            ASSERT_OK(ihi_ship_create(&sd, &s));
+            double P;
+            ASSERT_OK(ihi_preset_power("healy", &P));
+            ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, P));
+            ihi_ice_field_def fd;
+            level_ice_def(&fd, 1.0);
+            fd.flexural_strength = 5e6, fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 0.5;
+            fd.thickness_fn = counted_metre, fd.variation_user_data = &lookups[c][k];
+            ihi_ice_field *f;
+            ASSERT_OK(ihi_ice_field_create(&fd, &f));
+            double dt = k ? 0.005 : 0.01;
+            for (int i = 0; i < (int)(10.0 / dt + 0.5); i++)
+                ASSERT_OK(ihi_ship_step_in_ice(s, f, dt));
+            ihi_state st;
+            ASSERT_OK(ihi_ship_get_state(s, &st));
+            ihi_ice_field_stats fs = {.struct_size = sizeof fs};
+            ASSERT_OK(ihi_ice_field_get_stats(f, &fs));
+            assert_int_equal(fs.breaks, 0);   /* crushing only */
+            assert_true(st.x0 > 5.0);        /* it did crush its way in */
+            x[c][k] = st.x0, psi[c][k] = st.psi;
+            ihi_ice_field_destroy(f);
+            ihi_ship_destroy(s);
+            ihi_hull_destroy(h);
+        }
+    double dx0 = fabs(x[1][0] - x[0][0]), dx1 = fabs(x[1][1] - x[0][1]);
+    double dp0 = fabs(psi[1][0] - psi[0][0]), dp1 = fabs(psi[1][1] - psi[0][1]);
+    print_message("linear - stages: x %.3g / %.3g m, psi %.3g / %.3g rad at dt 0.01 / 0.005 s; "
+                  "thickness lookups %ld against %ld\n",
+                  dx0, dx1, dp0, dp1, lookups[1][0], lookups[0][0]);
+    /* it is another coupling (not the stages' path), with fewer ice evaluations */
+    assert_true(dx0 > 0.0);
+    assert_true(lookups[1][0] < 0.7 * lookups[0][0] && lookups[1][1] < 0.7 * lookups[0][1]);
+    assert_true(dx0 < 2e-3 && dp0 < 1e-4);
+    assert_true(dx1 <= dx0 / 4.0);
+    assert_true(dp1 <= dp0 / 4.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(resistance_rises_with_thickness_and_speed),
         cmocka_unit_test(straight_runs_have_no_mean_sway_or_yaw),
         cmocka_unit_test(ice_never_does_work_on_the_ship),
+        cmocka_unit_test(ice_coupling_linear_converges_to_stages),
         cmocka_unit_test(captive_turn_converges_in_cell_and_panel),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

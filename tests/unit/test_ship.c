@@ -29,6 +29,7 @@ static void def_validation(void **state)
         {"max_rps in rpm", "not rpm", IHI_ERR_OUT_OF_RANGE},
         {"twin screws on the centreline", "lateral offset y", IHI_ERR_INCONSISTENT},
         {"twin rudders on the centreline", "rudder.y is 0", IHI_ERR_INCONSISTENT},
+        {"ice coupling", "ice_coupling 7", IHI_ERR_INVALID_KIND},
     };
     double tu[] = {1.0, 0.5}, tr[] = {10.0, 20.0};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
@@ -57,7 +58,8 @@ static void def_validation(void **state)
             sd.propeller.diameter = 0.9, sd.propeller.max_rps = 150.0, sd.initial.rps = 0.0;
             break;
         case 15: sd.propeller.count = 2, sd.propeller.y = 0.0; break;
-        default: sd.rudder.count = 2, sd.rudder.y = 0.0; break;
+        case 16: sd.rudder.count = 2, sd.rudder.y = 0.0; break;
+        default: sd.ice_coupling = 7; break;
         }
         char msg[256];
         int32_t st = ihi_ship_def_check(&sd, msg, sizeof msg);
