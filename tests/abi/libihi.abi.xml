@@ -1,4 +1,4 @@
-<abi-corpus version='2.1' architecture='elf-amd-x86_64' soname='libihi.so.2'>
+<abi-corpus version='2.1' architecture='elf-amd-x86_64' soname='libihi.so.3'>
   <elf-needed>
     <dependency name='libm.so.6'/>
     <dependency name='libc.so.6'/>
@@ -71,7 +71,7 @@
     <elf-symbol name='ihi_version_number' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_version_string' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
   </elf-function-symbols>
-  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <type-decl name='long long int' size-in-bits='64' id='type-id-1'/>
     <class-decl name='ihi_captive_def' size-in-bits='1216' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='314' column='1' id='type-id-2'>
       <data-member access='public' layout-offset-in-bits='0'>
@@ -296,7 +296,7 @@
       <parameter type-id='type-id-7'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_commit' filepath='/work/main/lib/ice_forces/ice_internal.h' line='283' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_commit' filepath='/work/main/lib/ice_forces/ice_internal.h' line='299' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-27'/>
@@ -304,7 +304,7 @@
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <function-decl name='floor' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='165' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -328,7 +328,7 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <type-decl name='char' size-in-bits='8' id='type-id-31'/>
     <type-decl name='int' size-in-bits='32' id='type-id-17'/>
     <class-decl name='__va_list_tag' size-in-bits='192' is-struct='yes' visibility='default' id='type-id-32'>
@@ -407,13 +407,13 @@
       <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <function-decl name='ihi_status_name' mangled-name='ihi_status_name' filepath='/work/main/lib/core/status.c' line='17' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_status_name'>
       <parameter type-id='type-id-4' name='status' filepath='/work/main/lib/core/status.c' line='17' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <typedef-decl name='__uint32_t' type-id='type-id-33' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='42' column='1' id='type-id-39'/>
     <typedef-decl name='uint32_t' type-id='type-id-39' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='26' column='1' id='type-id-3'/>
     <function-decl name='ihi_version_number' mangled-name='ihi_version_number' filepath='/work/main/lib/core/version.c' line='5' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_version_number'>
@@ -423,7 +423,7 @@
       <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <type-decl name='double' size-in-bits='64' id='type-id-5'/>
     <class-decl name='ihi__field' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='103' column='1' id='type-id-40'>
       <data-member access='public' layout-offset-in-bits='0'>
@@ -855,7 +855,7 @@
       <return type-id='type-id-16'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <function-decl name='atan' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -866,7 +866,7 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <class-decl name='ihi_hydro_def' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='31' column='1' id='type-id-74'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='dimensional' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='32' column='1'/>
@@ -955,7 +955,7 @@
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <qualified-type-def type-id='type-id-77' const='yes' id='type-id-78'/>
     <pointer-type-def type-id='type-id-78' size-in-bits='64' id='type-id-79'/>
     <pointer-type-def type-id='type-id-80' size-in-bits='64' id='type-id-81'/>
@@ -981,15 +981,15 @@
       <parameter type-id='type-id-83'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='292' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_buoyancy_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='308' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_bottom_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='293' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_bottom_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='309' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy_panels' filepath='/work/main/lib/ice_forces/ice_internal.h' line='298' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_buoyancy_panels' filepath='/work/main/lib/ice_forces/ice_internal.h' line='314' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-27'/>
@@ -999,24 +999,24 @@
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_sample_areas' filepath='/work/main/lib/ice_forces/ice_internal.h' line='302' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_sample_areas' filepath='/work/main/lib/ice_forces/ice_internal.h' line='318' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_sample_weights' filepath='/work/main/lib/ice_forces/ice_internal.h' line='308' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_sample_weights' filepath='/work/main/lib/ice_forces/ice_internal.h' line='324' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_clearing_cos2' filepath='/work/main/lib/ice_forces/ice_internal.h' line='310' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_clearing_cos2' filepath='/work/main/lib/ice_forces/ice_internal.h' line='326' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__ice_buoyancy' filepath='/work/main/lib/ice_forces/ice_internal.h' line='311' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_buoyancy' filepath='/work/main/lib/ice_forces/ice_internal.h' line='327' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-27'/>
@@ -1026,7 +1026,7 @@
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ice_clearing' filepath='/work/main/lib/ice_forces/ice_internal.h' line='313' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_clearing' filepath='/work/main/lib/ice_forces/ice_internal.h' line='329' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-20'/>
       <parameter type-id='type-id-27'/>
@@ -1037,18 +1037,18 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <qualified-type-def type-id='type-id-60' const='yes' id='type-id-84'/>
     <pointer-type-def type-id='type-id-84' size-in-bits='64' id='type-id-85'/>
     <qualified-type-def type-id='type-id-4' const='yes' id='type-id-86'/>
     <pointer-type-def type-id='type-id-86' size-in-bits='64' id='type-id-87'/>
-    <function-decl name='ihi__ice_thickness' filepath='/work/main/lib/ice_forces/ice_internal.h' line='285' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_thickness' filepath='/work/main/lib/ice_forces/ice_internal.h' line='301' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__block_extremes' filepath='/work/main/lib/ice_forces/ice_internal.h' line='304' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__block_extremes' filepath='/work/main/lib/ice_forces/ice_internal.h' line='320' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-85'/>
       <parameter type-id='type-id-87'/>
       <parameter type-id='type-id-4'/>
@@ -1056,9 +1056,9 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/edges.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/edges.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <class-decl name='ihi_ice_edges' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='9' column='1' id='type-id-88'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='10' column='1'/>
@@ -1109,35 +1109,35 @@
       <parameter type-id='type-id-96' name='out' filepath='/work/main/lib/ice_forces/edges.c' line='172' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_edges_destroy' mangled-name='ihi_ice_edges_destroy' filepath='/work/main/lib/ice_forces/edges.c' line='189' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_edges_destroy'>
-      <parameter type-id='type-id-95' name='e' filepath='/work/main/lib/ice_forces/edges.c' line='189' column='1'/>
+    <function-decl name='ihi_ice_edges_destroy' mangled-name='ihi_ice_edges_destroy' filepath='/work/main/lib/ice_forces/edges.c' line='179' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_edges_destroy'>
+      <parameter type-id='type-id-95' name='e' filepath='/work/main/lib/ice_forces/edges.c' line='179' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_edges_info' mangled-name='ihi_ice_edges_info' filepath='/work/main/lib/ice_forces/edges.c' line='191' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_edges_info'>
-      <parameter type-id='type-id-94' name='e' filepath='/work/main/lib/ice_forces/edges.c' line='191' column='1'/>
-      <parameter type-id='type-id-72' name='polylines' filepath='/work/main/lib/ice_forces/edges.c' line='191' column='1'/>
-      <parameter type-id='type-id-72' name='points' filepath='/work/main/lib/ice_forces/edges.c' line='191' column='1'/>
-      <parameter type-id='type-id-98' name='version' filepath='/work/main/lib/ice_forces/edges.c' line='192' column='1'/>
+    <function-decl name='ihi_ice_edges_info' mangled-name='ihi_ice_edges_info' filepath='/work/main/lib/ice_forces/edges.c' line='181' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_edges_info'>
+      <parameter type-id='type-id-94' name='e' filepath='/work/main/lib/ice_forces/edges.c' line='181' column='1'/>
+      <parameter type-id='type-id-72' name='polylines' filepath='/work/main/lib/ice_forces/edges.c' line='181' column='1'/>
+      <parameter type-id='type-id-72' name='points' filepath='/work/main/lib/ice_forces/edges.c' line='181' column='1'/>
+      <parameter type-id='type-id-98' name='version' filepath='/work/main/lib/ice_forces/edges.c' line='182' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_edges_polyline' mangled-name='ihi_ice_edges_polyline' filepath='/work/main/lib/ice_forces/edges.c' line='206' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_edges_polyline'>
-      <parameter type-id='type-id-94' name='e' filepath='/work/main/lib/ice_forces/edges.c' line='206' column='1'/>
-      <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/ice_forces/edges.c' line='206' column='1'/>
-      <parameter type-id='type-id-92' name='xy' filepath='/work/main/lib/ice_forces/edges.c' line='206' column='1'/>
-      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/edges.c' line='207' column='1'/>
-      <parameter type-id='type-id-72' name='closed' filepath='/work/main/lib/ice_forces/edges.c' line='207' column='1'/>
+    <function-decl name='ihi_ice_edges_polyline' mangled-name='ihi_ice_edges_polyline' filepath='/work/main/lib/ice_forces/edges.c' line='196' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_edges_polyline'>
+      <parameter type-id='type-id-94' name='e' filepath='/work/main/lib/ice_forces/edges.c' line='196' column='1'/>
+      <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/ice_forces/edges.c' line='196' column='1'/>
+      <parameter type-id='type-id-92' name='xy' filepath='/work/main/lib/ice_forces/edges.c' line='196' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/edges.c' line='197' column='1'/>
+      <parameter type-id='type-id-72' name='closed' filepath='/work/main/lib/ice_forces/edges.c' line='197' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_changes' mangled-name='ihi_ice_field_changes' filepath='/work/main/lib/ice_forces/edges.c' line='260' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_changes'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/edges.c' line='260' column='1'/>
-      <parameter type-id='type-id-3' name='since' filepath='/work/main/lib/ice_forces/edges.c' line='260' column='1'/>
-      <parameter type-id='type-id-50' name='boxes' filepath='/work/main/lib/ice_forces/edges.c' line='260' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/edges.c' line='261' column='1'/>
-      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/edges.c' line='261' column='1'/>
-      <parameter type-id='type-id-98' name='version' filepath='/work/main/lib/ice_forces/edges.c' line='261' column='1'/>
+    <function-decl name='ihi_ice_field_changes' mangled-name='ihi_ice_field_changes' filepath='/work/main/lib/ice_forces/edges.c' line='250' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_changes'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/edges.c' line='250' column='1'/>
+      <parameter type-id='type-id-3' name='since' filepath='/work/main/lib/ice_forces/edges.c' line='250' column='1'/>
+      <parameter type-id='type-id-50' name='boxes' filepath='/work/main/lib/ice_forces/edges.c' line='250' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/edges.c' line='251' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/edges.c' line='251' column='1'/>
+      <parameter type-id='type-id-98' name='version' filepath='/work/main/lib/ice_forces/edges.c' line='251' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ice_check_box' filepath='/work/main/lib/ice_forces/ice_internal.h' line='280' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ice_check_box' filepath='/work/main/lib/ice_forces/ice_internal.h' line='296' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1154,7 +1154,7 @@
       <return type-id='type-id-19'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <class-decl name='ihi__lookup' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='62' column='1' id='type-id-100'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='work' type-id='type-id-101' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='63' column='1'/>
@@ -1396,51 +1396,51 @@
       <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='428' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='451' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='451' column='1'/>
-      <parameter type-id='type-id-127' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='451' column='1'/>
+    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='436' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='436' column='1'/>
+      <parameter type-id='type-id-127' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='436' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='556' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
-      <parameter type-id='type-id-26' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='556' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='556' column='1'/>
-      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='556' column='1'/>
-      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='557' column='1'/>
-      <parameter type-id='type-id-128' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='557' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='557' column='1'/>
+    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='541' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
+      <parameter type-id='type-id-26' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='541' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='541' column='1'/>
+      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='541' column='1'/>
+      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='542' column='1'/>
+      <parameter type-id='type-id-128' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='542' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='542' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='817' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='817' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='817' column='1'/>
-      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='817' column='1'/>
-      <parameter type-id='type-id-29' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='818' column='1'/>
+    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='802' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='802' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='802' column='1'/>
+      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='802' column='1'/>
+      <parameter type-id='type-id-29' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='803' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_clear_hull' mangled-name='ihi_ice_field_clear_hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='920' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_clear_hull'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='920' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='920' column='1'/>
-      <parameter type-id='type-id-27' name='pose' filepath='/work/main/lib/ice_forces/ice_field.c' line='920' column='1'/>
-      <parameter type-id='type-id-5' name='margin' filepath='/work/main/lib/ice_forces/ice_field.c' line='921' column='1'/>
-      <parameter type-id='type-id-124' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='921' column='1'/>
+    <function-decl name='ihi_ice_field_clear_hull' mangled-name='ihi_ice_field_clear_hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_clear_hull'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
+      <parameter type-id='type-id-27' name='pose' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
+      <parameter type-id='type-id-5' name='margin' filepath='/work/main/lib/ice_forces/ice_field.c' line='906' column='1'/>
+      <parameter type-id='type-id-124' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='906' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1'/>
-      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1'/>
-      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1'/>
-      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='949' column='1'/>
+    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1'/>
+      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1'/>
+      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1'/>
+      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1'/>
-      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1'/>
-      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1'/>
-      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='998' column='1'/>
-      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='999' column='1'/>
-      <parameter type-id='type-id-50' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='999' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='999' column='1'/>
-      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='999' column='1'/>
+    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1'/>
+      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1'/>
+      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1'/>
+      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1'/>
+      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='984' column='1'/>
+      <parameter type-id='type-id-50' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='984' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='984' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='984' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__ice_evaluate' filepath='/work/main/lib/ice_forces/ice_internal.h' line='246' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -1453,7 +1453,7 @@
       <parameter type-id='type-id-72'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__char_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='287' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__char_length' filepath='/work/main/lib/ice_forces/ice_internal.h' line='303' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1467,7 +1467,7 @@
       <return type-id='type-id-5'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <class-decl name='ihi_ice_resistance' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='275' column='1' id='type-id-132'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='276' column='1'/>
@@ -1523,7 +1523,7 @@
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <class-decl name='ihi__stepper' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='15' column='1' id='type-id-135'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='name' type-id='type-id-23' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='16' column='1'/>
@@ -1566,17 +1566,17 @@
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <var-decl name='ihi__stepper_semi_implicit_euler' type-id='type-id-140' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='27' column='1'/>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <function-decl name='fmod' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='168' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <class-decl name='ihi__los' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='17' column='1' id='type-id-143'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='wx' type-id='type-id-6' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='18' column='1'/>
@@ -1864,17 +1864,17 @@
       <parameter type-id='type-id-159' name='res' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_enter' filepath='/work/main/lib/motion_solver/ship_internal.h' line='64' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_enter' filepath='/work/main/lib/motion_solver/ship_internal.h' line='66' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_leave' filepath='/work/main/lib/motion_solver/ship_internal.h' line='65' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_leave' filepath='/work/main/lib/motion_solver/ship_internal.h' line='67' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ship_step' filepath='/work/main/lib/motion_solver/ship_internal.h' line='76' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_step' filepath='/work/main/lib/motion_solver/ship_internal.h' line='78' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-5'/>
@@ -1887,7 +1887,7 @@
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/fleet.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/fleet.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <qualified-type-def type-id='type-id-162' const='yes' id='type-id-163'/>
     <pointer-type-def type-id='type-id-163' size-in-bits='64' id='type-id-164'/>
     <function-decl name='ihi__panel_cache_bind' filepath='/work/main/lib/ice_forces/ice_internal.h' line='221' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -1914,17 +1914,17 @@
       <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_settle' filepath='/work/main/lib/motion_solver/ship_internal.h' line='110' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_settle' filepath='/work/main/lib/motion_solver/ship_internal.h' line='112' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-26'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ship_check_dt' filepath='/work/main/lib/motion_solver/ship_internal.h' line='114' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_check_dt' filepath='/work/main/lib/motion_solver/ship_internal.h' line='116' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_advance' filepath='/work/main/lib/motion_solver/ship_internal.h' line='115' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_advance' filepath='/work/main/lib/motion_solver/ship_internal.h' line='117' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-5'/>
@@ -1932,7 +1932,7 @@
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <array-type-def dimensions='1' type-id='type-id-165' size-in-bits='17408' id='type-id-166'>
       <subrange length='16' type-id='type-id-35' id='type-id-167'/>
     </array-type-def>
@@ -2365,105 +2365,105 @@
         <var-decl name='failing' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='94' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_forces' size-in-bits='3456' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='178' column='1' id='type-id-194'>
+    <class-decl name='ihi_forces' size-in-bits='3456' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='190' column='1' id='type-id-194'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='179' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='191' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='hull' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='180' column='1'/>
+        <var-decl name='hull' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='192' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='resistance' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='181' column='1'/>
+        <var-decl name='resistance' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='193' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='propeller' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='182' column='1'/>
+        <var-decl name='propeller' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='194' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='rudder' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='183' column='1'/>
+        <var-decl name='rudder' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='195' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='external' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='184' column='1'/>
+        <var-decl name='external' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='196' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='ice' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='185' column='1'/>
+        <var-decl name='ice' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='197' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='186' column='1'/>
+        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='198' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='accel' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='187' column='1'/>
+        <var-decl name='accel' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='199' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1600'>
-        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='188' column='1'/>
+        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='200' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='drift' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='189' column='1'/>
+        <var-decl name='drift' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='201' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='advance_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='190' column='1'/>
+        <var-decl name='advance_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='202' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='191' column='1'/>
+        <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='203' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='kq' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='191' column='1'/>
+        <var-decl name='kq' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='203' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1920'>
-        <var-decl name='rps' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='192' column='1'/>
+        <var-decl name='rps' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='204' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='wake' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='193' column='1'/>
+        <var-decl name='wake' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='205' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2048'>
-        <var-decl name='thrust' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='194' column='1'/>
+        <var-decl name='thrust' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='206' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2112'>
-        <var-decl name='torque' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='195' column='1'/>
+        <var-decl name='torque' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='207' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2176'>
-        <var-decl name='resistance_total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='196' column='1'/>
+        <var-decl name='resistance_total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='208' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2240'>
-        <var-decl name='effective_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='197' column='1'/>
+        <var-decl name='effective_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='209' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2304'>
-        <var-decl name='delivered_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='198' column='1'/>
+        <var-decl name='delivered_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='210' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2368'>
-        <var-decl name='shaft_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='199' column='1'/>
+        <var-decl name='shaft_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='211' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='shaft_power_eq6' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='200' column='1'/>
+        <var-decl name='shaft_power_eq6' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='212' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2496'>
-        <var-decl name='rudder_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='201' column='1'/>
+        <var-decl name='rudder_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='213' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2560'>
-        <var-decl name='rudder_inflow_u' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='202' column='1'/>
+        <var-decl name='rudder_inflow_u' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='214' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2624'>
-        <var-decl name='rudder_inflow_v' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='202' column='1'/>
+        <var-decl name='rudder_inflow_v' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='214' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2688'>
-        <var-decl name='rudder_attack_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='203' column='1'/>
+        <var-decl name='rudder_attack_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='215' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2752'>
-        <var-decl name='rudder_normal_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='204' column='1'/>
+        <var-decl name='rudder_normal_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='216' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2816'>
-        <var-decl name='ice_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='205' column='1'/>
+        <var-decl name='ice_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='217' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3008'>
-        <var-decl name='ice_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='206' column='1'/>
+        <var-decl name='ice_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='218' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3200'>
-        <var-decl name='ice_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='207' column='1'/>
+        <var-decl name='ice_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='219' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3392'>
-        <var-decl name='ice_contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='208' column='1'/>
+        <var-decl name='ice_contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='220' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3424'>
-        <var-decl name='ice_failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='209' column='1'/>
+        <var-decl name='ice_failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='221' column='1'/>
       </data-member>
     </class-decl>
     <class-decl name='ihi_ice_field' size-in-bits='27456' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='105' column='1' id='type-id-195'>
@@ -2812,7 +2812,7 @@
         <var-decl name='rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='127' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship' size-in-bits='33664' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='22' column='1' id='type-id-206'>
+    <class-decl name='ihi_ship' size-in-bits='33728' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='22' column='1' id='type-id-206'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='h' type-id='type-id-196' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='23' column='1'/>
       </data-member>
@@ -2825,142 +2825,145 @@
       <data-member access='public' layout-offset-in-bits='256'>
         <var-decl name='def' type-id='type-id-207' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='6976'>
+      <data-member access='public' layout-offset-in-bits='7040'>
         <var-decl name='tables' type-id='type-id-50' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='27' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7040'>
+      <data-member access='public' layout-offset-in-bits='7104'>
         <var-decl name='tables_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7104'>
+      <data-member access='public' layout-offset-in-bits='7168'>
         <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7168'>
+      <data-member access='public' layout-offset-in-bits='7232'>
         <var-decl name='d' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7232'>
+      <data-member access='public' layout-offset-in-bits='7296'>
         <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7296'>
+      <data-member access='public' layout-offset-in-bits='7360'>
         <var-decl name='m' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7360'>
+      <data-member access='public' layout-offset-in-bits='7424'>
         <var-decl name='xg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7424'>
+      <data-member access='public' layout-offset-in-bits='7488'>
         <var-decl name='izg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7488'>
+      <data-member access='public' layout-offset-in-bits='7552'>
         <var-decl name='mx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7552'>
+      <data-member access='public' layout-offset-in-bits='7616'>
         <var-decl name='my' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7616'>
+      <data-member access='public' layout-offset-in-bits='7680'>
         <var-decl name='jz' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7680'>
+      <data-member access='public' layout-offset-in-bits='7744'>
         <var-decl name='u_floor' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7744'>
+      <data-member access='public' layout-offset-in-bits='7808'>
         <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7808'>
+      <data-member access='public' layout-offset-in-bits='7872'>
         <var-decl name='f_alpha' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7872'>
+      <data-member access='public' layout-offset-in-bits='7936'>
         <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='31' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='9472'>
+      <data-member access='public' layout-offset-in-bits='9536'>
         <var-decl name='hin' type-id='type-id-208' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='32' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='16256'>
+      <data-member access='public' layout-offset-in-bits='16320'>
         <var-decl name='prop' type-id='type-id-209' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='33' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='19648'>
+      <data-member access='public' layout-offset-in-bits='19712'>
         <var-decl name='stepper' type-id='type-id-210' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='34' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='19712'>
+      <data-member access='public' layout-offset-in-bits='19776'>
         <var-decl name='st' type-id='type-id-211' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='35' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20352'>
+      <data-member access='public' layout-offset-in-bits='20416'>
         <var-decl name='rudder_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20416'>
+      <data-member access='public' layout-offset-in-bits='20480'>
         <var-decl name='prop_mode' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='37' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20480'>
+      <data-member access='public' layout-offset-in-bits='20544'>
         <var-decl name='prop_value' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='38' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20544'>
+      <data-member access='public' layout-offset-in-bits='20608'>
         <var-decl name='pitch_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='39' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20608'>
+      <data-member access='public' layout-offset-in-bits='20672'>
         <var-decl name='ext' type-id='type-id-9' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='40' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20800'>
+      <data-member access='public' layout-offset-in-bits='20864'>
         <var-decl name='cache' type-id='type-id-212' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='41' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='25600'>
+      <data-member access='public' layout-offset-in-bits='25664'>
         <var-decl name='rps_memo' type-id='type-id-213' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='43' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='25856'>
+      <data-member access='public' layout-offset-in-bits='25920'>
         <var-decl name='last' type-id='type-id-214' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='47' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='29312'>
+      <data-member access='public' layout-offset-in-bits='29376'>
         <var-decl name='last_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='48' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='29376'>
+      <data-member access='public' layout-offset-in-bits='29440'>
         <var-decl name='last_ice' type-id='type-id-26' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='49' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='29440'>
+      <data-member access='public' layout-offset-in-bits='29504'>
         <var-decl name='last_uid' type-id='type-id-99' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='50' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='29504'>
+      <data-member access='public' layout-offset-in-bits='29568'>
         <var-decl name='last_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='51' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='29536'>
+      <data-member access='public' layout-offset-in-bits='29600'>
         <var-decl name='err' type-id='type-id-168' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='52' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship_def' size-in-bits='6720' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='154' column='1' id='type-id-215'>
+    <class-decl name='ihi_ship_def' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='165' column='1' id='type-id-215'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='155' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/ship.h' line='156' column='1'/>
+        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/ship.h' line='167' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='hull' type-id='type-id-20' visibility='default' filepath='/work/main/include/ihi/ship.h' line='157' column='1'/>
+        <var-decl name='hull' type-id='type-id-20' visibility='default' filepath='/work/main/include/ihi/ship.h' line='168' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/include/ihi/ship.h' line='158' column='1'/>
+        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/include/ihi/ship.h' line='169' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='resistance' type-id='type-id-216' visibility='default' filepath='/work/main/include/ihi/ship.h' line='159' column='1'/>
+        <var-decl name='resistance' type-id='type-id-216' visibility='default' filepath='/work/main/include/ihi/ship.h' line='170' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='propeller' type-id='type-id-186' visibility='default' filepath='/work/main/include/ihi/ship.h' line='160' column='1'/>
+        <var-decl name='propeller' type-id='type-id-186' visibility='default' filepath='/work/main/include/ihi/ship.h' line='171' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4672'>
-        <var-decl name='rudder' type-id='type-id-217' visibility='default' filepath='/work/main/include/ihi/ship.h' line='161' column='1'/>
+        <var-decl name='rudder' type-id='type-id-217' visibility='default' filepath='/work/main/include/ihi/ship.h' line='172' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5760'>
-        <var-decl name='integrator' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='162' column='1'/>
+        <var-decl name='integrator' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='173' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5824'>
-        <var-decl name='low_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='163' column='1'/>
+        <var-decl name='low_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='174' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5888'>
-        <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='164' column='1'/>
+        <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='175' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5952'>
-        <var-decl name='initial' type-id='type-id-211' visibility='default' filepath='/work/main/include/ihi/ship.h' line='165' column='1'/>
+        <var-decl name='initial' type-id='type-id-211' visibility='default' filepath='/work/main/include/ihi/ship.h' line='176' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6592'>
-        <var-decl name='external_force' type-id='type-id-218' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1'/>
+        <var-decl name='external_force' type-id='type-id-218' visibility='default' filepath='/work/main/include/ihi/ship.h' line='177' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6656'>
-        <var-decl name='external_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ship.h' line='167' column='1'/>
+        <var-decl name='external_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ship.h' line='178' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='6720'>
+        <var-decl name='ice_coupling' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='179' column='1'/>
       </data-member>
     </class-decl>
     <class-decl name='ihi_state' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='131' column='1' id='type-id-219'>
@@ -3019,15 +3022,15 @@
     <typedef-decl name='ihi__tile' type-id='type-id-191' filepath='/work/main/lib/channel_geometry/channel.h' line='24' column='1' id='type-id-118'/>
     <typedef-decl name='ihi__zone' type-id='type-id-193' filepath='/work/main/lib/ice_forces/ice_internal.h' line='95' column='1' id='type-id-227'/>
     <typedef-decl name='ihi_external_force_fn' type-id='type-id-228' filepath='/work/main/include/ihi/ship.h' line='145' column='1' id='type-id-218'/>
-    <typedef-decl name='ihi_forces' type-id='type-id-194' filepath='/work/main/include/ihi/ship.h' line='210' column='1' id='type-id-214'/>
-    <typedef-decl name='ihi_ice_field' type-id='type-id-195' filepath='/work/main/include/ihi/ship.h' line='263' column='1' id='type-id-229'/>
+    <typedef-decl name='ihi_forces' type-id='type-id-194' filepath='/work/main/include/ihi/ship.h' line='222' column='1' id='type-id-214'/>
+    <typedef-decl name='ihi_ice_field' type-id='type-id-195' filepath='/work/main/include/ihi/ship.h' line='275' column='1' id='type-id-229'/>
     <typedef-decl name='ihi_ice_field_def' type-id='type-id-200' filepath='/work/main/include/ihi/ice.h' line='115' column='1' id='type-id-120'/>
     <typedef-decl name='ihi_ice_forces' type-id='type-id-203' filepath='/work/main/include/ihi/ice.h' line='148' column='1' id='type-id-184'/>
     <typedef-decl name='ihi_ice_params' type-id='type-id-204' filepath='/work/main/include/ihi/ice.h' line='73' column='1' id='type-id-202'/>
     <typedef-decl name='ihi_ice_variation_fn' type-id='type-id-111' filepath='/work/main/include/ihi/ice.h' line='85' column='1' id='type-id-201'/>
     <typedef-decl name='ihi_rudder_def' type-id='type-id-205' filepath='/work/main/include/ihi/ship.h' line='128' column='1' id='type-id-217'/>
     <typedef-decl name='ihi_ship' type-id='type-id-206' filepath='/work/main/include/ihi/ship.h' line='23' column='1' id='type-id-230'/>
-    <typedef-decl name='ihi_ship_def' type-id='type-id-215' filepath='/work/main/include/ihi/ship.h' line='168' column='1' id='type-id-207'/>
+    <typedef-decl name='ihi_ship_def' type-id='type-id-215' filepath='/work/main/include/ihi/ship.h' line='180' column='1' id='type-id-207'/>
     <typedef-decl name='ihi_state' type-id='type-id-219' filepath='/work/main/include/ihi/ship.h' line='139' column='1' id='type-id-211'/>
     <typedef-decl name='int16_t' type-id='type-id-220' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='25' column='1' id='type-id-231'/>
     <typedef-decl name='int64_t' type-id='type-id-221' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='27' column='1' id='type-id-101'/>
@@ -3164,38 +3167,38 @@
       <parameter type-id='type-id-50' name='rps' filepath='/work/main/lib/motion_solver/ship.c' line='338' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_def_check' filepath='/work/main/lib/motion_solver/ship_internal.h' line='82' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_def_check' filepath='/work/main/lib/motion_solver/ship_internal.h' line='84' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-235'/>
       <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_prepare' filepath='/work/main/lib/motion_solver/ship_internal.h' line='83' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_prepare' filepath='/work/main/lib/motion_solver/ship_internal.h' line='85' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-235'/>
       <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_prop_bollard' filepath='/work/main/lib/motion_solver/ship_internal.h' line='84' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_prop_bollard' filepath='/work/main/lib/motion_solver/ship_internal.h' line='86' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-237'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ship_check_state' filepath='/work/main/lib/motion_solver/ship_internal.h' line='85' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_check_state' filepath='/work/main/lib/motion_solver/ship_internal.h' line='87' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-235'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship_internal.h' line='98' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship_internal.h' line='100' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-238'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='100' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='102' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-50'/>
@@ -3210,7 +3213,7 @@
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_def.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_def.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <qualified-type-def type-id='type-id-209' const='yes' id='type-id-241'/>
     <pointer-type-def type-id='type-id-241' size-in-bits='64' id='type-id-242'/>
     <pointer-type-def type-id='type-id-207' size-in-bits='64' id='type-id-243'/>
@@ -3278,7 +3281,7 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_forces.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_forces.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <class-decl name='ihi__prop_out' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='46' column='1' id='type-id-249'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='j' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
@@ -3428,19 +3431,19 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_step.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
-    <class-decl name='ihi__kinematics' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='89' column='1' id='type-id-263'>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_step.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+    <class-decl name='ihi__kinematics' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='91' column='1' id='type-id-263'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='U' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='90' column='1'/>
+        <var-decl name='U' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='beta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='90' column='1'/>
+        <var-decl name='beta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='beta_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='90' column='1'/>
+        <var-decl name='beta_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='r_prime' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='90' column='1'/>
+        <var-decl name='r_prime' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1'/>
       </data-member>
     </class-decl>
     <class-decl name='ihi_ice_commit_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='151' column='1' id='type-id-264'>
@@ -3457,13 +3460,19 @@
         <var-decl name='broken_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='155' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__kinematics' type-id='type-id-263' filepath='/work/main/lib/motion_solver/ship_internal.h' line='91' column='1' id='type-id-265'/>
+    <typedef-decl name='ihi__kinematics' type-id='type-id-263' filepath='/work/main/lib/motion_solver/ship_internal.h' line='93' column='1' id='type-id-265'/>
     <typedef-decl name='ihi_ice_commit_result' type-id='type-id-264' filepath='/work/main/include/ihi/ice.h' line='156' column='1' id='type-id-266'/>
     <qualified-type-def type-id='type-id-265' const='yes' id='type-id-267'/>
     <pointer-type-def type-id='type-id-267' size-in-bits='64' id='type-id-268'/>
     <pointer-type-def type-id='type-id-213' size-in-bits='64' id='type-id-269'/>
     <pointer-type-def type-id='type-id-266' size-in-bits='64' id='type-id-29'/>
-    <function-decl name='ihi__ship_eval' filepath='/work/main/lib/motion_solver/ship_internal.h' line='58' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_accel' filepath='/work/main/lib/motion_solver/ship_internal.h' line='59' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-161'/>
+      <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-238'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__ship_eval' filepath='/work/main/lib/motion_solver/ship_internal.h' line='60' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-28'/>
@@ -3472,12 +3481,12 @@
       <parameter type-id='type-id-238'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_kinematics' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_kinematics' filepath='/work/main/lib/motion_solver/ship_internal.h' line='94' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-27'/>
       <return type-id='type-id-265'/>
     </function-decl>
-    <function-decl name='ihi__ship_prop_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='95' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_prop_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='97' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-268'/>
@@ -3495,7 +3504,7 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <function-decl name='cbrt' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='152' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -3538,13 +3547,13 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <function-decl name='log10' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='107' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <function-decl name='ihi__bseries_cubic' filepath='/work/main/lib/propulsion/propulsion.h' line='15' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -3564,9 +3573,9 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
     <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='192' id='type-id-9'>
       <subrange length='3' type-id='type-id-35' id='type-id-270'/>
     </array-type-def>
@@ -3949,6 +3958,6 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.sYoWeG6aHY/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
   </abi-instr>
 </abi-corpus>
