@@ -119,7 +119,7 @@ typedef struct ihi_rudder_def {
     double t_r;          ///< steering resistance deduction t_R
     double a_h;          ///< a_H, hull force induced by the rudder
     double xh_prime;     ///< x'_H, where the induced hull force acts, / L_pp; default -0.464
-    double gamma_neg, gamma_pos; ///< flow straightening for beta_R < 0 and > 0
+    double gamma_neg, gamma_pos; ///< flow straightening for beta_R < 0 and > 0 (of the starboard rudder of two; the port one takes them swapped)
     double l_r;          ///< l'_R, non-dimensional effective lever (on L)
     double epsilon;      ///< wake ratio (1 - w_R)/(1 - w_P)
     double kappa;        ///< slipstream factor

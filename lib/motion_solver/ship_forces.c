@@ -111,13 +111,24 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
         ihi__rudder_in in = {.u = u, .v_mid = v, .r = r, .U = U, .beta = beta_fwd, .L = L,
                              .rho = s->rho, .delta = st->rudder, .va = va, .n = n,
                              .D = pd->count > 0 ? pd->diameter : 0.0, .kt = po.kt};
-        ihi__rudder_out ro;
+        ihi__rudder_out ro, rp;
         ihi__rudder_force(rd, s->f_alpha, &in, &ro);
+        if (rd->count == 2) {
+            /* twin rudders, each behind its propeller: the port one is the starboard one's
+             * mirror image, so its flow-straightening coefficients for a lateral inflow of one
+             * sign are the starboard one's for the other (gamma_neg and gamma_pos, given for
+             * the starboard rudder, swap). Applying the starboard pair to both made a twin-screw
+             * ship turn 26 % tighter to port than to starboard in open water */
+            ihi_rudder_def port = *rd;
+            port.gamma_neg = rd->gamma_pos, port.gamma_pos = rd->gamma_neg;
+            ihi__rudder_force(&port, s->f_alpha, &in, &rp);
+        }
         for (int32_t i = 0; i < rd->count; i++) {
+            const ihi__rudder_out *o = i == 1 ? &rp : &ro;
             double yi = rd->count == 2 ? (i == 0 ? rd->y : -rd->y) : 0.0;
-            f->rudder[0] += ro.x;
-            f->rudder[1] += ro.y;
-            f->rudder[2] += ro.n - yi * ro.x;
+            f->rudder[0] += o->x;
+            f->rudder[1] += o->y;
+            f->rudder[2] += o->n - yi * o->x;
         }
         f->rudder_inflow_u = ro.u_r;
         f->rudder_inflow_v = ro.v_r;

@@ -246,10 +246,54 @@ static void run_def_validation(void **state)
     ihi_hull_destroy(h);
 }
 
+/* A twin-screw, twin-rudder ship is its own mirror image: its turning circle to port is the
+ * starboard one mirrored (the port rudder's flow straightening is the starboard one's
+ * mirrored). Every icebreaker preset, 35 deg at 6 m/s in open water. */
+static void twin_rudder_turns_mirror(void **state)
+{
+    (void)state;
+    static const char *names[] = {"healy", "terry_fox", "agulhas_ii", "araon"};
+    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+        double td[2], adv[2];
+        for (int side = 0; side < 2; side++) {
+            ihi_hull_def hd;
+            ASSERT_OK(ihi_preset_hull_def(names[k], &hd));
+            ihi_hull *h;
+            ASSERT_OK(ihi_hull_create(&hd, &h));
+            ihi_ship_def sd;
+            ASSERT_OK(ihi_preset_ship_def(names[k], h, &sd));
+            assert_int_equal(sd.rudder.count, 2);
+            sd.initial.u = 6.0;
+            ihi_ship *s;
+            ASSERT_OK(ihi_ship_create(&sd, &s));
+            double P;
+            ASSERT_OK(ihi_preset_power(names[k], &P));
+            ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, P));
+            ihi_run_def rd;
+            ihi_run_def_init(&rd, IHI_MANOEUVRE_TURNING);
+            rd.dt = 0.05, rd.max_time = 1500.0;
+            rd.rudder_angle = (side ? -35.0 : 35.0) * IHI_DEG;
+            rd.heading_change = 180.0 * IHI_DEG;
+            ihi_run_result r = IHI_OUT_INIT(ihi_run_result);
+            ASSERT_OK(ihi_ship_run(s, &rd, &r));
+            assert_int_equal(r.completed, 1);
+            td[side] = r.tactical_diameter, adv[side] = r.advance;
+            ihi_ship_destroy(s);
+            ihi_hull_destroy(h);
+        }
+        print_message("%-12s tactical diameter %.3f / %.3f m, advance %.3f / %.3f m (stbd / port)\n",
+                      names[k], td[0], td[1], adv[0], adv[1]);
+        assert_true(td[0] > 0.0);
+        assert_true(fabs(td[0] - td[1]) <= 1e-9 * td[0]);
+        assert_true(fabs(adv[0] - adv[1]) <= 1e-9 * adv[0]);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(turning_metrics_match_trajectory),
+        cmocka_unit_test(twin_rudder_turns_mirror),
         cmocka_unit_test(zigzag_switches_at_the_heading),
         cmocka_unit_test(spiral_and_pullout),
         cmocka_unit_test(schedule_and_autopilots),
