@@ -88,6 +88,23 @@ if(IHI_BUILD_SHARED)
   endif()
 endif()
 
+# The Python package (bindings/python): installed into a venv and its pytest suite run, when
+# the system python has what it needs (Debian: python3-venv python3-dev python3-cffi
+# python3-numpy python3-pytest python3-setuptools)
+if(IHI_SYSTEM_PYTHON)
+  execute_process(COMMAND ${IHI_SYSTEM_PYTHON} -c "import cffi, numpy, pytest, setuptools, venv, sysconfig, os; assert os.path.exists(os.path.join(sysconfig.get_paths()['include'], 'Python.h'))"
+                  RESULT_VARIABLE IHI_PY_PACKAGE_DEPS OUTPUT_QUIET ERROR_QUIET)
+  if(IHI_PY_PACKAGE_DEPS EQUAL 0)
+    add_test(NAME python_package
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run_package_tests.sh ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python_package PROPERTIES TIMEOUT 600)
+  else()
+    message(STATUS "python_package test skipped: the system python lacks cffi, numpy, pytest, "
+                   "setuptools, venv or Python.h")
+  endif()
+endif()
+
 # Every double field of the public defs has a row in test_def_fields.c.
 find_program(IHI_PYTHON3 NAMES python3)
 if(IHI_PYTHON3)

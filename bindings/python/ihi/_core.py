@@ -1,0 +1,414 @@
+"""The Python face of libihi: handles as classes that free themselves, statuses as exceptions,
+C structs filled from keyword arguments, trajectories as numpy structured arrays.
+
+Units are SI throughout (m, s, rad, N, N m, W), as in the C API; angles in radians (deg()
+converts). Every def struct of the C API is reachable: keyword arguments name its fields, with
+a double underscore for a nested struct (propeller__diameter=5.0 sets def.propeller.diameter).
+"""
+import math
+
+import numpy as np
+
+from ._native import ffi, lib
+
+__all__ = [
+    "IhiError", "deg", "version", "presets", "preset_notes", "Hull", "Ship", "IceField",
+    "lindqvist_resistance", "riska_resistance", "characteristic_length", "state_dtype",
+]
+
+
+def deg(x):
+    """Degrees to radians (the library's angles are radians)."""
+    return x * math.pi / 180.0
+
+
+def version():
+    """libihi's version string, e.g. '0.5.0'."""
+    return ffi.string(lib.ihi_version_string()).decode()
+
+
+# --- statuses as exceptions -------------------------------------------------------------------
+
+class IhiError(Exception):
+    """A libihi call failed. .status is the C status code, .name its symbol
+    (e.g. 'IHI_ERR_OUT_OF_RANGE'), and str() the library's message, which names the field, the
+    value and the rule."""
+
+    status = None
+    name = None
+
+    def __init__(self, message, status=None):
+        super().__init__(message)
+        if status is not None:
+            self.status = status
+            self.name = ffi.string(lib.ihi_status_name(status)).decode()
+
+
+_BY_STATUS = {}
+
+
+def _camel(symbol):
+    return "".join(w.capitalize() for w in symbol[len("IHI_ERR_"):].split("_")) + "Error"
+
+
+def _make_errors():
+    code = -1
+    while True:
+        symbol = ffi.string(lib.ihi_status_name(code)).decode()
+        if symbol == "IHI_UNKNOWN":
+            break
+        doc = ffi.string(lib.ihi_status_string(code)).decode()
+        cls = type(_camel(symbol), (IhiError,), {
+            "status": code, "name": symbol,
+            "__doc__": "libihi status %s (%d): %s." % (symbol, code, doc)})
+        _BY_STATUS[code] = cls
+        globals()[cls.__name__] = cls
+        __all__.append(cls.__name__)
+        code -= 1
+
+
+_make_errors()
+
+
+def _raise(status, message=None):
+    """Raise the exception class of a failing status with the library's message."""
+    if message is None:
+        message = ffi.string(lib.ihi_last_error()).decode()
+    if not message:
+        message = ffi.string(lib.ihi_status_string(status)).decode()
+    cls = _BY_STATUS.get(status, IhiError)
+    err = cls(message)
+    err.status, err.name = status, ffi.string(lib.ihi_status_name(status)).decode()
+    raise err
+
+
+def _check(status, message_fn=None):
+    if status != lib.IHI_OK:
+        _raise(status, message_fn() if message_fn else None)
+    return status
+
+
+# --- structs from keyword arguments -----------------------------------------------------------
+
+def _set_fields(cstruct, fields, what):
+    """Set cstruct's fields from {name: value}; 'a__b' reaches nested struct a's field b.
+    An unknown name is an error (a typo must not pass silently)."""
+    for key, value in fields.items():
+        target, parts = cstruct, key.split("__")
+        for p in parts[:-1]:
+            if not hasattr(target, p):
+                raise AttributeError("%s has no field %r (in %r)" % (what, p, key))
+            target = getattr(target, p)
+        if parts[-1] == "struct_size" or not hasattr(target, parts[-1]):
+            raise AttributeError("%s has no field %r" % (what, key))
+        setattr(target, parts[-1], value)
+
+
+def _to_dict(cstruct):
+    """A C struct's numeric fields (and nested structs, as dicts) as a dict."""
+    out = {}
+    for name, field in ffi.typeof(cstruct).fields:
+        if name == "struct_size":
+            continue
+        v = getattr(cstruct, name)
+        kind = field.type.kind
+        if kind == "primitive":
+            out[name] = v
+        elif kind == "array" and field.type.item.kind == "primitive":
+            out[name] = list(v)
+        elif kind == "struct":
+            out[name] = _to_dict(v)
+    return out
+
+
+def _struct_dtype(ctype):
+    names = [name for name, f in ffi.typeof(ctype).fields]
+    return np.dtype({"names": names, "formats": ["<f8"] * len(names),
+                     "offsets": [f.offset for _, f in ffi.typeof(ctype).fields],
+                     "itemsize": ffi.sizeof(ctype)})
+
+
+#: numpy dtype of one ihi_state: t s, x0 y0 m, psi rad, u v m/s, r rad/s, rudder rad, rps, pitch
+state_dtype = _struct_dtype("ihi_state")
+
+
+def presets():
+    """The names of the built-in ship presets."""
+    return [ffi.string(lib.ihi_preset_name(i)).decode() for i in range(lib.ihi_preset_count())]
+
+
+def preset_notes(name):
+    """The sources and estimates behind a preset."""
+    p = lib.ihi_preset_notes(name.encode())
+    if p == ffi.NULL:
+        _raise(lib.IHI_ERR_NOT_FOUND, "no preset named %r (presets: %s)" % (name, presets()))
+    return ffi.string(p).decode()
+
+
+class _Handle:
+    """A library handle, freed by close(), by the end of a with block, or when collected."""
+
+    _destroy = None
+
+    def __init__(self, ptr):
+        self._ptr = ffi.gc(ptr, self._destroy)
+
+    @property
+    def closed(self):
+        return self._ptr is None
+
+    def close(self):
+        """Free the handle now (later calls raise ValueError). Idempotent."""
+        if self._ptr is not None:
+            ffi.release(self._ptr)
+            self._ptr = None
+
+    def _p(self):
+        if self._ptr is None:
+            raise ValueError("%s is closed" % type(self).__name__)
+        return self._ptr
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+class Hull(_Handle):
+    """A hull: waterline, particulars, slopes (ihi_hull)."""
+
+    _destroy = lib.ihi_hull_destroy
+
+    def __init__(self, preset=None, **fields):
+        """Hull(preset='healy', node_spacing=0.5): a preset's hull def with fields overridden,
+        or Hull(**fields) from ihi_hull_def_init's defaults."""
+        d = ffi.new("ihi_hull_def *")
+        if preset is not None:
+            _check(lib.ihi_preset_hull_def(preset.encode(), d))
+        else:
+            lib.ihi_hull_def_init(d)
+        _set_fields(d, fields, "ihi_hull_def")
+        out = ffi.new("ihi_hull **")
+        _check(lib.ihi_hull_create(d, out))
+        self.preset = preset
+        super().__init__(out[0])
+
+    @property
+    def particulars(self):
+        """Main particulars (L_pp, beam, draft, mass, ...) as a dict, SI units."""
+        p = ffi.new("ihi_hull_particulars *")
+        p.struct_size = ffi.sizeof("ihi_hull_particulars")
+        _check(lib.ihi_hull_get_particulars(self._p(), p))
+        return _to_dict(p[0])
+
+    def __repr__(self):
+        if self.closed:
+            return "<ihi.Hull closed>"
+        p = self.particulars
+        return "<ihi.Hull %s: L_pp %.1f m, B %.1f m, T %.2f m>" % (
+            self.preset or "custom", p["lpp"], p["beam"], p["draft_mean"])
+
+
+class IceField(_Handle):
+    """Level ice and its channel (ihi_ice_field)."""
+
+    _destroy = lib.ihi_ice_field_destroy
+
+    def __init__(self, thickness, flexural_strength, crushing_strength, **fields):
+        """IceField(thickness m, flexural_strength Pa, crushing_strength Pa, friction=0.1,
+        seed=1, extent='half_plane', edge_x=0.0, ...): the strengths have no defaults (the
+        library has none: they are the ice's, not the model's); the other fields take
+        ihi_ice_field_def_init's defaults unless given (params__cusp_length_coefficient=...
+        reaches ihi_ice_params). extent is 'everywhere' or 'half_plane', or an IHI_ICE_* value."""
+        d = ffi.new("ihi_ice_field_def *")
+        lib.ihi_ice_field_def_init(d)
+        d.flexural_strength, d.crushing_strength = flexural_strength, crushing_strength
+        ext = fields.pop("extent", None)
+        if isinstance(ext, str):
+            kinds = {"everywhere": lib.IHI_ICE_EVERYWHERE, "half_plane": lib.IHI_ICE_HALF_PLANE}
+            if ext not in kinds:
+                raise ValueError("extent must be one of %s, got %r" % (sorted(kinds), ext))
+            ext = kinds[ext]
+        if ext is not None:
+            d.extent = ext
+        d.thickness = thickness
+        _set_fields(d, fields, "ihi_ice_field_def")
+        out = ffi.new("ihi_ice_field **")
+        _check(lib.ihi_ice_field_create(d, out))
+        super().__init__(out[0])
+
+    @property
+    def stats(self):
+        """Memory, tiles, breaks and commits so far, the cell size and l_c, as a dict."""
+        s = ffi.new("ihi_ice_field_stats *")
+        s.struct_size = ffi.sizeof("ihi_ice_field_stats")
+        _check(lib.ihi_ice_field_get_stats(self._p(), s))
+        return _to_dict(s[0])
+
+    def __repr__(self):
+        if self.closed:
+            return "<ihi.IceField closed>"
+        s = self.stats
+        return "<ihi.IceField: %d breaks, cell %.3g m, l_c %.1f m, %d KiB>" % (
+            s["breaks"], s["cell_size"], s["characteristic_length"], s["bytes"] // 1024)
+
+
+_MANOEUVRES = {
+    "straight": "IHI_MANOEUVRE_STRAIGHT", "turning": "IHI_MANOEUVRE_TURNING",
+    "zigzag": "IHI_MANOEUVRE_ZIGZAG", "spiral": "IHI_MANOEUVRE_SPIRAL",
+    "pullout": "IHI_MANOEUVRE_PULLOUT", "schedule": "IHI_MANOEUVRE_SCHEDULE",
+    "heading": "IHI_MANOEUVRE_HEADING", "track": "IHI_MANOEUVRE_TRACK",
+    "steady": "IHI_MANOEUVRE_STEADY"}
+_PROPULSION = {"rps": "IHI_PROPULSION_RPS", "power": "IHI_PROPULSION_POWER",
+               "thrust": "IHI_PROPULSION_THRUST"}
+
+
+class Ship(_Handle):
+    """A ship: hull, hydrodynamics, resistance, propellers, rudders and state (ihi_ship)."""
+
+    _destroy = lib.ihi_ship_destroy
+
+    def __init__(self, hull, preset=None, **fields):
+        """Ship(hull, preset='healy', initial__u=2.0, ice_coupling=...): the preset's ship def
+        for this hull (or ihi_ship_def_init's defaults), fields overridden. The ship keeps its
+        own reference to the hull."""
+        d = ffi.new("ihi_ship_def *")
+        if preset is not None:
+            _check(lib.ihi_preset_ship_def(preset.encode(), hull._p(), d))
+        else:
+            lib.ihi_ship_def_init(d)
+            d.hull = hull._p()
+        _set_fields(d, fields, "ihi_ship_def")
+        out = ffi.new("ihi_ship **")
+        _check(lib.ihi_ship_create(d, out))
+        self.preset, self.hull = preset, hull
+        super().__init__(out[0])
+
+    @classmethod
+    def preset(cls, name, **fields):
+        """The preset's hull and ship, at its published full power where it has one (the
+        icebreakers; otherwise the preset's own propeller order): Ship.preset('healy',
+        initial__u=2.0). The hull is its own Hull object, ship.hull."""
+        hull = Hull(name)
+        ship = cls(hull, name, **fields)
+        p = ffi.new("double *")
+        if lib.ihi_preset_power(name.encode(), p) == lib.IHI_OK:
+            ship.set_propulsion("power", p[0])
+        return ship
+
+    def _err(self):
+        return ffi.string(lib.ihi_ship_last_error(self._p())).decode()
+
+    @property
+    def state(self):
+        """The state as a dict: t s, x0 y0 m, psi rad, u v m/s, r rad/s, rudder rad, rps, pitch."""
+        s = ffi.new("ihi_state *")
+        _check(lib.ihi_ship_get_state(self._p(), s), self._err)
+        return _to_dict(s[0])
+
+    def set_state(self, **fields):
+        """Change parts of the state (the others kept): set_state(u=3.0, psi=0.1)."""
+        s = ffi.new("ihi_state *")
+        _check(lib.ihi_ship_get_state(self._p(), s), self._err)
+        _set_fields(s, fields, "ihi_state")
+        _check(lib.ihi_ship_set_state(self._p(), s), self._err)
+
+    def set_rudder_order(self, angle):
+        """Rudder order, rad (+ to starboard); the rudder moves at its rate."""
+        _check(lib.ihi_ship_set_rudder_order(self._p(), angle), self._err)
+
+    def set_propulsion(self, mode, value):
+        """mode 'rps' (rev/s), 'power' (W delivered per propeller) or 'thrust' (N each)."""
+        if mode not in _PROPULSION:
+            raise ValueError("mode must be one of %s, got %r" % (sorted(_PROPULSION), mode))
+        _check(lib.ihi_ship_set_propulsion(self._p(), getattr(lib, _PROPULSION[mode]), value),
+               self._err)
+
+    def step(self, dt, ice=None):
+        """Advance by dt s, in open water or in the IceField ice (its breaks committed)."""
+        if ice is None:
+            _check(lib.ihi_ship_step(self._p(), dt), self._err)
+        else:
+            _check(lib.ihi_ship_step_in_ice(self._p(), ice._p(), dt), self._err)
+
+    @property
+    def forces(self):
+        """The force components found at the current state by the last step (ihi_forces), as
+        a dict of N, N m and their parts (hull, resistance, propeller, rudder, ice, ...)."""
+        f = ffi.new("ihi_forces *")
+        f.struct_size = ffi.sizeof("ihi_forces")
+        _check(lib.ihi_ship_get_last_forces(self._p(), f), self._err)
+        return _to_dict(f[0])
+
+    def run(self, manoeuvre="straight", dt=0.01, max_time=600.0, ice=None, stride=1, **fields):
+        """Run a manoeuvre (straight, turning, zigzag, spiral, pullout, schedule, heading,
+        track, steady) with ihi_run_def's defaults and these fields (rudder_angle=deg(35),
+        heading_change=deg(10), ...). Returns (result dict, trajectory): the metrics of
+        ihi_run_result, and every stride-th state as a numpy array of state_dtype."""
+        if manoeuvre not in _MANOEUVRES:
+            raise ValueError("manoeuvre must be one of %s, got %r"
+                             % (sorted(_MANOEUVRES), manoeuvre))
+        d = ffi.new("ihi_run_def *")
+        lib.ihi_run_def_init(d, getattr(lib, _MANOEUVRES[manoeuvre]))
+        d.dt, d.max_time, d.stride = dt, max_time, stride
+        keep = []  # arrays the def points into, alive for the call
+        for key in list(fields):
+            v = fields[key]
+            if isinstance(v, (list, tuple, np.ndarray)):
+                arr = ffi.new("double[]", [float(x) for x in v])
+                keep.append(arr)
+                fields[key] = arr
+        _set_fields(d, fields, "ihi_run_def")
+        if not (dt > 0.0 and max_time > 0.0 and stride >= 1):
+            raise ValueError("dt and max_time must be > 0 and stride >= 1")
+        cap = int(max_time / dt / stride) + 8
+        buf = ffi.new("ihi_state[]", cap)
+        d.buffer, d.capacity = buf, cap
+        if ice is not None:
+            d.ice = ice._p()
+        r = ffi.new("ihi_run_result *")
+        r.struct_size = ffi.sizeof("ihi_run_result")
+        _check(lib.ihi_ship_run(self._p(), d, r), self._err)
+        traj = np.frombuffer(ffi.buffer(buf, r.samples * ffi.sizeof("ihi_state")),
+                             dtype=state_dtype).copy()
+        return _to_dict(r[0]), traj
+
+    def __repr__(self):
+        if self.closed:
+            return "<ihi.Ship closed>"
+        s = self.state
+        return "<ihi.Ship %s: t %.1f s, (%.1f, %.1f) m, psi %.1f deg, u %.2f m/s>" % (
+            self.preset or "custom", s["t"], s["x0"], s["y0"], math.degrees(s["psi"]), s["u"])
+
+
+def lindqvist_resistance(length, beam, draft, stem_angle, entrance_angle, thickness, speed,
+                         flexural_strength=500e3, youngs_modulus=5e9, poisson_ratio=0.3,
+                         friction=0.1, ice_density=900.0, water_density=1025.0):
+    """Lindqvist (1989) level-ice resistance, N: a dict of crushing, bending, submersion (the
+    static parts) and total (with the speed factors). Angles in rad, lengths in m, V in m/s."""
+    out = ffi.new("ihi_ice_resistance *")
+    out.struct_size = ffi.sizeof("ihi_ice_resistance")
+    _check(lib.ihi_lindqvist_resistance(length, beam, draft, stem_angle, entrance_angle,
+                                        thickness, flexural_strength, youngs_modulus,
+                                        poisson_ratio, friction, ice_density, water_density,
+                                        speed, out))
+    return _to_dict(out[0])
+
+
+def riska_resistance(length, beam, draft, parallel_midbody_length, bow_length, stem_angle,
+                     thickness, speed):
+    """Riska (1997) level-ice resistance, N: total = C1 + C2 V (and c1, c2)."""
+    out = ffi.new("ihi_ice_resistance *")
+    out.struct_size = ffi.sizeof("ihi_ice_resistance")
+    _check(lib.ihi_riska_resistance(length, beam, draft, parallel_midbody_length, bow_length,
+                                    stem_angle, thickness, speed, out))
+    return _to_dict(out[0])
+
+
+def characteristic_length(youngs_modulus, thickness, poisson_ratio=0.3, water_density=1025.0):
+    """l_c = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4), m."""
+    out = ffi.new("double *")
+    _check(lib.ihi_ice_characteristic_length(youngs_modulus, thickness, poisson_ratio,
+                                             water_density, out))
+    return out[0]
