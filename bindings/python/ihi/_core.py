@@ -202,6 +202,20 @@ class Hull(_Handle):
         _check(lib.ihi_hull_get_particulars(self._p(), p))
         return _to_dict(p[0])
 
+    @property
+    def waterline(self):
+        """The waterline panels as a numpy structured array (ihi_waterline_node: centre x, y
+        m, outward normal nx, ny, tangent tx, ty, length m, slope rad), in body axes (x
+        forward, y to starboard), in order round the waterline."""
+        n = lib.ihi_hull_waterline_count(self._p())
+        if n < 0:
+            _raise(n)
+        buf = ffi.new("ihi_waterline_node[]", n)
+        cnt = ffi.new("int32_t *")
+        _check(lib.ihi_hull_get_waterline(self._p(), buf, n, cnt))
+        return np.frombuffer(ffi.buffer(buf, n * ffi.sizeof("ihi_waterline_node")),
+                             dtype=_struct_dtype("ihi_waterline_node")).copy()
+
     def __repr__(self):
         if self.closed:
             return "<ihi.Hull closed>"
@@ -246,6 +260,25 @@ class IceField(_Handle):
         _check(lib.ihi_ice_field_get_stats(self._p(), s))
         return _to_dict(s[0])
 
+    def polylines(self, x_min, y_min, x_max, y_max):
+        """The intact-ice boundary inside the box (m, earth axes: x0 north, y0 east) as a list
+        of (points, closed): points an (n, 2) float array of (x0, y0), intact ice on the
+        right-hand side walking along it on a north-up chart; closed for a loop."""
+        out = ffi.new("ihi_ice_edges **")
+        _check(lib.ihi_ice_field_get_polylines(self._p(), x_min, y_min, x_max, y_max, out),
+               lambda: ffi.string(lib.ihi_ice_field_last_error(self._p())).decode())
+        edges = ffi.gc(out[0], lib.ihi_ice_edges_destroy)
+        npl = ffi.new("int32_t *")
+        _check(lib.ihi_ice_edges_info(edges, npl, ffi.NULL, ffi.NULL))
+        xy, cnt, closed = ffi.new("double **"), ffi.new("int32_t *"), ffi.new("int32_t *")
+        lines = []
+        for i in range(npl[0]):
+            _check(lib.ihi_ice_edges_polyline(edges, i, xy, cnt, closed))
+            pts = np.frombuffer(ffi.buffer(xy[0], 16 * cnt[0]), dtype="<f8").reshape(-1, 2)
+            lines.append((pts.copy(), bool(closed[0])))
+        ffi.release(edges)
+        return lines
+
     def __repr__(self):
         if self.closed:
             return "<ihi.IceField closed>"
@@ -283,6 +316,8 @@ class Ship(_Handle):
         out = ffi.new("ihi_ship **")
         _check(lib.ihi_ship_create(d, out))
         self.preset, self.hull = preset, hull
+        #: the preset's published delivered power per propeller, W (None if it has none)
+        self.full_power = None
         super().__init__(out[0])
 
     @classmethod
@@ -294,6 +329,7 @@ class Ship(_Handle):
         ship = cls(hull, name, **fields)
         p = ffi.new("double *")
         if lib.ihi_preset_power(name.encode(), p) == lib.IHI_OK:
+            ship.full_power = p[0]
             ship.set_propulsion("power", p[0])
         return ship
 

@@ -152,3 +152,115 @@ def test_regressions_rise_with_thickness():
     assert 0.0 < r1 < r2
     lc = ihi.characteristic_length(5e9, 1.0)
     assert 10.0 < lc < 20.0
+
+
+def test_polylines_are_the_channel_edges_with_ice_on_their_right():
+    with ihi.Ship.preset("healy", initial__u=3.0) as s:
+        edge = s.hull.particulars["x_fwd"] + 0.5
+        with ihi.IceField(0.6, 500e3, 1.28e6, seed=2, extent="half_plane", edge_x=edge) as ice:
+            for _ in range(3000):
+                s.step(0.02, ice)
+            st = s.state
+            bow = st["x0"] + s.hull.particulars["x_fwd"]
+            assert bow > edge + 80.0
+            # the channel behind the bow: two walls, about half a beam either side of the track
+            lines = ice.polylines(edge + 10.0, st["y0"] - 60.0, bow - 30.0, st["y0"] + 60.0)
+            assert len(lines) >= 2 and all(p.shape[1] == 2 and len(p) >= 2 for p, _ in lines)
+            pts = np.vstack([p for p, _ in lines])
+            beam = s.hull.particulars["beam"]
+            side = np.abs(pts[:, 1] - st["y0"])
+            assert 0.45 * beam < np.median(side) < 1.0 * beam
+            # right-hand rule: half a metre to the right of each segment's middle is ice
+            d = ffi.new("double *")
+            for p, _ in lines:
+                k = len(p) // 2
+                dx, dy = p[k] - p[k - 1]
+                n = math.hypot(dx, dy)
+                mx, my = (p[k] + p[k - 1]) / 2.0
+                _ = lib.ihi_ice_field_distance(ice._p(), mx - dy / n * 0.5, my + dx / n * 0.5, d)
+                assert d[0] > 0.0
+                _ = lib.ihi_ice_field_distance(ice._p(), mx + dy / n * 0.5, my - dx / n * 0.5, d)
+                assert d[0] < 0.0
+
+
+def test_study_grid_and_monte_carlo_cases():
+    from ihi import study
+    cases = study.grid(thickness=[0.5, 1.0], seed=[1, 2, 3])
+    assert len(cases) == 6 and cases[1] == {"thickness": 0.5, "seed": 2}
+    a = study.monte_carlo(5, seed=7, friction=(0.05, 0.15), preset=["healy", "araon"], h=1.0)
+    b = study.monte_carlo(5, seed=7, friction=(0.05, 0.15), preset=["healy", "araon"], h=1.0)
+    assert a == b and all(0.05 <= c["friction"] <= 0.15 and c["h"] == 1.0 for c in a)
+    with pytest.raises(TypeError):
+        study.grid(thickness=1.0)
+
+
+def test_study_on_a_two_worker_local_cluster():
+    """h-v points of one preset over two thicknesses and two seeds on Dask: a DataFrame in the
+    cases' order, with thicker ice slower, equal to the same function called here."""
+    from ihi import study
+    cases = study.grid(preset=["terry_fox"], thickness=[0.4, 0.8], seed=[1, 2])
+    kw = dict(max_time=240.0, steady_window=60.0)
+    cases = [dict(c, **kw) for c in cases]
+    df = study.run(study.steady_speed, cases, n_workers=2, progress=False)
+    assert list(df["thickness"]) == [0.4, 0.4, 0.8, 0.8]
+    thin = df[df.thickness == 0.4].steady_speed.mean()
+    thick = df[df.thickness == 0.8].steady_speed.mean()
+    assert thin > thick > 0.0
+    local = study.steady_speed(**cases[3])
+    assert local["steady_speed"] == df.iloc[3]["steady_speed"]  # same bits on a worker
+
+
+def test_cli_runs_a_scenario_file(tmp_path):
+    from ihi import __main__ as cli
+    sc = tmp_path / "s.toml"
+    sc.write_text('''
+[ship]
+preset = "healy"
+u = 2.0
+[ice]
+thickness = 0.6
+flexural_strength = 500e3
+crushing_strength = 1.28e6
+seed = 1
+extent = "half_plane"
+[manoeuvre]
+kind = "turning"
+dt = 0.05
+max_time = 120.0
+rudder_angle_deg = 35.0
+heading_change_deg = 90.0
+[output]
+csv = "t.csv"
+hdf5 = "t.h5"
+plot = "t.png"
+animation = "a.gif"
+frame_every = 20.0
+''')
+    assert cli.main(["run", str(sc), "--quiet"]) == 0
+    csv = np.loadtxt(tmp_path / "t.csv", delimiter=",", skiprows=1)
+    assert csv.shape[1] == len(ihi.state_dtype.names) and csv[-1, 0] > 60.0
+    import h5py
+    with h5py.File(tmp_path / "t.h5") as h:
+        tr = h["trajectory"][...]
+        assert np.array_equal(tr["psi"], csv[:, 3])
+    assert (tmp_path / "t.png").stat().st_size > 1000
+    assert (tmp_path / "a.gif").read_bytes()[:3] == b"GIF"
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[ship]\npreset = "healy"\nspeed = 3\n[manoeuvre]\nkind = "straight"\n')
+    assert cli.main(["run", str(bad), "--quiet"]) == 2  # an unknown key is an error
+
+
+def test_animation_writes_mp4_with_ffmpeg(tmp_path):
+    import shutil
+    from ihi import animate
+    if not shutil.which("ffmpeg"):
+        pytest.skip("ffmpeg not installed: the GIF fallback is tested by the CLI test")
+    with ihi.Ship.preset("healy", initial__u=2.0) as s, \
+            ihi.IceField(0.6, 500e3, 1.28e6, extent="half_plane",
+                         edge_x=s.hull.particulars["x_fwd"] + 0.5) as ice:
+        frames = animate.record(s, ice, "straight", dt=0.05, max_time=60.0, frame_every=10.0)
+        assert len(frames) == 7 and frames[-1]["state"]["t"] >= 60.0 - 1e-9
+        assert frames[-1]["polylines"]
+        out = animate.save(frames, s.hull, str(tmp_path / "a.mp4"))
+    data = open(out, "rb").read()
+    assert out.endswith(".mp4") and data[4:8] == b"ftyp"
