@@ -90,9 +90,10 @@ endif()
 
 # The Python package (bindings/python): installed into a venv and its pytest suite run, when
 # the system python has what it needs (Debian: python3-venv python3-dev python3-cffi
-# python3-numpy python3-pytest python3-setuptools python3-wheel)
+# python3-numpy python3-pytest python3-setuptools python3-wheel python3-matplotlib python3-pandas
+# python3-dask python3-distributed python3-h5py; ffmpeg for the MP4 test)
 if(IHI_SYSTEM_PYTHON)
-  execute_process(COMMAND ${IHI_SYSTEM_PYTHON} -c "import cffi, numpy, pytest, setuptools, wheel, venv, sysconfig, os; assert os.path.exists(os.path.join(sysconfig.get_paths()['include'], 'Python.h'))"
+  execute_process(COMMAND ${IHI_SYSTEM_PYTHON} -c "import cffi, numpy, pytest, setuptools, wheel, venv, matplotlib, pandas, dask, distributed, h5py, sysconfig, os; assert os.path.exists(os.path.join(sysconfig.get_paths()['include'], 'Python.h'))"
                   RESULT_VARIABLE IHI_PY_PACKAGE_DEPS OUTPUT_QUIET ERROR_QUIET)
   if(IHI_PY_PACKAGE_DEPS EQUAL 0)
     add_test(NAME python_package
@@ -100,7 +101,7 @@ if(IHI_SYSTEM_PYTHON)
                      ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(python_package PROPERTIES TIMEOUT 600)
   else()
-    message(STATUS "python_package test skipped: the system python lacks cffi, numpy, pytest, wheel, "
+    message(STATUS "python_package test skipped: the system python lacks one of cffi, numpy, pytest, wheel, matplotlib, pandas, dask, distributed, h5py, "
                    "setuptools, venv or Python.h")
   endif()
 endif()
