@@ -98,7 +98,7 @@ if(IHI_SYSTEM_PYTHON)
   if(IHI_PY_PACKAGE_DEPS EQUAL 0)
     add_test(NAME python_package
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run_package_tests.sh ${PROJECT_SOURCE_DIR}
-                     ${CMAKE_CURRENT_BINARY_DIR})
+                     ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_BINARY_DIR}/examples)
     set_tests_properties(python_package PROPERTIES TIMEOUT 600)
   else()
     message(STATUS "python_package test skipped: the system python lacks one of cffi, numpy, pytest, wheel, matplotlib, pandas, dask, distributed, h5py, "

@@ -14,15 +14,16 @@ from ._native import ffi, lib
 __all__ = [
     "IhiError", "deg", "version", "presets", "preset_notes", "Hull", "Ship", "IceField",
     "lindqvist_resistance", "riska_resistance", "characteristic_length", "state_dtype",
+    "fleet_step",
 ]
 
 
-def deg(x):
+def deg(x: float) -> float:
     """Degrees to radians (the library's angles are radians)."""
     return x * math.pi / 180.0
 
 
-def version():
+def version() -> str:
     """libihi's version string, e.g. '0.5.0'."""
     return ffi.string(lib.ihi_version_string()).decode()
 
@@ -92,7 +93,10 @@ def _check(status, message_fn=None):
 
 def _set_fields(cstruct, fields, what):
     """Set cstruct's fields from {name: value}; 'a__b' reaches nested struct a's field b.
-    An unknown name is an error (a typo must not pass silently)."""
+    A sequence (list, tuple, numpy array) for a pointer field becomes a C array of its type.
+    An unknown name is an error (a typo must not pass silently). Returns the C arrays made,
+    which the caller keeps alive while the struct is used."""
+    keep = []
     for key, value in fields.items():
         target, parts = cstruct, key.split("__")
         for p in parts[:-1]:
@@ -101,7 +105,18 @@ def _set_fields(cstruct, fields, what):
             target = getattr(target, p)
         if parts[-1] == "struct_size" or not hasattr(target, parts[-1]):
             raise AttributeError("%s has no field %r" % (what, key))
+        if isinstance(value, (list, tuple, np.ndarray)):
+            st = ffi.typeof(target)
+            if st.kind == "pointer":
+                st = st.item
+            ftype = dict(st.fields)[parts[-1]].type
+            if ftype.kind != "pointer":
+                raise TypeError("%s.%s is not an array field" % (what, key))
+            value = ffi.new(ftype.item.cname.replace("const ", "") + "[]",
+                            [float(x) for x in value])
+            keep.append(value)
         setattr(target, parts[-1], value)
+    return keep
 
 
 def _to_dict(cstruct):
@@ -121,23 +136,41 @@ def _to_dict(cstruct):
     return out
 
 
+_NP = {"double": "<f8", "float": "<f4", "int32_t": "<i4", "uint32_t": "<u4", "int64_t": "<i8",
+       "uint64_t": "<u8", "int": "<i4"}
+
+
 def _struct_dtype(ctype):
-    names = [name for name, f in ffi.typeof(ctype).fields]
-    return np.dtype({"names": names, "formats": ["<f8"] * len(names),
-                     "offsets": [f.offset for _, f in ffi.typeof(ctype).fields],
+    """The numpy dtype with the C struct's layout (numbers and fixed arrays of them)."""
+    names, formats, offsets = [], [], []
+    for name, f in ffi.typeof(ctype).fields:
+        t = f.type
+        if t.kind == "primitive":
+            fmt = _NP[t.cname]
+        elif t.kind == "array" and t.item.kind == "primitive":
+            fmt = (_NP[t.item.cname], (t.length,))
+        else:
+            continue
+        names.append(name), formats.append(fmt), offsets.append(f.offset)
+    return np.dtype({"names": names, "formats": formats, "offsets": offsets,
                      "itemsize": ffi.sizeof(ctype)})
+
+
+def _array(buf, n, ctype):
+    """n C structs at buf as a numpy structured array (a copy)."""
+    return np.frombuffer(ffi.buffer(buf, n * ffi.sizeof(ctype)), dtype=_struct_dtype(ctype)).copy()
 
 
 #: numpy dtype of one ihi_state: t s, x0 y0 m, psi rad, u v m/s, r rad/s, rudder rad, rps, pitch
 state_dtype = _struct_dtype("ihi_state")
 
 
-def presets():
+def presets() -> list:
     """The names of the built-in ship presets."""
     return [ffi.string(lib.ihi_preset_name(i)).decode() for i in range(lib.ihi_preset_count())]
 
 
-def preset_notes(name):
+def preset_notes(name: str) -> str:
     """The sources and estimates behind a preset."""
     p = lib.ihi_preset_notes(name.encode())
     if p == ffi.NULL:
@@ -180,7 +213,7 @@ class Hull(_Handle):
 
     _destroy = lib.ihi_hull_destroy
 
-    def __init__(self, preset=None, **fields):
+    def __init__(self, preset: str = None, **fields):
         """Hull(preset='healy', node_spacing=0.5): a preset's hull def with fields overridden,
         or Hull(**fields) from ihi_hull_def_init's defaults."""
         d = ffi.new("ihi_hull_def *")
@@ -213,8 +246,7 @@ class Hull(_Handle):
         buf = ffi.new("ihi_waterline_node[]", n)
         cnt = ffi.new("int32_t *")
         _check(lib.ihi_hull_get_waterline(self._p(), buf, n, cnt))
-        return np.frombuffer(ffi.buffer(buf, n * ffi.sizeof("ihi_waterline_node")),
-                             dtype=_struct_dtype("ihi_waterline_node")).copy()
+        return _array(buf, n, "ihi_waterline_node")
 
     def __repr__(self):
         if self.closed:
@@ -229,7 +261,8 @@ class IceField(_Handle):
 
     _destroy = lib.ihi_ice_field_destroy
 
-    def __init__(self, thickness, flexural_strength, crushing_strength, **fields):
+    def __init__(self, thickness: float, flexural_strength: float, crushing_strength: float,
+                 **fields):
         """IceField(thickness m, flexural_strength Pa, crushing_strength Pa, friction=0.1,
         seed=1, extent='half_plane', edge_x=0.0, ...): the strengths have no defaults (the
         library has none: they are the ice's, not the model's); the other fields take
@@ -247,7 +280,7 @@ class IceField(_Handle):
         if ext is not None:
             d.extent = ext
         d.thickness = thickness
-        _set_fields(d, fields, "ihi_ice_field_def")
+        keep = _set_fields(d, fields, "ihi_ice_field_def")  # noqa: F841 (copied by create)
         out = ffi.new("ihi_ice_field **")
         _check(lib.ihi_ice_field_create(d, out))
         super().__init__(out[0])
@@ -260,7 +293,54 @@ class IceField(_Handle):
         _check(lib.ihi_ice_field_get_stats(self._p(), s))
         return _to_dict(s[0])
 
-    def polylines(self, x_min, y_min, x_max, y_max):
+    def query(self, hull: "Hull", state: dict, detail: bool = True):
+        """The ice forces on hull at state (a dict with x0, y0, psi, u, v, r, as Ship.state),
+        without changing the field: (forces dict: breaking, buoyancy, clearing, total X Y N in
+        N and N m, contact_nodes, zones, ...; per-panel detail as a numpy array of
+        ihi_ice_node, or None)."""
+        st = ffi.new("ihi_state *")
+        _set_fields(st, {k: state[k] for k in ("x0", "y0", "psi", "u", "v", "r")
+                         if k in state}, "ihi_state")
+        out = ffi.new("ihi_ice_forces *")
+        out.struct_size = ffi.sizeof("ihi_ice_forces")
+        n = lib.ihi_hull_waterline_count(hull._p()) if detail else 0
+        nodes = ffi.new("ihi_ice_node[]", n) if detail else ffi.NULL
+        _check(lib.ihi_ice_field_query(self._p(), hull._p(), st, out, nodes, n),
+               lambda: ffi.string(lib.ihi_ice_field_last_error(self._p())).decode())
+        return _to_dict(out[0]), (_array(nodes, n, "ihi_ice_node") if detail else None)
+
+    def captive(self, hull: "Hull", kind: str = "straight", record: bool = False, **fields):
+        """An imposed motion of hull through this field (ihi_captive_run): kind straight,
+        pure_sway, pure_yaw, pmm, rotating_arm, velocities or poses, with ihi_captive_def's
+        fields (speed=2.0, radius=300.0, dt=0.02, duration=300.0, window_start=...; series as
+        sequences). Returns (result dict: mean, ci95, std, peak X Y N and the parts; the
+        per-step ice forces as a numpy array of ihi_ice_forces when record)."""
+        kinds = {k: getattr(lib, "IHI_CAPTIVE_" + k.upper()) for k in
+                 ("straight", "pure_sway", "pure_yaw", "pmm", "rotating_arm", "velocities",
+                  "poses")}
+        if kind not in kinds:
+            raise ValueError("kind must be one of %s, got %r" % (sorted(kinds), kind))
+        d = ffi.new("ihi_captive_def *")
+        lib.ihi_captive_def_init(d, kinds[kind])
+        keep = _set_fields(d, fields, "ihi_captive_def")  # noqa: F841
+        rec = None
+        if record:
+            if not (d.dt > 0.0 and d.duration > 0.0):
+                raise ValueError("record needs dt > 0 and duration > 0")
+            cap = int(d.duration / d.dt) + 8
+            rec = ffi.new("ihi_ice_forces[]", cap)
+            for i in range(cap):
+                rec[i].struct_size = ffi.sizeof("ihi_ice_forces")
+            d.record, d.record_capacity = rec, cap
+        r = ffi.new("ihi_captive_result *")
+        r.struct_size = ffi.sizeof("ihi_captive_result")
+        _check(lib.ihi_captive_run(hull._p(), self._p(), d, r),
+               lambda: ffi.string(lib.ihi_ice_field_last_error(self._p())).decode()
+               or ffi.string(lib.ihi_last_error()).decode())
+        res = _to_dict(r[0])
+        return res, (_array(rec, r.recorded, "ihi_ice_forces") if record else None)
+
+    def polylines(self, x_min: float, y_min: float, x_max: float, y_max: float) -> list:
         """The intact-ice boundary inside the box (m, earth axes: x0 north, y0 east) as a list
         of (points, closed): points an (n, 2) float array of (x0, y0), intact ice on the
         right-hand side walking along it on a north-up chart; closed for a loop."""
@@ -302,7 +382,7 @@ class Ship(_Handle):
 
     _destroy = lib.ihi_ship_destroy
 
-    def __init__(self, hull, preset=None, **fields):
+    def __init__(self, hull: Hull, preset: str = None, **fields):
         """Ship(hull, preset='healy', initial__u=2.0, ice_coupling=...): the preset's ship def
         for this hull (or ihi_ship_def_init's defaults), fields overridden. The ship keeps its
         own reference to the hull."""
@@ -321,7 +401,7 @@ class Ship(_Handle):
         super().__init__(out[0])
 
     @classmethod
-    def preset(cls, name, **fields):
+    def preset(cls, name: str, **fields) -> "Ship":
         """The preset's hull and ship, at its published full power where it has one (the
         icebreakers; otherwise the preset's own propeller order): Ship.preset('healy',
         initial__u=2.0). The hull is its own Hull object, ship.hull."""
@@ -350,18 +430,18 @@ class Ship(_Handle):
         _set_fields(s, fields, "ihi_state")
         _check(lib.ihi_ship_set_state(self._p(), s), self._err)
 
-    def set_rudder_order(self, angle):
+    def set_rudder_order(self, angle: float) -> None:
         """Rudder order, rad (+ to starboard); the rudder moves at its rate."""
         _check(lib.ihi_ship_set_rudder_order(self._p(), angle), self._err)
 
-    def set_propulsion(self, mode, value):
+    def set_propulsion(self, mode: str, value: float) -> None:
         """mode 'rps' (rev/s), 'power' (W delivered per propeller) or 'thrust' (N each)."""
         if mode not in _PROPULSION:
             raise ValueError("mode must be one of %s, got %r" % (sorted(_PROPULSION), mode))
         _check(lib.ihi_ship_set_propulsion(self._p(), getattr(lib, _PROPULSION[mode]), value),
                self._err)
 
-    def step(self, dt, ice=None):
+    def step(self, dt: float, ice: "IceField" = None) -> None:
         """Advance by dt s, in open water or in the IceField ice (its breaks committed)."""
         if ice is None:
             _check(lib.ihi_ship_step(self._p(), dt), self._err)
@@ -377,7 +457,8 @@ class Ship(_Handle):
         _check(lib.ihi_ship_get_last_forces(self._p(), f), self._err)
         return _to_dict(f[0])
 
-    def run(self, manoeuvre="straight", dt=0.01, max_time=600.0, ice=None, stride=1, **fields):
+    def run(self, manoeuvre: str = "straight", dt: float = 0.01, max_time: float = 600.0,
+            ice: "IceField" = None, stride: int = 1, **fields):
         """Run a manoeuvre (straight, turning, zigzag, spiral, pullout, schedule, heading,
         track, steady) with ihi_run_def's defaults and these fields (rudder_angle=deg(35),
         heading_change=deg(10), ...). Returns (result dict, trajectory): the metrics of
@@ -388,14 +469,7 @@ class Ship(_Handle):
         d = ffi.new("ihi_run_def *")
         lib.ihi_run_def_init(d, getattr(lib, _MANOEUVRES[manoeuvre]))
         d.dt, d.max_time, d.stride = dt, max_time, stride
-        keep = []  # arrays the def points into, alive for the call
-        for key in list(fields):
-            v = fields[key]
-            if isinstance(v, (list, tuple, np.ndarray)):
-                arr = ffi.new("double[]", [float(x) for x in v])
-                keep.append(arr)
-                fields[key] = arr
-        _set_fields(d, fields, "ihi_run_def")
+        keep = _set_fields(d, fields, "ihi_run_def")  # noqa: F841 (alive for the call)
         if not (dt > 0.0 and max_time > 0.0 and stride >= 1):
             raise ValueError("dt and max_time must be > 0 and stride >= 1")
         cap = int(max_time / dt / stride) + 8
@@ -406,8 +480,7 @@ class Ship(_Handle):
         r = ffi.new("ihi_run_result *")
         r.struct_size = ffi.sizeof("ihi_run_result")
         _check(lib.ihi_ship_run(self._p(), d, r), self._err)
-        traj = np.frombuffer(ffi.buffer(buf, r.samples * ffi.sizeof("ihi_state")),
-                             dtype=state_dtype).copy()
+        traj = _array(buf, r.samples, "ihi_state")
         return _to_dict(r[0]), traj
 
     def __repr__(self):
@@ -416,6 +489,15 @@ class Ship(_Handle):
         s = self.state
         return "<ihi.Ship %s: t %.1f s, (%.1f, %.1f) m, psi %.1f deg, u %.2f m/s>" % (
             self.preset or "custom", s["t"], s["x0"], s["y0"], math.degrees(s["psi"]), s["u"])
+
+
+def fleet_step(ships, ice: "IceField", dt: float) -> None:
+    """Step ships (a list of Ship, at most 64, on one clock) together in one ice field: every
+    ship's forces are found in the field as it was, then all the breaks are committed, in the
+    list's order (ihi_fleet_step). All step, or none and the error names the ship."""
+    ships = list(ships)
+    arr = ffi.new("ihi_ship *[]", [s._p() for s in ships])
+    _check(lib.ihi_fleet_step(arr, len(ships), ice._p(), dt))
 
 
 def lindqvist_resistance(length, beam, draft, stem_angle, entrance_angle, thickness, speed,
@@ -442,7 +524,8 @@ def riska_resistance(length, beam, draft, parallel_midbody_length, bow_length, s
     return _to_dict(out[0])
 
 
-def characteristic_length(youngs_modulus, thickness, poisson_ratio=0.3, water_density=1025.0):
+def characteristic_length(youngs_modulus: float, thickness: float, poisson_ratio: float = 0.3,
+                          water_density: float = 1025.0) -> float:
     """l_c = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4), m."""
     out = ffi.new("double *")
     _check(lib.ihi_ice_characteristic_length(youngs_modulus, thickness, poisson_ratio,

@@ -60,7 +60,7 @@ def record(ship, ice, manoeuvre="straight", dt=0.02, max_time=600.0, frame_every
     d = ffi.new("ihi_run_def *")
     lib.ihi_run_def_init(d, getattr(lib, _MANOEUVRES[manoeuvre]))
     d.dt, d.max_time = dt, max_time
-    _set_fields(d, fields, "ihi_run_def")
+    keep = _set_fields(d, fields, "ihi_run_def")  # noqa: F841 (alive for the run)
     d.observer = cb
     d.ice = ice._p()
     r = ffi.new("ihi_run_result *")

@@ -264,3 +264,78 @@ def test_animation_writes_mp4_with_ffmpeg(tmp_path):
         out = animate.save(frames, s.hull, str(tmp_path / "a.mp4"))
     data = open(out, "rb").read()
     assert out.endswith(".mp4") and data[4:8] == b"ftyp"
+
+
+def test_query_gives_per_panel_detail_that_sums_to_the_force():
+    with ihi.Hull("healy") as h, ihi.IceField(1.0, 500e3, 1.28e6, extent="half_plane",
+                                              edge_x=h.particulars["x_fwd"] - 1.0) as ice:
+        # the bow 1 m into the sheet, moving ahead at 2 m/s
+        f, nodes = ice.query(h, {"x0": 0.0, "y0": 0.0, "psi": 0.0, "u": 2.0, "v": 0.0, "r": 0.0})
+        assert len(nodes) == len(h.waterline)
+        assert nodes.dtype.names[:4] == ("x0", "y0", "contact", "zone")
+        assert f["contact_nodes"] == int(nodes["contact"].sum()) > 0
+        assert math.isclose(f["contact_area"], float(nodes["area"].sum()), rel_tol=1e-9)
+        assert f["breaking"][0] < 0.0 and abs(f["breaking"][1]) < 1e-6 * abs(f["breaking"][0])
+        # at rest the plastic crushing takes no force
+        f0, _ = ice.query(h, {"x0": 0.0, "y0": 0.0, "psi": 0.0, "u": 0.0, "v": 0.0, "r": 0.0},
+                          detail=False)
+        assert f0["breaking"] == [0.0, 0.0, 0.0]
+
+
+def test_captive_tow_reports_a_mean_with_its_interval():
+    with ihi.Hull("healy") as h, ihi.IceField(1.0, 500e3, 1.28e6, extent="half_plane",
+                                              edge_x=h.particulars["x_fwd"] + 0.5, seed=4) as ice:
+        r, rec = ice.captive(h, "straight", record=True, speed=2.0, dt=0.02, duration=200.0,
+                             window_start=60.0)
+        assert r["steps"] == 10000 and len(rec) == r["recorded"] > 0
+        assert rec.dtype["total"].shape == (3,)
+        X, ci = r["mean"][0], r["ci95"][0]
+        assert X < 0.0 and 0.0 < ci < 0.5 * abs(X)
+        # the mean over the window equals the recorded forces' mean there
+        t = np.arange(1, len(rec) + 1) * 0.02
+        w = rec["total"][t >= 60.0 - 1e-9, 0]
+        assert math.isclose(w.mean(), X, rel_tol=0.02)
+    with pytest.raises(ValueError):
+        ihi.IceField(1.0, 500e3, 1.28e6).captive(ihi.Hull("healy"), "hover")
+
+
+def test_fleet_steps_ships_together_in_one_field():
+    ships = [ihi.Ship.preset("healy", initial__u=2.0, initial__y0=y) for y in (-60.0, 60.0)]
+    x_fwd = ships[0].hull.particulars["x_fwd"]
+    with ihi.IceField(1.0, 500e3, 1.28e6, extent="half_plane", edge_x=x_fwd + 0.5) as ice:
+        for _ in range(1000):
+            ihi.fleet_step(ships, ice, 0.02)
+        a, b = (s.state for s in ships)
+        assert a["t"] == b["t"] == pytest.approx(20.0)
+        assert ice.stats["breaks"] > 0
+        with pytest.raises(ihi.InconsistentError, match="ships"):
+            ihi.fleet_step([ships[0], ships[0]], ice, 0.02)  # listed twice
+    for s in ships:
+        s.close()
+
+
+def test_a_run_equals_the_c_example_json():
+    """examples/turning_in_ice (C) and the same run here print the same JSON line: the binding
+    adds nothing and loses nothing. The example is taken from IHI_EXAMPLES_DIR (CTest sets it)."""
+    import os
+    import subprocess
+    exe = os.path.join(os.environ.get("IHI_EXAMPLES_DIR", ""), "turning_in_ice")
+    if not os.path.exists(exe):
+        pytest.skip("IHI_EXAMPLES_DIR/turning_in_ice not built")
+    seed = 3
+    c_json = subprocess.run([exe, os.devnull, os.devnull, str(seed), "0", "0", "0.6"],
+                            check=True, capture_output=True, text=True).stdout.splitlines()[-1]
+    with ihi.Ship.preset("healy", initial__u=4.0) as s:
+        p = s.hull.particulars
+        with ihi.IceField(0.6, 500e3, 1.28e6, friction=0.1, seed=seed,
+                          channel_x=[-p["lpp"], p["x_fwd"] - 1.0], channel_y=[0.0, 0.0],
+                          channel_points=2, channel_width=p["beam"] + 2.0) as ice:
+            r, _ = s.run("turning", dt=0.02, max_time=3000.0, ice=ice, approach_time=60.0,
+                         heading_change=2.0 * 3.14159265358979 + 20.0 * (math.pi / 180.0),
+                         stride=25)
+            L = p["lpp"]
+            py_json = ('{"advance_L":%.3f,"tactical_L":%.3f,"transfer_m":%.1f,'
+                       '"time_to_180_s":%.1f,"end_speed_mps":%.3f,"breaks":%d}'
+                       % (r["advance"] / L, r["tactical_diameter"] / L, r["transfer"],
+                          r["time_to_180"], r["steady_speed"], ice.stats["breaks"]))
+    assert py_json == c_json
