@@ -14,7 +14,7 @@ from ._native import ffi, lib
 __all__ = [
     "IhiError", "deg", "version", "presets", "preset_notes", "Hull", "Ship", "IceField",
     "lindqvist_resistance", "riska_resistance", "characteristic_length", "state_dtype",
-    "fleet_step",
+    "fleet_step", "bseries", "ittc57_cf",
 ]
 
 
@@ -235,6 +235,25 @@ class Hull(_Handle):
         _check(lib.ihi_hull_get_particulars(self._p(), p))
         return _to_dict(p[0])
 
+    def holtrop_resistance(self, speed: float, model: str = "1984") -> dict:
+        """Holtrop & Mennen open-water resistance at speed m/s (model "1984" or "1982") with
+        the defaults of ihi_ship_def_init: the components in N and the coefficients."""
+        models = {"1984": lib.IHI_RESISTANCE_HOLTROP_1984, "1982": lib.IHI_RESISTANCE_HOLTROP_1982}
+        if model not in models:
+            raise ValueError("model must be '1984' or '1982', got %r" % (model,))
+        out = ffi.new("ihi_holtrop_result *")
+        out.struct_size = ffi.sizeof("ihi_holtrop_result")
+        _check(lib.ihi_holtrop_resistance(self._p(), models[model], ffi.NULL, ffi.NULL, speed,
+                                          out))
+        return _to_dict(out[0])
+
+    def estimate_hydro(self) -> dict:
+        """Linear derivatives and added masses estimated from the hull (Inoue/Kijima, Clarke
+        1983), primes."""
+        h = ffi.new("ihi_hydro_def *")
+        _check(lib.ihi_estimate_hydro(self._p(), h))
+        return _to_dict(h[0])
+
     @property
     def waterline(self):
         """The waterline panels as a numpy structured array (ihi_waterline_node: centre x, y
@@ -340,13 +359,56 @@ class IceField(_Handle):
         res = _to_dict(r[0])
         return res, (_array(rec, r.recorded, "ihi_ice_forces") if record else None)
 
+    def _err(self):
+        return ffi.string(lib.ihi_ice_field_last_error(self._p())).decode()
+
+    def distance(self, x0: float, y0: float) -> float:
+        """Signed distance from (x0, y0) to open water, m: > 0 in intact ice."""
+        out = ffi.new("double *")
+        _check(lib.ihi_ice_field_distance(self._p(), x0, y0, out), self._err)
+        return out[0]
+
+    def commit(self, hull: "Hull", state: dict) -> dict:
+        """Apply the breaks found with hull at state (x0, y0, psi, u, v, r): the cusps of the
+        failing zones go, fully crushed ice is cleared. Returns breaks, crush_clears and
+        broken_area (m^2)."""
+        st = ffi.new("ihi_state *")
+        _set_fields(st, state, "ihi_state")
+        out = ffi.new("ihi_ice_commit_result *")
+        out.struct_size = ffi.sizeof("ihi_ice_commit_result")
+        _check(lib.ihi_ice_field_commit(self._p(), hull._p(), st, out), self._err)
+        return _to_dict(out[0])
+
+    def clear_hull(self, hull: "Hull", pose: dict, margin: float = 0.0) -> dict:
+        """Open the water under hull at pose (x0, y0, psi), grown by margin m, so that a ship
+        can start there in intact ice. Returns what was found and cut."""
+        st = ffi.new("ihi_state *")
+        _set_fields(st, pose, "ihi_state")
+        out = ffi.new("ihi_ice_clear_result *")
+        out.struct_size = ffi.sizeof("ihi_ice_clear_result")
+        _check(lib.ihi_ice_field_clear_hull(self._p(), hull._p(), st, margin, out), self._err)
+        return _to_dict(out[0])
+
+    def changes(self, since: int):
+        """Where the field changed since its version since: (boxes, an (n, 4) array of x_min,
+        y_min, x_max, y_max in m; the version now). NotFoundError when since is older than
+        the field remembers (take the whole view again)."""
+        cnt, ver = ffi.new("int32_t *"), ffi.new("uint32_t *")
+        st = lib.ihi_ice_field_changes(self._p(), since, ffi.NULL, 0, cnt, ver)
+        if st != lib.IHI_ERR_BUFFER_TOO_SMALL:
+            _check(st, self._err)
+        n = cnt[0]
+        buf = ffi.new("double[]", max(4 * n, 1))
+        _check(lib.ihi_ice_field_changes(self._p(), since, buf, n, cnt, ver), self._err)
+        return np.frombuffer(ffi.buffer(buf, 32 * cnt[0]), dtype="<f8").reshape(-1, 4).copy(), ver[0]
+
     def polylines(self, x_min: float, y_min: float, x_max: float, y_max: float) -> list:
         """The intact-ice boundary inside the box (m, earth axes: x0 north, y0 east) as a list
         of (points, closed): points an (n, 2) float array of (x0, y0), intact ice on the
         right-hand side walking along it on a north-up chart; closed for a loop."""
         out = ffi.new("ihi_ice_edges **")
         _check(lib.ihi_ice_field_get_polylines(self._p(), x_min, y_min, x_max, y_max, out),
-               lambda: ffi.string(lib.ihi_ice_field_last_error(self._p())).decode())
+               self._err)
         edges = ffi.gc(out[0], lib.ihi_ice_edges_destroy)
         npl = ffi.new("int32_t *")
         _check(lib.ihi_ice_edges_info(edges, npl, ffi.NULL, ffi.NULL))
@@ -483,6 +545,48 @@ class Ship(_Handle):
         traj = _array(buf, r.samples, "ihi_state")
         return _to_dict(r[0]), traj
 
+    def _state_in(self, state):
+        if state is None:
+            return ffi.NULL
+        st = ffi.new("ihi_state *")
+        _check(lib.ihi_ship_get_state(self._p(), st), self._err)
+        _set_fields(st, state, "ihi_state")
+        return st
+
+    def query_forces(self, state: dict = None, ice: "IceField" = None) -> dict:
+        """The forces (ihi_forces, as a dict) at state (a dict of ihi_state fields over the
+        ship's own state; None: the ship's state) with the ship's controls, in open water or
+        in ice, without stepping or changing anything."""
+        f = ffi.new("ihi_forces *")
+        f.struct_size = ffi.sizeof("ihi_forces")
+        st = self._state_in(state)
+        if ice is None:
+            _check(lib.ihi_ship_query_forces(self._p(), st, f), self._err)
+        else:
+            _check(lib.ihi_ship_query_forces_in_ice(self._p(), ice._p(), st, f), self._err)
+        return _to_dict(f[0])
+
+    def set_external_force(self, x: float, y: float, n: float) -> None:
+        """A constant external force in body axes: X, Y in N, N in N m about midship."""
+        _check(lib.ihi_ship_set_external_force(self._p(), x, y, n), self._err)
+
+    def set_pitch_order(self, pitch_ratio: float) -> None:
+        """P/D order of a controllable-pitch propeller (moves at its pitch rate)."""
+        _check(lib.ihi_ship_set_pitch_order(self._p(), pitch_ratio), self._err)
+
+    def self_propulsion_rps(self, u: float) -> float:
+        """Propeller rev/s for a straight-ahead surge balance at u m/s in open water."""
+        out = ffi.new("double *")
+        _check(lib.ihi_ship_self_propulsion_rps(self._p(), u, out), self._err)
+        return out[0]
+
+    @property
+    def hydro(self) -> dict:
+        """The hydrodynamic derivatives and added masses in use (primes, estimates filled)."""
+        h = ffi.new("ihi_hydro_def *")
+        _check(lib.ihi_ship_get_hydro(self._p(), h), self._err)
+        return _to_dict(h[0])
+
     def __repr__(self):
         if self.closed:
             return "<ihi.Ship closed>"
@@ -522,6 +626,22 @@ def riska_resistance(length, beam, draft, parallel_midbody_length, bow_length, s
     _check(lib.ihi_riska_resistance(length, beam, draft, parallel_midbody_length, bow_length,
                                     stem_angle, thickness, speed, out))
     return _to_dict(out[0])
+
+
+def bseries(j: float, pitch_ratio: float, area_ratio: float, blades: int,
+            reynolds: float = 0.0):
+    """Wageningen B-series (K_T, K_Q) at advance ratio j (Oosterveld & van Oossanen 1975);
+    reynolds > 2e6 applies their Reynolds correction."""
+    kt, kq = ffi.new("double *"), ffi.new("double *")
+    _check(lib.ihi_bseries(j, pitch_ratio, area_ratio, blades, reynolds, kt, kq))
+    return kt[0], kq[0]
+
+
+def ittc57_cf(reynolds: float) -> float:
+    """ITTC-1957 friction line C_F = 0.075 / (log10 Rn - 2)^2."""
+    out = ffi.new("double *")
+    _check(lib.ihi_ittc57_cf(reynolds, out))
+    return out[0]
 
 
 def characteristic_length(youngs_modulus: float, thickness: float, poisson_ratio: float = 0.3,

@@ -339,3 +339,39 @@ def test_a_run_equals_the_c_example_json():
                        % (r["advance"] / L, r["tactical_diameter"] / L, r["transfer"],
                           r["time_to_180"], r["steady_speed"], ice.stats["breaks"]))
     assert py_json == c_json
+
+
+def test_the_rest_of_the_api_through_the_binding():
+    # B-series at J = 0: K_T and K_Q positive, K_T falling with J
+    kt0, kq0 = ihi.bseries(0.0, 1.0, 0.7, 4)
+    kt1, _ = ihi.bseries(0.6, 1.0, 0.7, 4)
+    assert kt0 > kt1 > 0.0 and kq0 > 0.0
+    assert math.isclose(ihi.ittc57_cf(1e9), 0.075 / (9.0 - 2.0) ** 2, rel_tol=1e-12)
+    with pytest.raises(ihi.OutOfRangeError):
+        ihi.bseries(0.5, 3.0, 0.7, 4)
+    with ihi.Hull("kvlcc2") as h:
+        r1, r2 = h.holtrop_resistance(5.0), h.holtrop_resistance(7.0)
+        assert 0.0 < r1["total"] < r2["total"]
+        assert h.holtrop_resistance(0.0)["total"] == 0.0  # V = 0: no force
+        assert h.estimate_hydro()["yv"] != 0.0
+    with ihi.Ship.preset("healy", initial__u=4.0) as s:
+        rps = s.self_propulsion_rps(4.0)
+        assert rps > 0.0
+        f0 = s.query_forces()
+        s.set_external_force(0.0, 1e5, 0.0)
+        f1 = s.query_forces()
+        assert f1["external"][1] == 1e5 and f0["external"][1] == 0.0
+        assert s.query_forces({"u": 2.0})["speed"] == 2.0
+        assert s.hydro["mx"] > 0.0
+        x_fwd = s.hull.particulars["x_fwd"]
+        with ihi.IceField(1.0, 500e3, 1.28e6, extent="half_plane", edge_x=x_fwd - 2.0) as ice:
+            assert ice.distance(x_fwd + 10.0, 0.0) > 0.0 > ice.distance(x_fwd - 10.0, 0.0)
+            fi = s.query_forces({"u": 2.0}, ice)
+            assert fi["ice"][0] < 0.0
+            _, v0 = ice.changes(0)
+            c = ice.clear_hull(s.hull, {"x0": 0.0, "y0": 0.0, "psi": 0.0}, 1.0)
+            assert c["embedded_panels"] > 0 and ice.distance(x_fwd - 1.0, 0.0) < 0.0
+            boxes, v1 = ice.changes(v0)
+            assert v1 == v0 + 1 and len(boxes) >= 1
+            res = ice.commit(s.hull, {"x0": 3.0, "u": 2.0})
+            assert set(res) >= {"breaks", "crush_clears", "broken_area"}
