@@ -52,6 +52,7 @@ set(IHI_SOURCES
   lib/core/core.c
   lib/core/status.c
   lib/core/version.c
+  lib/core/snapshot.c
   lib/hull/hull.c
   lib/hull/waterline.c
   lib/hydrodynamics/hull_forces.c
@@ -69,11 +70,13 @@ set(IHI_SOURCES
   lib/motion_solver/ship_forces.c
   lib/motion_solver/ship_step.c
   lib/motion_solver/fleet.c
+  lib/motion_solver/ship_snapshot.c
   lib/presets/presets.c
   lib/manoeuvres/autopilot.c
   lib/manoeuvres/run.c
   lib/channel_geometry/channel.c
   lib/ice_forces/ice_field.c
+  lib/ice_forces/ice_snapshot.c
   lib/ice_forces/breaking.c
   lib/ice_forces/buoyancy.c
   lib/ice_forces/clearing.c

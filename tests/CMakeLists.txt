@@ -38,6 +38,7 @@ ihi_api_test(test_bad_input)
 ihi_api_test(test_degenerate)
 ihi_api_test(test_reliability)
 ihi_api_test(test_def_fields)
+ihi_api_test(test_snapshot)
 ihi_internal_test(test_ice_cache)
 ihi_internal_test(test_core_internal)
 add_test(NAME api_docs_cover_header

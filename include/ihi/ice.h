@@ -175,6 +175,23 @@ IHI_API void ihi_ice_field_destroy(ihi_ice_field *field);
 IHI_API const char *ihi_ice_field_last_error(const ihi_ice_field *field);
 IHI_API int32_t ihi_ice_field_get_stats(const ihi_ice_field *field, ihi_ice_field_stats *out);
 
+/// Snapshots (docs/api.md, "Snapshots"): the field's state (channel geometry, version and
+/// commit log, which the random cusp draws follow, counts of breaks and commits) into a
+/// caller's buffer. With buffer NULL, *size receives the bytes needed (IHI_OK); with a smaller
+/// capacity, IHI_ERR_BUFFER_TOO_SMALL and *size the bytes needed. The buffer is versioned and
+/// checksummed, portable between processes and machines of one byte order and libihi's
+/// snapshot format (not across byte orders: a restore says so).
+IHI_API int32_t ihi_ice_field_save(const ihi_ice_field *field, void *buffer, size_t capacity,
+                                   size_t *size);
+/// Restore a saved state into a field created from the same def (the buffer carries a
+/// fingerprint of it): stepping on gives the same bits as the saved field would have. A
+/// foreign, truncated, corrupt or incompatible buffer is IHI_ERR_INCONSISTENT with a message
+/// saying which, and leaves the field as it was. Ships that stepped in the field start their
+/// cached margins over (no result changes).
+IHI_API int32_t ihi_ice_field_restore(ihi_ice_field *field, const void *buffer, size_t size);
+/// A new field with the same def and state (destroy it with ihi_ice_field_destroy).
+IHI_API int32_t ihi_ice_field_clone(const ihi_ice_field *field, ihi_ice_field **out);
+
 /// l_c = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4), m.
 IHI_API int32_t ihi_ice_characteristic_length(double youngs_modulus, double thickness,
                                               double poisson_ratio, double water_density,

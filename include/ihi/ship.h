@@ -278,6 +278,18 @@ typedef struct ihi_ice_field ihi_ice_field;
 IHI_API int32_t ihi_ship_query_forces_in_ice(const ihi_ship *ship, const ihi_ice_field *field,
                                              const ihi_state *state, ihi_forces *out);
 
+/// Snapshots (docs/api.md, "Snapshots"): the ship's state (pose, velocities, actuators),
+/// its orders (rudder, propulsion mode and value, pitch), the external force and the forces
+/// its last step found, into a caller's buffer; buffer NULL gives the size needed, a smaller
+/// capacity IHI_ERR_BUFFER_TOO_SMALL. Versioned and checksummed, as ihi_ice_field_save.
+IHI_API int32_t ihi_ship_save(const ihi_ship *ship, void *buffer, size_t capacity, size_t *size);
+/// Restore a saved state into a ship created from the same def: stepping on (in the field
+/// restored with it) gives the same bits as the saved ship would have. A foreign, corrupt or
+/// incompatible buffer is IHI_ERR_INCONSISTENT and changes nothing.
+IHI_API int32_t ihi_ship_restore(ihi_ship *ship, const void *buffer, size_t size);
+/// A new ship with the same def (and hull) and state (destroy it with ihi_ship_destroy).
+IHI_API int32_t ihi_ship_clone(const ihi_ship *ship, ihi_ship **out);
+
 /// Advance the ship by dt in an ice field (NULL: open water). Every RK stage
 /// evaluates the ice force at that stage's state without changing the field;
 /// after the step is accepted, the breaks found at the accepted state are

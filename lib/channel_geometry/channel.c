@@ -645,3 +645,87 @@ void ihi__channel_contour(const ihi__channel *ch, double x0, double y0, double x
             }
         }
 }
+
+/* ---- snapshots (ihi_ice_field_save): the hash table slot by slot, so that a restored channel
+ * is the same table, its iteration order (edges, polylines) included ---- */
+
+void ihi__channel_save(const ihi__channel *ch, ihi__wbuf *w)
+{
+    ihi__put_u32(w, ch->cap);
+    ihi__put_u32(w, ch->used);
+    ihi__put_i32(w, ch->stored);
+    ihi__put_i32(w, ch->collapsed);
+    for (uint32_t s = 0; s < ch->cap; s++) {
+        const ihi__tile *t = &ch->slots[s];
+        ihi__put_i32(w, t->state);
+        if (t->state < 0)
+            continue;
+        ihi__put_i32(w, t->ti);
+        ihi__put_i32(w, t->tj);
+        if (t->state == 0)
+            ihi__put(w, t->v, TN * sizeof(int16_t));
+    }
+}
+
+int32_t ihi__channel_load(ihi__channel *ch, const ihi__channel *like, ihi__rbuf *r)
+{
+    uint32_t cap = ihi__get_u32(r), used = ihi__get_u32(r);
+    int32_t stored = ihi__get_i32(r), collapsed = ihi__get_i32(r);
+    /* every slot takes at least 4 bytes: a capacity beyond the buffer is a corrupt one, and
+     * one must never be allocated from it */
+    if (r->bad || cap < 256 || (cap & (cap - 1)) || cap > (r->n - r->at) / 4 || 2 * used > cap ||
+        stored < 0 || collapsed < 0 || (uint32_t)stored + (uint32_t)collapsed != used)
+        return ihi__fail(NULL, 0, IHI_ERR_INCONSISTENT,
+                         "the saved channel's table is malformed (capacity %u, %u tiles used, "
+                         "%d stored, %d collapsed)",
+                         (unsigned)cap, (unsigned)used, (int)stored, (int)collapsed);
+    TRY(ihi__channel_init(ch, &like->alloc, like->c, like->W));
+    ch->halfplane = like->halfplane;
+    ch->ex = like->ex, ch->ey = like->ey, ch->enx = like->enx, ch->eny = like->eny;
+    ihi__tile *slots = ihi__alloc(&ch->alloc, cap * sizeof *slots);
+    if (!slots) {
+        ihi__channel_free(ch);
+        return IHI_ERR_NOMEM;
+    }
+    ihi__free(&ch->alloc, ch->slots, ch->cap * sizeof *ch->slots);
+    ch->slots = slots, ch->cap = cap;
+    ch->bytes = (int64_t)(cap * sizeof *slots);
+    for (uint32_t s = 0; s < cap; s++)
+        slots[s].state = -1;
+    int32_t nst = 0, ncol = 0;
+    for (uint32_t s = 0; s < cap; s++) {
+        ihi__tile *t = &slots[s];
+        int32_t state = ihi__get_i32(r);
+        if (state == -1)
+            continue;
+        int32_t ti = ihi__get_i32(r), tj = ihi__get_i32(r);
+        if (r->bad || (state != 0 && state != 1) || nst + ncol >= (int32_t)used) {
+            ihi__channel_free(ch);
+            return ihi__fail(NULL, 0, IHI_ERR_INCONSISTENT,
+                             "the saved channel's slot %u is malformed", (unsigned)s);
+        }
+        t->ti = ti, t->tj = tj, t->state = state, t->v = NULL;
+        if (state == 1) {
+            ncol++;
+            continue;
+        }
+        t->v = ihi__alloc(&ch->alloc, TN * sizeof(int16_t));
+        if (!t->v) {
+            t->state = 1; /* (freed as a collapsed tile) */
+            ihi__channel_free(ch);
+            return IHI_ERR_NOMEM;
+        }
+        ihi__get(r, t->v, TN * sizeof(int16_t));
+        nst++;
+        ch->bytes += TN * (int64_t)sizeof(int16_t);
+    }
+    if (r->bad || nst != stored || ncol != collapsed) {
+        ihi__channel_free(ch);
+        return ihi__fail(NULL, 0, IHI_ERR_INCONSISTENT,
+                         "the saved channel's tiles do not match its counts (%d stored and %d "
+                         "collapsed, %d and %d found)",
+                         (int)stored, (int)collapsed, (int)nst, (int)ncol);
+    }
+    ch->used = used, ch->stored = stored, ch->collapsed = collapsed;
+    return IHI_OK;
+}

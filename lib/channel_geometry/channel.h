@@ -14,6 +14,7 @@
 #define IHI_CHANNEL_H
 
 #include "core/core.h"
+#include "core/snapshot.h"
 
 #define IHI__TILE 16
 
@@ -102,5 +103,11 @@ IHI__HIDDEN void ihi__channel_contour(const ihi__channel *ch, double x0, double 
  * cap segments into xy; returns the total number found in *count. */
 IHI__HIDDEN void ihi__channel_edges(const ihi__channel *ch, double x0, double y0, double x1,
                                     double y1, double *xy, int32_t cap, int32_t *count);
+
+/* Snapshots (ihi_ice_field_save): write the channel's table; read one into ch, a new
+ * channel with the cell, band and base of `like` (the field's own). On failure ch is left
+ * freed, with a message. */
+IHI__HIDDEN void ihi__channel_save(const ihi__channel *ch, ihi__wbuf *w);
+IHI__HIDDEN int32_t ihi__channel_load(ihi__channel *ch, const ihi__channel *like, ihi__rbuf *r);
 
 #endif

@@ -5,6 +5,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "core/snapshot.h"
 #include "ice_internal.h"
 
 void ihi_ice_field_def_init(ihi_ice_field_def *d)
@@ -316,10 +317,31 @@ static uint64_t instance_id(const ihi_ice_field *f)
 
 static int32_t field_create(const ihi_ice_field_def *def, ihi_ice_field **out);
 
+uint64_t ihi__ice_field_fingerprint(const ihi_ice_field *f)
+{
+    const ihi_ice_field_def *d = &f->def;
+    uint64_t h = IHI__FNV_START;
+    for (size_t i = 0; i < IHI__COUNT(ice_fields); i++)
+        h = ihi__fnv1a(h, (const char *)d + ice_fields[i].offset, sizeof(double));
+    int32_t ints[] = {d->extent, d->channel_points, d->grid_nx, d->grid_ny, d->params.buoyancy,
+                      d->params.clearing, d->thickness_fn != NULL, d->strength_fn != NULL};
+    h = ihi__fnv1a(h, ints, sizeof ints);
+    h = ihi__fnv1a(h, &f->seed, sizeof f->seed);
+    h = ihi__fnv1a(h, &f->ch.c, sizeof f->ch.c);
+    return ihi__fnv1a(h, &f->ch.W, sizeof f->ch.W);
+}
+
+uint64_t ihi__ice_field_new_identity(const ihi_ice_field *f) { return instance_id(f); }
+
 int32_t ihi_ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out)
 {
     ihi__begin();
     return ihi__end(__func__, NULL, field_create(def, out));
+}
+
+int32_t ihi__ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out)
+{
+    return field_create(def, out);
 }
 
 /* The channel grid's cell of a def, m (docs/validation.md, convergence): a length in metres,

@@ -329,4 +329,11 @@ IHI__HIDDEN void ihi__ice_buoyancy(const ihi_ice_field *f, const ihi_hull *h, co
 IHI__HIDDEN void ihi__ice_clearing(const ihi_ice_field *f, const ihi_hull *h, const ihi_state *s,
                                    double thickness, double coverage, double cos2, double out[3]);
 
+/* Snapshots (ice_snapshot.c): a hash of what the field was created from, which a restore
+ * needs to match, and a new identity (ship caches bound to the old one start over). */
+IHI__HIDDEN uint64_t ihi__ice_field_fingerprint(const ihi_ice_field *f);
+IHI__HIDDEN uint64_t ihi__ice_field_new_identity(const ihi_ice_field *f);
+/* ihi_ice_field_create without the public call's message bracket */
+IHI__HIDDEN int32_t ihi__ice_field_create(const ihi_ice_field_def *def, ihi_ice_field **out);
+
 #endif

@@ -99,6 +99,11 @@ static void ship_free(ihi_ship *s)
 
 /* The user's reference goes; the ship is freed now or when the last call running on it
  * returns (a run whose observer destroyed it, another thread's step). */
+int32_t ihi__ship_create(const ihi_ship_def *def, ihi_ship **out)
+{
+    return ship_create(def, out);
+}
+
 void ihi_ship_destroy(ihi_ship *s)
 {
     if (s)
@@ -251,19 +256,6 @@ static int32_t ship_set_external_force(ihi_ship *s, double x, double y, double n
 /* ---- the public entry points: the ship held (as its writer where it changes), the message
  * of the calling thread and the ship's set or cleared ---- */
 
-#define SHIP_CALL(s, writer, expr)                                                            \
-    do {                                                                                      \
-        ihi__begin();                                                                         \
-        if (!(s))                                                                             \
-            return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "ship is NULL")); \
-        ihi_ship *h_ = (ihi_ship *)(s);                                                       \
-        int32_t st_ = ihi__ship_enter(h_, writer);                                            \
-        if (st_)                                                                              \
-            return ihi__end(__func__, NULL, st_);                                             \
-        st_ = ihi__end(__func__, ihi__own_msg(&h_->h, h_->err), (expr));                      \
-        ihi__ship_leave(h_, writer);                                                          \
-        return st_;                                                                           \
-    } while (0)
 
 int32_t ihi_ship_def_check(const ihi_ship_def *def, char *msg, size_t capacity)
 {

@@ -64,6 +64,8 @@ IHI__HIDDEN int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice,
 /* Hold a ship for a call (writer: one that changes it) and let it go; IHI_ERR_BUSY when it is
  * in use. The last reference (the user's destroy, or a call's) frees it. */
 IHI__HIDDEN int32_t ihi__ship_enter(ihi_ship *s, int writer);
+/* ihi_ship_create without the public call's message bracket */
+IHI__HIDDEN int32_t ihi__ship_create(const ihi_ship_def *def, ihi_ship **out);
 IHI__HIDDEN void ihi__ship_leave(ihi_ship *s, int writer);
 IHI__HIDDEN void ihi__ship_put(ihi_ship *s);
 
@@ -116,5 +118,21 @@ IHI__HIDDEN void ihi__ship_settle(ihi_ship *s, const ihi_ice_field *ice);
 IHI__HIDDEN int32_t ihi__ship_check_dt(ihi_ship *s, double dt);
 IHI__HIDDEN int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt,
                                       ihi_state *nst);
+
+/* A public entry point's frame: the ship held (as its writer where it changes), the message
+ * of the calling thread and the ship's set or cleared */
+#define SHIP_CALL(s, writer, expr)                                                            \
+    do {                                                                                      \
+        ihi__begin();                                                                         \
+        if (!(s))                                                                             \
+            return ihi__end(__func__, NULL, ihi__fail(NULL, 0, IHI_ERR_NULL, "ship is NULL")); \
+        ihi_ship *h_ = (ihi_ship *)(s);                                                       \
+        int32_t st_ = ihi__ship_enter(h_, writer);                                            \
+        if (st_)                                                                              \
+            return ihi__end(__func__, NULL, st_);                                             \
+        st_ = ihi__end(__func__, ihi__own_msg(&h_->h, h_->err), (expr));                      \
+        ihi__ship_leave(h_, writer);                                                          \
+        return st_;                                                                           \
+    } while (0)
 
 #endif

@@ -300,6 +300,29 @@ static void bad_ihi_ice_field_distance(void)
     ASSERT_STATUS(ihi_ice_field_distance(G.field, NaN_, 0.0, &d), IHI_ERR_NOT_FINITE);
     ASSERT_STATUS(ihi_ice_field_distance(G.field, 0.0, -Inf_, &d), IHI_ERR_NOT_FINITE);
 }
+static void bad_ihi_ice_field_save(void)
+{
+    size_t n = 0;
+    unsigned char b[8];
+    ASSERT_STATUS(ihi_ice_field_save(NULL, NULL, 0, &n), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_save(G.field, NULL, 0, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_save(G.field, b, sizeof b, &n), IHI_ERR_BUFFER_TOO_SMALL);
+    assert_true(n > sizeof b);
+}
+static void bad_ihi_ice_field_restore(void)
+{
+    unsigned char b[64] = {0};
+    ASSERT_STATUS(ihi_ice_field_restore(NULL, b, sizeof b), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_restore(G.field, NULL, sizeof b), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_restore(G.field, b, sizeof b), IHI_ERR_INCONSISTENT);
+    ASSERT_STATUS(ihi_ice_field_restore(G.field, b, 0), IHI_ERR_INCONSISTENT);
+}
+static void bad_ihi_ice_field_clone(void)
+{
+    ihi_ice_field *c = (ihi_ice_field *)&G;
+    ASSERT_STATUS(ihi_ice_field_clone(NULL, &c), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ice_field_clone(G.field, NULL), IHI_ERR_NULL);
+}
 static void bad_ihi_ice_field_get_edges(void)
 {
     double xy[8];
@@ -611,6 +634,28 @@ static void bad_ihi_ship_set_external_force(void)
     ASSERT_STATUS(ihi_ship_set_external_force(G.ship, NaN_, 0, 0), IHI_ERR_NOT_FINITE);
     ASSERT_STATUS(ihi_ship_set_external_force(G.ship, 0, 0, Inf_), IHI_ERR_NOT_FINITE);
 }
+static void bad_ihi_ship_save(void)
+{
+    size_t n = 0;
+    unsigned char b[8];
+    ASSERT_STATUS(ihi_ship_save(NULL, NULL, 0, &n), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_save(G.ship, NULL, 0, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_save(G.ship, b, sizeof b, &n), IHI_ERR_BUFFER_TOO_SMALL);
+    assert_true(n > sizeof b);
+}
+static void bad_ihi_ship_restore(void)
+{
+    unsigned char b[64] = {0};
+    ASSERT_STATUS(ihi_ship_restore(NULL, b, sizeof b), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_restore(G.ship, NULL, sizeof b), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_restore(G.ship, b, sizeof b), IHI_ERR_INCONSISTENT);
+}
+static void bad_ihi_ship_clone(void)
+{
+    ihi_ship *c = (ihi_ship *)&G;
+    ASSERT_STATUS(ihi_ship_clone(NULL, &c), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_clone(G.ship, NULL), IHI_ERR_NULL);
+}
 static void bad_ihi_ship_step(void)
 {
     ASSERT_STATUS(ihi_ship_step(NULL, 0.01), IHI_ERR_NULL);
@@ -705,6 +750,9 @@ static const row TABLE[] = {
     BAD(ihi_ice_edges_info),
     BAD(ihi_ice_edges_polyline),
     BAD(ihi_ice_field_changes),
+    BAD(ihi_ice_field_save),
+    BAD(ihi_ice_field_restore),
+    BAD(ihi_ice_field_clone),
     BAD(ihi_lindqvist_resistance),
     BAD(ihi_riska_resistance),
     BAD(ihi_captive_def_init),
@@ -735,6 +783,9 @@ static const row TABLE[] = {
     BAD(ihi_ship_set_propulsion),
     BAD(ihi_ship_set_pitch_order),
     BAD(ihi_ship_set_external_force),
+    BAD(ihi_ship_save),
+    BAD(ihi_ship_restore),
+    BAD(ihi_ship_clone),
     BAD(ihi_ship_step),
     BAD(ihi_ship_query_forces),
     BAD(ihi_ship_query_forces_in_ice),
