@@ -22,7 +22,7 @@ def main():
     scheduler = sys.argv[3] if len(sys.argv) > 3 else None
     presets = ["healy", "terry_fox"]
     thicknesses = [0.4, 0.7, 1.0, 1.3, 1.6]
-    ice = study.monte_carlo(n, seed=2026, flexural_strength=(400e3, 700e3),
+    ice = study.monte_carlo(n, rng_seed=2026, flexural_strength=(400e3, 700e3),
                             friction=(0.05, 0.15),
                             seed=lambda rng: int(rng.integers(1, 1_000_000)))
     cases = [dict(c, preset=p, thickness=h, max_time=1200.0)

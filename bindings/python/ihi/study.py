@@ -30,14 +30,15 @@ def grid(**axes):
     return [dict(zip(names, values)) for values in itertools.product(*(axes[n] for n in names))]
 
 
-def monte_carlo(n, seed=0, **dists):
-    """n cases drawn at random, reproducibly from seed: each keyword is a (low, high) tuple
+def monte_carlo(n, rng_seed=0, **dists):
+    """n cases drawn at random, reproducibly from rng_seed: each keyword is a (low, high) tuple
     (uniform), a list (a uniform choice), a callable rng -> value, or a constant.
     monte_carlo(50, flexural_strength=(400e3, 700e3), friction=(0.05, 0.15),
-    seed_ice=lambda rng: int(rng.integers(1, 10**6)))."""
+    seed=lambda rng: int(rng.integers(1, 10**6))) (a "seed" axis is the ice's;
+    the generator's own is rng_seed)."""
     if n < 1:
         raise ValueError("n must be >= 1, got %r" % (n,))
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(rng_seed)
     cases = []
     for _ in range(n):
         c = {}

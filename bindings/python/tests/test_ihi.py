@@ -187,8 +187,8 @@ def test_study_grid_and_monte_carlo_cases():
     from ihi import study
     cases = study.grid(thickness=[0.5, 1.0], seed=[1, 2, 3])
     assert len(cases) == 6 and cases[1] == {"thickness": 0.5, "seed": 2}
-    a = study.monte_carlo(5, seed=7, friction=(0.05, 0.15), preset=["healy", "araon"], h=1.0)
-    b = study.monte_carlo(5, seed=7, friction=(0.05, 0.15), preset=["healy", "araon"], h=1.0)
+    a = study.monte_carlo(5, rng_seed=7, friction=(0.05, 0.15), preset=["healy", "araon"], h=1.0)
+    b = study.monte_carlo(5, rng_seed=7, friction=(0.05, 0.15), preset=["healy", "araon"], h=1.0)
     assert a == b and all(0.05 <= c["friction"] <= 0.15 and c["h"] == 1.0 for c in a)
     with pytest.raises(TypeError):
         study.grid(thickness=1.0)
