@@ -116,11 +116,13 @@ def run(function, cases, scheduler=None, n_workers=2, progress=True, stream=None
 
 def steady_speed(preset, thickness, flexural_strength=500e3, crushing_strength=1.28e6,
                  friction=0.1, seed=1, power_fraction=1.0, dt=0.02, max_time=1500.0,
-                 steady_window=120.0):
+                 steady_window=200.0):
     """One point of an h-v curve: the preset at power_fraction of its full power, started at
     2 m/s just short of the edge of level ice of this thickness (m) and strengths (Pa), run
-    straight until its speed settles (IHI_MANOEUVRE_STEADY) or max_time. Returns the steady
-    speed (m/s; 0 for a stall), whether it settled, and the ice field's breaks."""
+    straight until its speed settles (IHI_MANOEUVRE_STEADY: two windows' means within 1 %, or
+    a stall below 0.05 m/s) or max_time. Returns steady_speed (m/s: the settled speed, or the
+    mean over the last window when it did not settle in max_time), settled (1 or 0), stalled
+    (1 when the speed fell below 0.05 m/s) and the ice field's breaks."""
     import ihi
 
     with ihi.Ship.preset(preset, initial__u=2.0) as ship:
@@ -130,7 +132,11 @@ def steady_speed(preset, thickness, flexural_strength=500e3, crushing_strength=1
         x_fwd = ship.hull.particulars["x_fwd"]
         with ihi.IceField(thickness, flexural_strength, crushing_strength, friction=friction,
                           seed=seed, extent="half_plane", edge_x=x_fwd + 0.5) as ice:
-            r, _ = ship.run("steady", dt=dt, max_time=max_time, ice=ice,
-                            steady_window=steady_window, stride=1000000)
-            return {"steady_speed": r["steady_speed"], "settled": r["completed"],
+            r, tr = ship.run("steady", dt=dt, max_time=max_time, ice=ice,
+                             steady_window=steady_window, stride=10)
+            last = tr[tr["t"] >= tr["t"][-1] - steady_window]
+            mean = float(np.mean(np.hypot(last["u"], last["v"])))
+            stalled = int(r["completed"] == 1 and mean < 0.05 or tr["u"][-1] < 0.05)
+            v = r["steady_speed"] if r["completed"] and not stalled else (0.0 if stalled else mean)
+            return {"steady_speed": v, "settled": int(r["completed"]), "stalled": stalled,
                     "breaks": ice.stats["breaks"]}
