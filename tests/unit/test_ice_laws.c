@@ -242,61 +242,95 @@ static double counted_metre(double x, double y, void *ud)
     return 1.0;
 }
 
+static ihi_ship *coupled_healy(const ihi_hull *h, int32_t coupling, double u, double r)
+{
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("healy", h, &sd));
+    sd.initial.u = u, sd.initial.r = r;
+    sd.ice_coupling = coupling;
+    ihi_ship *s;
+    ASSERT_OK(ihi_ship_create(&sd, &s));
+    double P;
+    ASSERT_OK(ihi_preset_power("healy", &P));
+    ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, P));
+    return s;
+}
+
 /* IHI_ICE_COUPLING_LINEAR: the ice forces found at a step's start and middle, linear in time
- * through them at RK4's other stages. A Healy at full power against 1 m ice too strong to
- * break (5 MPa), yawing: smooth crushing, so its end state after 10 s is a smooth function of
- * dt. The coupling's difference from the per-stage default must be small and shrink at least
- * as dt^2 (a factor 4 when dt halves; measured 6.5). */
+ * through them at RK4's other stages, second order. Its error shows where the ice force is
+ * smooth: a Healy crushing 2 m of ice too strong to break (5 MPa), yawing, 8 s in (the bow
+ * alone in contact, no steep face touching at once, no breaks). From that state one step of h
+ * by each coupling: their difference is the linear coupling's local error, O(h^3), so it
+ * falls 8 times when h halves (measured 8.00, 8.00, 8.00 from h = 0.04 s). Where the force is
+ * discontinuous (a steep face touching at once, a break) either coupling is first order
+ * there; docs/validation.md 8 compares them as statistics. The coupling also makes fewer ice
+ * evaluations (counted through a thickness callback) and is not the default path. */
 static void ice_coupling_linear_converges_to_stages(void **state)
 {
     (void)state;
-    double x[2][2], psi[2][2];
-    long lookups[2][2] = {{0, 0}, {0, 0}};
-    for (int c = 0; c < 2; c++)
-        for (int k = 0; k < 2; k++) {
-            ihi_hull *h = preset_hull("healy");
-            ihi_hull_particulars p = {.struct_size = sizeof p};
-            ASSERT_OK(ihi_hull_get_particulars(h, &p));
-            ihi_ship_def sd;
-            ASSERT_OK(ihi_preset_ship_def("healy", h, &sd));
-            sd.initial.u = 2.0, sd.initial.r = 0.002;
-            sd.ice_coupling = c ? IHI_ICE_COUPLING_LINEAR : IHI_ICE_COUPLING_STAGES;
-            ihi_ship *s;
-            ASSERT_OK(ihi_ship_create(&sd, &s));
-            double P;
-            ASSERT_OK(ihi_preset_power("healy", &P));
-            ASSERT_OK(ihi_ship_set_propulsion(s, IHI_PROPULSION_POWER, P));
-            ihi_ice_field_def fd;
-            level_ice_def(&fd, 1.0);
-            fd.flexural_strength = 5e6, fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 0.5;
-            fd.thickness_fn = counted_metre, fd.variation_user_data = &lookups[c][k];
-            ihi_ice_field *f;
-            ASSERT_OK(ihi_ice_field_create(&fd, &f));
-            double dt = k ? 0.005 : 0.01;
-            for (int i = 0; i < (int)(10.0 / dt + 0.5); i++)
-                ASSERT_OK(ihi_ship_step_in_ice(s, f, dt));
+    ihi_hull *h = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    ihi_ice_field_def fd;
+    level_ice_def(&fd, 2.0);
+    fd.flexural_strength = 5e6, fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 0.5;
+    ihi_ice_field *f;
+    ASSERT_OK(ihi_ice_field_create(&fd, &f));
+    ihi_ship *a = coupled_healy(h, IHI_ICE_COUPLING_STAGES, 2.0, 0.002);
+    for (int i = 0; i < 800; i++)
+        ASSERT_OK(ihi_ship_step_in_ice(a, f, 0.01));
+    ihi_state s0;
+    ASSERT_OK(ihi_ship_get_state(a, &s0));
+    ihi_ice_field_stats fs = {.struct_size = sizeof fs};
+    ASSERT_OK(ihi_ice_field_get_stats(f, &fs));
+    assert_int_equal(fs.breaks, 0);
+    assert_true(s0.x0 > 3.0); /* it crushed its way in */
+    const double hs[4] = {0.04, 0.02, 0.01, 0.005};
+    double e[4];
+    for (int k = 0; k < 4; k++) {
+        double u[2];
+        for (int c = 0; c < 2; c++) {
+            ihi_ship *b = coupled_healy(h, c ? IHI_ICE_COUPLING_LINEAR : IHI_ICE_COUPLING_STAGES,
+                                        2.0, 0.0);
+            ASSERT_OK(ihi_ship_set_state(b, &s0));
+            ihi_ice_field *g;
+            ASSERT_OK(ihi_ice_field_clone(f, &g));
+            ASSERT_OK(ihi_ship_step_in_ice(b, g, hs[k]));
             ihi_state st;
-            ASSERT_OK(ihi_ship_get_state(s, &st));
-            ihi_ice_field_stats fs = {.struct_size = sizeof fs};
-            ASSERT_OK(ihi_ice_field_get_stats(f, &fs));
-            assert_int_equal(fs.breaks, 0);   /* crushing only */
-            assert_true(st.x0 > 5.0);        /* it did crush its way in */
-            x[c][k] = st.x0, psi[c][k] = st.psi;
-            ihi_ice_field_destroy(f);
-            ihi_ship_destroy(s);
-            ihi_hull_destroy(h);
+            ASSERT_OK(ihi_ship_get_state(b, &st));
+            u[c] = st.u;
+            ihi_ice_field_destroy(g);
+            ihi_ship_destroy(b);
         }
-    double dx0 = fabs(x[1][0] - x[0][0]), dx1 = fabs(x[1][1] - x[0][1]);
-    double dp0 = fabs(psi[1][0] - psi[0][0]), dp1 = fabs(psi[1][1] - psi[0][1]);
-    print_message("linear - stages: x %.3g / %.3g m, psi %.3g / %.3g rad at dt 0.01 / 0.005 s; "
-                  "thickness lookups %ld against %ld\n",
-                  dx0, dx1, dp0, dp1, lookups[1][0], lookups[0][0]);
-    /* it is another coupling (not the stages' path), with fewer ice evaluations */
-    assert_true(dx0 > 0.0);
-    assert_true(lookups[1][0] < 0.7 * lookups[0][0] && lookups[1][1] < 0.7 * lookups[0][1]);
-    assert_true(dx0 < 2e-3 && dp0 < 1e-4);
-    assert_true(dx1 <= dx0 / 4.0);
-    assert_true(dp1 <= dp0 / 4.0);
+        e[k] = fabs(u[1] - u[0]);
+    }
+    print_message("linear - stages after one step: du %.3g, %.3g, %.3g, %.3g m/s at h = 0.04, "
+                  "0.02, 0.01, 0.005 s (ratios %.2f, %.2f, %.2f)\n",
+                  e[0], e[1], e[2], e[3], e[0] / e[1], e[1] / e[2], e[2] / e[3]);
+    assert_true(e[0] > 0.0 && e[0] < 1e-8); /* another path, and a small difference */
+    for (int k = 0; k + 1 < 4; k++)
+        assert_true(e[k + 1] <= e[k] / 6.0); /* third order locally (8x), with margin */
+    ihi_ship_destroy(a);
+    ihi_ice_field_destroy(f);
+
+    /* fewer evaluations: 10 s of the same run from the edge, by each coupling */
+    long lookups[2] = {0, 0};
+    for (int c = 0; c < 2; c++) {
+        level_ice_def(&fd, 1.0);
+        fd.flexural_strength = 5e6, fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 0.5;
+        fd.thickness_fn = counted_metre, fd.variation_user_data = &lookups[c];
+        ASSERT_OK(ihi_ice_field_create(&fd, &f));
+        ihi_ship *b = coupled_healy(h, c ? IHI_ICE_COUPLING_LINEAR : IHI_ICE_COUPLING_STAGES,
+                                    2.0, 0.002);
+        for (int i = 0; i < 1000; i++)
+            ASSERT_OK(ihi_ship_step_in_ice(b, f, 0.01));
+        ihi_ship_destroy(b);
+        ihi_ice_field_destroy(f);
+    }
+    print_message("thickness lookups in 10 s: %ld (linear) against %ld (stages)\n", lookups[1],
+                  lookups[0]);
+    assert_true(lookups[1] < 0.7 * lookups[0]);
+    ihi_hull_destroy(h);
 }
 
 int main(void)
