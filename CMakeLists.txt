@@ -61,6 +61,7 @@ set(IHI_SOURCES
   lib/resistance/models_api.c
   lib/propulsion/bseries.c
   lib/propulsion/propeller.c
+  lib/propulsion/azimuth.c
   lib/rudder/rudder.c
   lib/integrators/rk4.c
   lib/integrators/semi_implicit_euler.c

@@ -83,3 +83,10 @@ if(IHI_BUILD_TESTS)
   add_test(NAME example_stern_first_in_ice COMMAND stern_first_in_ice)
   set_tests_properties(example_stern_first_in_ice PROPERTIES PASS_REGULAR_EXPRESSION "\"astern_mps\":-")
 endif()
+
+ihi_example(pod_turning_in_ice)
+if(IHI_BUILD_TESTS)
+  add_test(NAME example_pod_turning_in_ice COMMAND pod_turning_in_ice)
+  set_tests_properties(example_pod_turning_in_ice PROPERTIES LABELS long
+                       PASS_REGULAR_EXPRESSION "\"pods_ow_tactical_L\":[1-9]")
+endif()

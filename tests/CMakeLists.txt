@@ -39,6 +39,7 @@ ihi_api_test(test_degenerate)
 ihi_api_test(test_reliability)
 ihi_api_test(test_def_fields)
 ihi_api_test(test_snapshot)
+ihi_api_test(test_azimuth)
 ihi_internal_test(test_ice_cache)
 ihi_internal_test(test_core_internal)
 add_test(NAME api_docs_cover_header

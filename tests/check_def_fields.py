@@ -25,14 +25,23 @@ def struct_fields(src, name):
         for nm in (x.strip() for x in names.split(",")):
             if nm.startswith("*"):
                 continue  # a pointer to a caller's table: not a value of the def
-            arr = re.match(r"(\w+)\[(\d+)\]", nm)
+            arr = re.match(r"(\w+)\[(\w+)\]", nm)
+            if arr and not arr.group(2).isdigit():  # a size given by a #define
+                size = re.search(r"#define %s (\d+)" % arr.group(2), src)
+                if not size:
+                    sys.exit("array size %s of %s is not a #define in the headers" % (arr.group(2), nm))
+                arr = re.match(r"(\w+)\[(\d+)\]", "%s[%s]" % (arr.group(1), size.group(1)))
             if typ == "double":
                 if arr:
                     out += ["%s[%d]" % (arr.group(1), k) for k in range(int(arr.group(2)))]
                 else:
                     out.append(nm)
             elif re.search(r"typedef struct %s \{" % typ, src):
-                out += ["%s.%s" % (nm, f) for f in struct_fields(src, typ)]
+                if arr:  # an array of structs: each element's fields
+                    out += ["%s[%d].%s" % (arr.group(1), k, f) for k in range(int(arr.group(2)))
+                            for f in struct_fields(src, typ)]
+                else:
+                    out += ["%s.%s" % (nm, f) for f in struct_fields(src, typ)]
     return out
 
 

@@ -151,6 +151,32 @@ enum {
     IHI_INTEGRATOR_SEMI_IMPLICIT_EULER = 1  ///< 1st-order symplectic Euler
 };
 
+/// Azimuthing thrusters and pods (docs/theory.md section 7.4): each unit a B-series propeller
+/// that turns about a vertical axis at (x, y), with its own azimuth angle and rate limits,
+/// wake, thrust deduction and a housing (pod and strut) that gives lift and drag.
+#define IHI_MAX_AZIMUTHS 4
+enum {
+    IHI_AZIMUTH_PULLING = 0, ///< the propeller ahead of the housing: the housing in its slipstream
+    IHI_AZIMUTH_PUSHING = 1  ///< the propeller behind the housing: the housing in the inflow
+};
+typedef struct ihi_azimuth_def {
+    double x, y;              ///< the unit's vertical axis from midship, m (x forward, y to starboard)
+    int32_t kind;             ///< IHI_AZIMUTH_PULLING or IHI_AZIMUTH_PUSHING
+    int32_t blades;           ///< Z for the B-series, [2, 7]
+    double diameter;          ///< D, m, > 0
+    double pitch_ratio;       ///< P/D, [0.5, 1.4]
+    double area_ratio;        ///< A_E/A_0, [0.3, 1.05]
+    double wake;              ///< w of the unit, [0, 1)
+    double thrust_deduction;  ///< t of the unit, [0, 1)
+    double max_angle;         ///< |azimuth| limit, rad, (0, pi]; pi: all round
+    double rate;              ///< azimuth slew rate, rad/s, > 0
+    double max_rps;           ///< |n| limit, rev/s, > 0
+    double rps_rate;          ///< |dn/dt| limit, rev/s^2; 0 = instantaneous
+    double housing_area;      ///< lateral area of pod and strut, m^2, >= 0 (0: no housing forces)
+    double housing_lift_slope; ///< dC_L/dbeta of the housing, 1/rad; default 2.0 (an estimate)
+    double housing_drag;      ///< C_D of the housing on its lateral area; default 0.1 (an estimate)
+} ihi_azimuth_def;
+
 /// How the ice forces enter an integrator step (docs/theory.md section 9, "Ice coupling").
 enum {
     /// evaluated at every stage of the integrator, like every other force (default)
@@ -177,6 +203,8 @@ typedef struct ihi_ship_def {
     ihi_external_force_fn external_force; ///< optional
     void *external_user_data;
     int32_t ice_coupling;   ///< IHI_ICE_COUPLING_*; default IHI_ICE_COUPLING_STAGES
+    int32_t azimuth_count;  ///< azimuthing units, [0, IHI_MAX_AZIMUTHS]; with them, propeller and rudder may be 0
+    ihi_azimuth_def azimuth[IHI_MAX_AZIMUTHS]; ///< the units (ihi_ship_def_init fills the defaults)
 } ihi_ship_def;
 
 /// Control modes of the propeller.
@@ -219,6 +247,8 @@ typedef struct ihi_forces {
     double ice_clearing[3];
     int32_t ice_contact_nodes;   ///< waterline panels in intact ice
     int32_t ice_failing_zones;   ///< contact zones that break at this state
+    double azimuth[3];           ///< X, Y, N of all azimuthing units (in total, not in propeller)
+    double azimuth_power;        ///< delivered power of all azimuthing units, W
 } ihi_forces;
 
 /// Fill *def with defaults: RK4, Holtrop 1984, one propeller and rudder
@@ -261,6 +291,28 @@ IHI_API int32_t ihi_ship_get_last_forces(const ihi_ship *ship, ihi_forces *out);
 IHI_API int32_t ihi_ship_set_pitch_order(ihi_ship *ship, double pitch_ratio);
 /// Constant external force in body axes (added to the hook's), N and N m.
 IHI_API int32_t ihi_ship_set_external_force(ihi_ship *ship, double x, double y, double n);
+
+/// Azimuth order of unit `index`, rad (0: thrust straight ahead; + turns the thrust to
+/// starboard); the unit turns at its rate, within its max_angle. A ship without a rudder is
+/// steered through its units: ihi_ship_set_rudder_order(delta) (and every manoeuvre) orders
+/// each unit to -delta if it lies aft of midship and +delta if forward, so that delta > 0
+/// turns the ship to starboard as a rudder does.
+IHI_API int32_t ihi_ship_set_azimuth_order(ihi_ship *ship, int32_t index, double angle);
+/// Propulsion order of unit `index`: IHI_PROPULSION_RPS (n, rev/s; moves at rps_rate) or
+/// IHI_PROPULSION_POWER (delivered power, W; n solved each evaluation).
+IHI_API int32_t ihi_ship_set_azimuth_propulsion(ihi_ship *ship, int32_t index, int32_t mode,
+                                                double value);
+/// What unit `index` does at the ship's state.
+typedef struct ihi_azimuth_state {
+    uint32_t struct_size;     ///< caller sets sizeof(ihi_azimuth_state)
+    double angle;             ///< azimuth, rad
+    double rps;               ///< rev/s
+    double thrust;            ///< propeller thrust T along the unit's axis, N
+    double power;             ///< delivered power 2 pi n Q, W
+    double force[3];          ///< the unit's X, Y (N) and N (N m) on the ship: (1 - t) T and housing
+    double advance_ratio;     ///< J of its axial inflow
+} ihi_azimuth_state;
+IHI_API int32_t ihi_ship_get_azimuth(const ihi_ship *ship, int32_t index, ihi_azimuth_state *out);
 
 /// Advance the ship by dt (0 < dt <= max_dt, and large enough for the clock
 /// to carry: t + dt must advance t by dt to within 0.1 %, else

@@ -54,9 +54,10 @@ void ihi_run_def_init(ihi_run_def *d, int32_t kind)
 static int32_t check_angle(const ihi_ship *s, char *m, size_t c, const char *what, double a)
 {
     TRY(ihi__check_finite(m, c, what, a));
-    if (fabs(a) > s->def.rudder.max_angle)
-        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "%s %g rad exceeds the rudder limit %g rad",
-                         what, a, s->def.rudder.max_angle);
+    double lim = ihi__ship_steer_limit(s);
+    if (fabs(a) > lim)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "%s %g rad exceeds the steering limit %g rad",
+                         what, a, lim);
     return IHI_OK;
 }
 
@@ -115,8 +116,9 @@ static int32_t run_def_check(const ihi_ship *s, const ihi_run_def *d, char *m, s
     int needs_rudder = d->kind != IHI_MANOEUVRE_STRAIGHT && d->kind != IHI_MANOEUVRE_STEADY;
     if (d->kind == IHI_MANOEUVRE_STEADY)
         TRY(ihi__check_positive(m, c, "steady_window", d->steady_window));
-    if (needs_rudder && s->def.rudder.count == 0)
-        return ihi__fail(m, c, IHI_ERR_UNSUPPORTED, "this manoeuvre needs a rudder");
+    if (needs_rudder && s->def.rudder.count == 0 && s->def.azimuth_count == 0)
+        return ihi__fail(m, c, IHI_ERR_UNSUPPORTED,
+                         "this manoeuvre needs a rudder or azimuthing units to steer with");
     switch (d->kind) {
     case IHI_MANOEUVRE_TURNING:
     case IHI_MANOEUVRE_PULLOUT:
@@ -253,7 +255,7 @@ static void execute(runner *R)
     R->prev = (sample){s->st.t, s->st.x0, s->st.y0, 0.0};
     if (d->kind == IHI_MANOEUVRE_TURNING || d->kind == IHI_MANOEUVRE_ZIGZAG ||
         d->kind == IHI_MANOEUVRE_PULLOUT)
-        s->rudder_order = d->rudder_angle;
+        ihi__ship_steer(s, d->rudder_angle);
     R->zz_sign = 1.0;
 }
 
@@ -324,7 +326,7 @@ static void zigzag_update(runner *R, sample cur, double r)
         if (R->reversals == 2)
             res->time_to_second_execute = cur.t - res->t_execute;
         R->zz_sign = -R->zz_sign;
-        s->rudder_order = R->zz_sign * d->rudder_angle;
+        ihi__ship_steer(s, R->zz_sign * d->rudder_angle);
         R->t_rev = cur.t;
         R->peak = -INFINITY;
         if (R->reversals >= d->executes)
@@ -374,7 +376,7 @@ static int32_t ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
     runner R;
     memset(&R, 0, sizeof R);
     R.s = s, R.d = d, R.res = res, R.t0 = s->st.t;
-    ihi__pid pid = {d->kp, d->ki, d->kd, 0.0, s->def.rudder.count ? s->def.rudder.max_angle : 0.0};
+    ihi__pid pid = {d->kp, d->ki, d->kd, 0.0, ihi__ship_steer_limit(s)};
     ihi__los los = {d->waypoints_x, d->waypoints_y, d->waypoint_count, 0, d->lookahead,
                     d->acceptance_radius, 0};
     int32_t spiral_i = 0, sched_i = 0, pull_phase = 0;
@@ -383,7 +385,7 @@ static int32_t ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
 
     if (d->kind == IHI_MANOEUVRE_STRAIGHT || d->kind == IHI_MANOEUVRE_STEADY ||
         d->approach_time > 0.0)
-        s->rudder_order = 0.0;
+        ihi__ship_steer(s, 0.0);
     double win_sum = 0.0, win_t0 = s->st.t, win_prev = -1.0;
     record(&R, 1);
     if (d->observer) {
@@ -416,12 +418,12 @@ static int32_t ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
                     res->completed = 1;
                     goto finish;
                 }
-                s->rudder_order = d->spiral_rudder[spiral_i];
+                ihi__ship_steer(s, d->spiral_rudder[spiral_i]);
                 break;
             case IHI_MANOEUVRE_PULLOUT:
                 if (pull_phase == 0 && texe >= d->pullout_hold_time - 1e-9) {
                     res->pullout_yaw_rate = r_n > 0 ? r_acc / r_n : s->st.r;
-                    s->rudder_order = 0.0;
+                    ihi__ship_steer(s, 0.0);
                     pull_phase = 1;
                     phase_t = texe;
                     r_acc = r_n = 0.0;
@@ -435,7 +437,7 @@ static int32_t ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
                 break;
             case IHI_MANOEUVRE_SCHEDULE:
                 while (sched_i < d->schedule_count && texe >= d->schedule_time[sched_i] - 1e-9) {
-                    s->rudder_order = d->schedule_rudder[sched_i];
+                    ihi__ship_steer(s, d->schedule_rudder[sched_i]);
                     if (d->schedule_rps) {
                         s->prop_mode = IHI_PROPULSION_RPS;
                         s->prop_value = d->schedule_rps[sched_i];
@@ -445,7 +447,7 @@ static int32_t ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
                 break;
             case IHI_MANOEUVRE_HEADING: {
                 double e = ihi__wrap_pi(d->heading_order - s->st.psi);
-                s->rudder_order = ihi__pid_rudder(&pid, e, s->st.r, d->dt);
+                ihi__ship_steer(s, ihi__pid_rudder(&pid, e, s->st.r, d->dt));
                 break;
             }
             case IHI_MANOEUVRE_TRACK: {
@@ -460,7 +462,7 @@ static int32_t ship_run(ihi_ship *s, const ihi_run_def *d, ihi_run_result *res)
                     goto finish;
                 }
                 double e = ihi__wrap_pi(want - s->st.psi);
-                s->rudder_order = ihi__pid_rudder(&pid, e, s->st.r, d->dt);
+                ihi__ship_steer(s, ihi__pid_rudder(&pid, e, s->st.r, d->dt));
                 break;
             }
             default:

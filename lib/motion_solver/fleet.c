@@ -30,11 +30,12 @@ static int32_t fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *
             return ihi__fail(NULL, 0, st, "ships[%d]: %s", (int)i, s->err);
     }
     ihi_state nst[IHI__FLEET_MAX];
+    ihi__az_act naz[IHI__FLEET_MAX];
     int32_t rc = IHI_OK;
     for (int32_t i = 0; i < count && rc == IHI_OK; i++) {
         if (ice)
             ihi__panel_cache_bind(&ships[i]->cache, ice);
-        rc = ihi__ship_advance(ships[i], ice, dt, &nst[i]);
+        rc = ihi__ship_advance(ships[i], ice, dt, &nst[i], &naz[i]);
         if (rc)
             (void)ihi__fail(NULL, 0, rc, "ships[%d]: %s", (int)i, ships[i]->err);
     }
@@ -59,7 +60,7 @@ static int32_t fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *
     if (rc)
         return rc;
     for (int32_t i = 0; i < count; i++) {
-        ships[i]->st = nst[i];
+        ships[i]->st = nst[i], ships[i]->az = naz[i];
         ihi__ship_settle(ships[i], ice); /* every ship against the field after all breaks */
     }
     return IHI_OK;

@@ -83,6 +83,11 @@ static int32_t ship_create(const ihi_ship_def *def, ihi_ship **out)
     s->rudder_order = def->initial.rudder;
     s->prop_mode = IHI_PROPULSION_RPS;
     s->prop_value = def->initial.rps;
+    for (int i = 0; i < IHI_MAX_AZIMUTHS; i++) { /* units straight ahead, stopped */
+        s->az.angle[i] = s->az.rps[i] = s->az_order[i] = s->az_value[i] = 0.0;
+        s->az_mode[i] = IHI_PROPULSION_RPS;
+    }
+    s->az_stage = NULL;
     s->err[0] = '\0';
     *out = s;
     return IHI_OK;
@@ -193,9 +198,41 @@ static int32_t ship_set_pitch_order(ihi_ship *s, double order)
     return IHI_OK;
 }
 
+double ihi__ship_steer_limit(const ihi_ship *s)
+{
+    if (s->def.rudder.count > 0)
+        return s->def.rudder.max_angle;
+    double lim = 0.0;
+    for (int32_t i = 0; i < s->def.azimuth_count; i++)
+        lim = i == 0 || s->def.azimuth[i].max_angle < lim ? s->def.azimuth[i].max_angle : lim;
+    return lim;
+}
+
+void ihi__ship_steer(ihi_ship *s, double order)
+{
+    s->rudder_order = order;
+    if (s->def.rudder.count == 0)
+        for (int32_t i = 0; i < s->def.azimuth_count; i++)
+            s->az_order[i] = s->def.azimuth[i].x > 0.0 ? order : -order;
+}
+
+/* Steering without a rudder: each azimuthing unit aft of midship to -delta, forward of it to
+ * +delta (both turn the ship to starboard for delta > 0), within every unit's limit */
+static int32_t steer_azimuths(ihi_ship *s, double order)
+{
+    if (fabs(order) > ihi__ship_steer_limit(s))
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
+                         "steering order %g rad exceeds the azimuthing units' limit %g rad",
+                         order, ihi__ship_steer_limit(s));
+    ihi__ship_steer(s, order);
+    return IHI_OK;
+}
+
 static int32_t ship_set_rudder_order(ihi_ship *s, double order)
 {
     TRY(ihi__check_finite(s->err, sizeof s->err, "rudder order", order));
+    if (s->def.rudder.count == 0 && s->def.azimuth_count > 0)
+        return steer_azimuths(s, order);
     if (s->def.rudder.count == 0)
         return ihi__fail(s->err, sizeof s->err, IHI_ERR_UNSUPPORTED, "the ship has no rudder");
     if (fabs(order) > s->def.rudder.max_angle)
@@ -253,6 +290,71 @@ static int32_t ship_set_external_force(ihi_ship *s, double x, double y, double n
     return IHI_OK;
 }
 
+static int32_t check_unit(ihi_ship *s, int32_t index)
+{
+    if (index < 0 || index >= s->def.azimuth_count)
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_NOT_FOUND,
+                         "azimuth unit %d: the ship has %d (0 .. azimuth_count - 1)", (int)index,
+                         (int)s->def.azimuth_count);
+    return IHI_OK;
+}
+
+static int32_t ship_set_azimuth_order(ihi_ship *s, int32_t index, double angle)
+{
+    TRY(check_unit(s, index));
+    TRY(ihi__check_finite(s->err, sizeof s->err, "azimuth order", angle));
+    const ihi_azimuth_def *a = &s->def.azimuth[index];
+    if (fabs(angle) > a->max_angle)
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
+                         "azimuth order %g rad exceeds azimuth[%d].max_angle %g rad", angle,
+                         (int)index, a->max_angle);
+    s->az_order[index] = angle;
+    return IHI_OK;
+}
+
+static int32_t ship_set_azimuth_propulsion(ihi_ship *s, int32_t index, int32_t mode, double value)
+{
+    TRY(check_unit(s, index));
+    TRY(ihi__check_finite(s->err, sizeof s->err, "azimuth propulsion value", value));
+    const ihi_azimuth_def *a = &s->def.azimuth[index];
+    if (mode == IHI_PROPULSION_RPS) {
+        if (fabs(value) > a->max_rps)
+            return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
+                             "rps order %g exceeds azimuth[%d].max_rps %g", value, (int)index,
+                             a->max_rps);
+    } else if (mode == IHI_PROPULSION_POWER) {
+        if (value < 0.0)
+            return ihi__fail(s->err, sizeof s->err, IHI_ERR_OUT_OF_RANGE,
+                             "power order must be >= 0 W, got %g (go astern with rps)", value);
+    } else {
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_INVALID_KIND,
+                         "azimuth propulsion mode %d is not known (IHI_PROPULSION_RPS or "
+                         "IHI_PROPULSION_POWER)",
+                         (int)mode);
+    }
+    s->az_mode[index] = mode, s->az_value[index] = value;
+    s->last_ok = 0;
+    return IHI_OK;
+}
+
+static int32_t ship_get_azimuth(const ihi_ship *s, int32_t index, ihi_azimuth_state *out)
+{
+    TRY(check_unit((ihi_ship *)s, index));
+    if (!out)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
+    if (out->struct_size != sizeof *out)
+        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                         "out->struct_size is %u, expected sizeof(ihi_azimuth_state) = %u",
+                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    ihi__az_out o;
+    ihi__ship_azimuth_at(s, &s->st, &s->az, index, &o);
+    out->angle = s->az.angle[index];
+    out->rps = o.n, out->thrust = o.thrust, out->power = o.power, out->advance_ratio = o.j;
+    for (int k = 0; k < 3; k++)
+        out->force[k] = o.force[k];
+    return IHI_OK;
+}
+
 /* ---- the public entry points: the ship held (as its writer where it changes), the message
  * of the calling thread and the ship's set or cleared ---- */
 
@@ -307,6 +409,21 @@ int32_t ihi_ship_set_pitch_order(ihi_ship *s, double pitch_ratio)
 int32_t ihi_ship_set_external_force(ihi_ship *s, double x, double y, double n)
 {
     SHIP_CALL(s, 1, ship_set_external_force(s, x, y, n));
+}
+
+int32_t ihi_ship_set_azimuth_order(ihi_ship *s, int32_t index, double angle)
+{
+    SHIP_CALL(s, 1, ship_set_azimuth_order(s, index, angle));
+}
+
+int32_t ihi_ship_set_azimuth_propulsion(ihi_ship *s, int32_t index, int32_t mode, double value)
+{
+    SHIP_CALL(s, 1, ship_set_azimuth_propulsion(s, index, mode, value));
+}
+
+int32_t ihi_ship_get_azimuth(const ihi_ship *s, int32_t index, ihi_azimuth_state *out)
+{
+    SHIP_CALL(s, 0, ship_get_azimuth(s, index, out));
 }
 
 int32_t ihi_ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,

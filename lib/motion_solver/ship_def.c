@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "hydrodynamics/hydrodynamics.h"
+#include "propulsion/azimuth.h"
 #include "rudder/rudder.h"
 #include "ship_internal.h"
 
@@ -49,6 +50,59 @@ void ihi_ship_def_init(ihi_ship_def *def)
     r->max_angle = ihi__deg(35.0);
     r->rate = ihi__deg(2.32);
     def->integrator = IHI_INTEGRATOR_RK4;
+    for (int i = 0; i < IHI_MAX_AZIMUTHS; i++) {
+        ihi_azimuth_def *a = &def->azimuth[i];
+        a->kind = IHI_AZIMUTH_PULLING;
+        a->blades = 4;
+        a->pitch_ratio = 1.0, a->area_ratio = 0.7;
+        a->max_angle = IHI__PI;        /* all round */
+        a->rate = ihi__deg(10.0);      /* an estimate: azimuth drives turn at 2-3 rpm */
+        a->housing_lift_slope = 2.0;   /* an estimate: a low-aspect strut and pod */
+        a->housing_drag = 0.1;         /* an estimate */
+    }
+}
+
+/* The azimuthing units (ship.h). */
+static int32_t check_azimuths(const ihi_ship_def *d, char *m, size_t c)
+{
+    if (d->azimuth_count < 0 || d->azimuth_count > IHI_MAX_AZIMUTHS)
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE, "azimuth_count must be in [0, %d], got %d",
+                         IHI_MAX_AZIMUTHS, (int)d->azimuth_count);
+    for (int32_t i = 0; i < d->azimuth_count; i++) {
+        const ihi_azimuth_def *a = &d->azimuth[i];
+        char w[48];
+#define AZ(field) (snprintf(w, sizeof w, "azimuth[%d]." #field, (int)i), w)
+        TRY(ihi__check_range(m, c, AZ(x), a->x, -1e4, 1e4, 0, 0));
+        TRY(ihi__check_range(m, c, AZ(y), a->y, -1e4, 1e4, 0, 0));
+        if (a->kind != IHI_AZIMUTH_PULLING && a->kind != IHI_AZIMUTH_PUSHING)
+            return ihi__fail(m, c, IHI_ERR_INVALID_KIND,
+                             "azimuth[%d].kind %d is not known (IHI_AZIMUTH_PULLING 0, "
+                             "IHI_AZIMUTH_PUSHING 1)",
+                             (int)i, (int)a->kind);
+        TRY(ihi__check_positive(m, c, AZ(diameter), a->diameter));
+        TRY(ihi__check_range(m, c, AZ(pitch_ratio), a->pitch_ratio, 0.5, 1.4, 0, 0));
+        TRY(ihi__check_range(m, c, AZ(area_ratio), a->area_ratio, 0.3, 1.05, 0, 0));
+        if (a->blades < 2 || a->blades > 7)
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                             "azimuth[%d].blades must be in [2, 7], got %d", (int)i,
+                             (int)a->blades);
+        TRY(ihi__check_range(m, c, AZ(wake), a->wake, 0.0, 1.0, 0, 1));
+        TRY(ihi__check_range(m, c, AZ(thrust_deduction), a->thrust_deduction, 0.0, 1.0, 0, 1));
+        TRY(ihi__check_range(m, c, AZ(max_angle), a->max_angle, 0.0, IHI__PI, 1, 0));
+        TRY(ihi__check_positive(m, c, AZ(rate), a->rate));
+        if (a->rate > 1.0)
+            return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                             "azimuth[%d].rate %g rad/s is %g deg/s, beyond any azimuth drive "
+                             "(at most 1 rad/s here): rate is in rad/s (10 deg/s is 0.175 rad/s)",
+                             (int)i, a->rate, a->rate * 180.0 / IHI__PI);
+        TRY(ihi__check_positive(m, c, AZ(max_rps), a->max_rps));
+        TRY(ihi__check_nonneg(m, c, AZ(rps_rate), a->rps_rate));
+        TRY(ihi__check_nonneg(m, c, AZ(housing_area), a->housing_area));
+        TRY(ihi__check_range(m, c, AZ(housing_lift_slope), a->housing_lift_slope, 0.0, 10.0, 0, 0));
+        TRY(ihi__check_range(m, c, AZ(housing_drag), a->housing_drag, 0.0, 10.0, 0, 0));
+#undef AZ
+    }
+    return IHI_OK;
 }
 
 static int32_t check_table(char *m, size_t c, const char *name, const double *x, const double *y,
@@ -125,6 +179,23 @@ _Static_assert(offsetof(ihi_hydro_def, nrar) - offsetof(ihi_hydro_def, u_ref) ==
 _Static_assert(offsetof(ihi_forces, ice_clearing) + 2 * sizeof(double) - offsetof(ihi_forces, hull) ==
                    51 * sizeof(double), /* 8 x 3 + 19 + 3 x 3 = 52 doubles */
                "ihi_forces: hull .. ice_clearing must be contiguous doubles");
+
+/* every azimuthing unit's doubles, used or not: a NaN is never "the default" */
+#define AZ_ROWS(k) \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].x, -10000, 10000), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].y, -10000, 10000), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].diameter, 0, 50), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].pitch_ratio, 0, 5), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].area_ratio, 0, 5), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].wake, 0, 1), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].thrust_deduction, 0, 1), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].max_angle, 0, 10), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].rate, 0, 10), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].max_rps, 0, 100), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].rps_rate, 0, 1000), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].housing_area, 0, 1000), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].housing_lift_slope, 0, 10), \
+    IHI__FIELD_IN(ihi_ship_def, azimuth[k].housing_drag, 0, 10),
 
 static const ihi__field ship_fields[] = {
     IHI__FIELD_IN(ihi_ship_def, hydro.u_ref, 0.0, 50.0),
@@ -211,6 +282,7 @@ static const ihi__field ship_fields[] = {
     IHI__FIELD(ihi_ship_def, initial.rudder),
     IHI__FIELD(ihi_ship_def, initial.rps),
     IHI__FIELD(ihi_ship_def, initial.pitch),
+    AZ_ROWS(0) AZ_ROWS(1) AZ_ROWS(2) AZ_ROWS(3)
 };
 
 /* The hydrodynamic coefficients as primes (converted first when dimensional)
@@ -402,6 +474,7 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
                              "rudder.count is 2 but rudder.y is 0 m: twin rudders sit at +-y from "
                              "the centreline, one behind each propeller; give y in metres");
     }
+    TRY(check_azimuths(d, m, c));
     if (!ihi__stepper_by_id(d->integrator))
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "integrator %d is not known",
                          (int)d->integrator);
@@ -472,6 +545,8 @@ int32_t ihi__ship_prepare(ihi_ship *s, const ihi_ship_def *d, char *m, size_t c)
         p->t = hr.thrust_deduction;
         p->eta_r = hr.eta_r;
     }
+    for (int32_t i = 0; i < d->azimuth_count; i++)
+        ihi__azimuth_prepare(&d->azimuth[i], s->rho, &s->az_prop[i]);
     s->f_alpha = 0.0;
     if (d->rudder.count > 0) {
         double lam = d->rudder.aspect_ratio > 0.0 ? d->rudder.aspect_ratio

@@ -77,6 +77,18 @@ void ihi__ship_accel(const ihi_ship *s, const ihi_state *st, ihi_forces *f)
     f->accel[2] = (a11 * b2 - a12 * b1) / det;
 }
 
+void ihi__ship_azimuth_at(const ihi_ship *s, const ihi_state *st, const ihi__az_act *az,
+                          int32_t i, ihi__az_out *o)
+{
+    const ihi_azimuth_def *a = &s->def.azimuth[i];
+    double n = az->rps[i];
+    if (s->az_mode[i] == IHI_PROPULSION_POWER) {
+        double va = ihi__azimuth_inflow(a, az->angle[i], st->u, st->v, st->r);
+        n = ihi__prop_rps_for_power(&s->az_prop[i], va, s->az_value[i]);
+    }
+    ihi__azimuth_force(a, &s->az_prop[i], s->rho, az->angle[i], n, st->u, st->v, st->r, o);
+}
+
 int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_cache *cache,
                        ihi__rps_memo *memo, const ihi_state *st, ihi_forces *f)
 {
@@ -136,6 +148,15 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
         f->rudder_normal_force = ro.fn;
     }
 
+    const ihi__az_act *az = s->az_stage ? s->az_stage : &s->az;
+    for (int32_t i = 0; i < s->def.azimuth_count; i++) {
+        ihi__az_out ao;
+        ihi__ship_azimuth_at(s, st, az, i, &ao);
+        for (int k = 0; k < 3; k++)
+            f->azimuth[k] += ao.force[k];
+        f->azimuth_power += ao.power;
+    }
+
     f->external[0] = s->ext[0], f->external[1] = s->ext[1], f->external[2] = s->ext[2];
     if (s->def.external_force) {
         double ex = 0.0, ey = 0.0, en = 0.0;
@@ -170,7 +191,7 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
     }
     for (int k = 0; k < 3; k++)
         f->total[k] = f->hull[k] + f->resistance[k] + f->propeller[k] + f->rudder[k] +
-                      f->external[k] + f->ice[k];
+                      f->external[k] + f->ice[k] + f->azimuth[k];
 
     ihi__ship_accel(s, st, f);
 
@@ -196,7 +217,8 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
     enum { NVALS = (offsetof(ihi_forces, ice_clearing) - offsetof(ihi_forces, hull)) /
                        sizeof(double) + 3 };
     _Static_assert(NVALS % 4 == 0, "the check takes the values four at a time");
-    return ihi__all_finite4(f->hull, NVALS) ? IHI_OK : IHI_ERR_STEP_FAILED;
+    return ihi__all_finite4(f->hull, NVALS) && ihi__all_finite4(f->azimuth, 4) ? IHI_OK
+                                                                                : IHI_ERR_STEP_FAILED;
 }
 
 int32_t ihi__ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,

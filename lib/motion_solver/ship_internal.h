@@ -8,6 +8,7 @@
 #include "ihi/ship.h"
 #include "ice_forces/ice_internal.h"
 #include "integrators/integrator.h"
+#include "propulsion/azimuth.h"
 #include "propulsion/propulsion.h"
 #include "resistance/resistance.h"
 
@@ -18,6 +19,12 @@ typedef struct ihi__rps_memo {
     int32_t ok, mode;
     double va, value, n;
 } ihi__rps_memo;
+
+/* The azimuthing units' actuators at one instant: azimuth angles (rad) and revolutions (rev/s;
+ * in power mode those of the last solve, for the record) */
+typedef struct ihi__az_act {
+    double angle[IHI_MAX_AZIMUTHS], rps[IHI_MAX_AZIMUTHS];
+} ihi__az_act;
 
 struct ihi_ship {
     ihi__handle h;           /* references and use (steps and setters write) */
@@ -46,6 +53,13 @@ struct ihi_ship {
      * getter's answer, without evaluating again */
     ihi_forces last;
     int32_t last_ok;
+    /* azimuthing units: their propellers, actuators now, orders; az_stage (when not NULL) the
+     * actuators of the integrator stage being evaluated */
+    ihi__prop az_prop[IHI_MAX_AZIMUTHS];
+    ihi__az_act az;
+    double az_order[IHI_MAX_AZIMUTHS], az_value[IHI_MAX_AZIMUTHS];
+    int32_t az_mode[IHI_MAX_AZIMUTHS];
+    const ihi__az_act *az_stage;
     const ihi_ice_field *last_ice;
     uint64_t last_uid;
     uint32_t last_version;
@@ -55,6 +69,15 @@ struct ihi_ship {
 /* Forces and accelerations at a full state (actuators included), in an ice
  * field or open water (ice NULL). The panel cache and the rps memo are the
  * stepping ship's own (NULL for a query, which must not write the ship). */
+/* Unit i of the azimuthing units at state st with actuators az (its revolutions solved from
+ * its power order in power mode) */
+IHI__HIDDEN void ihi__ship_azimuth_at(const ihi_ship *s, const ihi_state *st,
+                                      const ihi__az_act *az, int32_t i, ihi__az_out *o);
+/* Steering (the manoeuvres' rudder orders): the rudder's order, or for a ship without a
+ * rudder every azimuthing unit's (aft of midship -delta, forward +delta); the largest order
+ * that the rudder or every unit can take */
+IHI__HIDDEN void ihi__ship_steer(ihi_ship *s, double order);
+IHI__HIDDEN double ihi__ship_steer_limit(const ihi_ship *s);
 /* f->accel from f->total at the state's velocities (the MMG equations of motion) */
 IHI__HIDDEN void ihi__ship_accel(const ihi_ship *s, const ihi_state *st, ihi_forces *f);
 IHI__HIDDEN int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice,
@@ -117,7 +140,7 @@ IHI__HIDDEN void ihi__ship_settle(ihi_ship *s, const ihi_ice_field *ice);
  * field (ship_step.c). */
 IHI__HIDDEN int32_t ihi__ship_check_dt(ihi_ship *s, double dt);
 IHI__HIDDEN int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt,
-                                      ihi_state *nst);
+                                      ihi_state *nst, ihi__az_act *naz);
 
 /* A public entry point's frame: the ship held (as its writer where it changes), the message
  * of the calling thread and the ship's set or cleared */

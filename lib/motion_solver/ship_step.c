@@ -29,7 +29,22 @@ typedef struct step_ctx {
     int nlin;
     double t_mid;
     ihi_forces lin[2];
+    ihi__az_act az0; /* the azimuthing units' actuators at the step's start */
 } step_ctx;
+
+/* The azimuthing units' actuators tau into the step: each angle toward its order at its rate,
+ * the revolutions of a unit in rps mode toward their order at rps_rate */
+static void stage_az(const step_ctx *c, double tau, ihi__az_act *az)
+{
+    const ihi_ship *s = c->s;
+    *az = c->az0;
+    for (int32_t i = 0; i < s->def.azimuth_count; i++) {
+        const ihi_azimuth_def *a = &s->def.azimuth[i];
+        az->angle[i] = move_toward(c->az0.angle[i], s->az_order[i], a->rate, tau);
+        if (s->az_mode[i] == IHI_PROPULSION_RPS)
+            az->rps[i] = move_toward(c->az0.rps[i], s->az_value[i], a->rps_rate, tau);
+    }
+}
 
 /* The ice parts of f: a + (b - a) w (b itself at w = 1) */
 static void ice_linear(const ihi_forces *a, const ihi_forces *b, double w, ihi_forces *f)
@@ -93,21 +108,27 @@ static int32_t deriv(double t, const double *y, double *dy, void *ctx)
     ihi_state st;
     stage_state(c, t, y, &st);
     ihi_forces f = {.struct_size = sizeof f};
+    ihi__az_act az;
+    if (c->s->def.azimuth_count > 0) {
+        stage_az(c, t - c->base.t, &az);
+        c->s->az_stage = &az; /* (the evaluations below read it; reset before returning) */
+    }
+    int32_t rc = IHI_OK;
     if (t == c->base.t && last_holds(c->s, c->ice, &st)) {
         f = c->s->last; /* found at the end of the last step, at this very state */
     } else if (c->nlin == 2) {
         /* the ship's own forces here, the ice forces on the line through the two found */
-        int32_t rc = ihi__ship_eval(c->s, NULL, NULL, &c->s->rps_memo, &st, &f);
-        if (rc)
-            return rc;
-        ice_linear(&c->lin[0], &c->lin[1], (t - c->base.t) / (c->t_mid - c->base.t), &f);
-        ihi__ship_accel(c->s, &st, &f);
+        rc = ihi__ship_eval(c->s, NULL, NULL, &c->s->rps_memo, &st, &f);
+        if (rc == IHI_OK) {
+            ice_linear(&c->lin[0], &c->lin[1], (t - c->base.t) / (c->t_mid - c->base.t), &f);
+            ihi__ship_accel(c->s, &st, &f);
+        }
     } else {
-        int32_t rc =
-            ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &c->s->rps_memo, &st, &f);
-        if (rc)
-            return rc;
+        rc = ihi__ship_eval(c->s, c->ice, c->ice ? &c->s->cache : NULL, &c->s->rps_memo, &st, &f);
     }
+    c->s->az_stage = NULL;
+    if (rc)
+        return rc;
     if (c->ice && c->s->def.ice_coupling == IHI_ICE_COUPLING_LINEAR && c->nlin < 2) {
         if (t == c->base.t)
             c->lin[0] = f, c->nlin = 1; /* the step's start */
@@ -146,9 +167,10 @@ int32_t ihi__ship_check_dt(ihi_ship *s, double dt)
 }
 
 /* Integrate one step into *nst without changing the ship or the field. */
-int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_state *nst)
+int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_state *nst,
+                          ihi__az_act *naz)
 {
-    step_ctx c = {.s = s, .ice = ice, .base = s->st, .pitch_target = s->pitch_order};
+    step_ctx c = {.s = s, .ice = ice, .base = s->st, .pitch_target = s->pitch_order, .az0 = s->az};
     if (ihi__ship_cpp(s) && s->def.propeller.max_power > 0.0) {
         /* load control, decided once a step at its start: the pitch order falls to what takes
          * at most max_power at the revolutions and inflow there */
@@ -176,6 +198,13 @@ int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_
                          s->st.t);
     }
     stage_state(&c, s->st.t + dt, y1, nst);
+    stage_az(&c, nst->t - s->st.t, naz);
+    for (int32_t i = 0; i < s->def.azimuth_count; i++)
+        if (s->az_mode[i] == IHI_PROPULSION_POWER) { /* the revolutions at the new state */
+            ihi__az_out o;
+            ihi__ship_azimuth_at(s, nst, naz, i, &o);
+            naz->rps[i] = o.n;
+        }
     if (s->def.propeller.count > 0 && s->prop_mode != IHI_PROPULSION_RPS) {
         ihi__kinematics km = ihi__ship_kinematics(s, nst); /* n depends on the inflow only */
         double w, va;
@@ -190,15 +219,17 @@ int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
     TRY(ihi__ship_check_dt(s, dt));
     if (!ice) {
         ihi_state nst;
-        TRY(ihi__ship_advance(s, NULL, dt, &nst));
-        s->st = nst;
+        ihi__az_act naz;
+        TRY(ihi__ship_advance(s, NULL, dt, &nst, &naz));
+        s->st = nst, s->az = naz;
         ihi__ship_settle(s, NULL);
         return IHI_OK;
     }
     TRY(ihi__field_enter(ice, IHI__FIELD_CHANGE, s->err));
     ihi__panel_cache_bind(&s->cache, ice);
     ihi_state nst;
-    int32_t rc = ihi__ship_advance(s, ice, dt, &nst);
+    ihi__az_act naz;
+    int32_t rc = ihi__ship_advance(s, ice, dt, &nst, &naz);
     if (rc == IHI_OK) {
         /* the breaks found at the accepted state, committed once */
         ihi_ice_commit_result res = {.struct_size = sizeof res};
@@ -212,7 +243,7 @@ int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
                             ice->err);
         } else {
             ice->breaks += res.breaks;
-            s->st = nst;
+            s->st = nst, s->az = naz;
             ihi__ship_settle(s, ice); /* while the field is still held */
         }
     }

@@ -634,6 +634,26 @@ static void bad_ihi_ship_set_external_force(void)
     ASSERT_STATUS(ihi_ship_set_external_force(G.ship, NaN_, 0, 0), IHI_ERR_NOT_FINITE);
     ASSERT_STATUS(ihi_ship_set_external_force(G.ship, 0, 0, Inf_), IHI_ERR_NOT_FINITE);
 }
+static void bad_ihi_ship_set_azimuth_order(void)
+{
+    ASSERT_STATUS(ihi_ship_set_azimuth_order(NULL, 0, 0.1), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_set_azimuth_order(G.ship, 0, 0.1), IHI_ERR_NOT_FOUND); /* none */
+    ASSERT_STATUS(ihi_ship_set_azimuth_order(G.ship, -1, 0.1), IHI_ERR_NOT_FOUND);
+}
+static void bad_ihi_ship_set_azimuth_propulsion(void)
+{
+    ASSERT_STATUS(ihi_ship_set_azimuth_propulsion(NULL, 0, IHI_PROPULSION_RPS, 1.0),
+                  IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_set_azimuth_propulsion(G.ship, 0, IHI_PROPULSION_RPS, 1.0),
+                  IHI_ERR_NOT_FOUND);
+}
+static void bad_ihi_ship_get_azimuth(void)
+{
+    ihi_azimuth_state a = {.struct_size = sizeof a};
+    ASSERT_STATUS(ihi_ship_get_azimuth(NULL, 0, &a), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_get_azimuth(G.ship, 0, &a), IHI_ERR_NOT_FOUND);
+    ASSERT_STATUS(ihi_ship_get_azimuth(G.ship, 7, &a), IHI_ERR_NOT_FOUND);
+}
 static void bad_ihi_ship_save(void)
 {
     size_t n = 0;
@@ -783,6 +803,9 @@ static const row TABLE[] = {
     BAD(ihi_ship_set_propulsion),
     BAD(ihi_ship_set_pitch_order),
     BAD(ihi_ship_set_external_force),
+    BAD(ihi_ship_set_azimuth_order),
+    BAD(ihi_ship_set_azimuth_propulsion),
+    BAD(ihi_ship_get_azimuth),
     BAD(ihi_ship_save),
     BAD(ihi_ship_restore),
     BAD(ihi_ship_clone),

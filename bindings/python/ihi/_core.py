@@ -100,6 +100,12 @@ def _set_fields(cstruct, fields, what):
     for key, value in fields.items():
         target, parts = cstruct, key.split("__")
         for p in parts[:-1]:
+            if p.isdigit():  # an element of an array of structs: azimuth__0__x
+                try:
+                    target = target[int(p)]
+                except (IndexError, TypeError):
+                    raise AttributeError("%s: %r has no element %s" % (what, key, p))
+                continue
             if not hasattr(target, p):
                 raise AttributeError("%s has no field %r (in %r)" % (what, p, key))
             target = getattr(target, p)
@@ -569,6 +575,26 @@ class Ship(_Handle):
     def set_external_force(self, x: float, y: float, n: float) -> None:
         """A constant external force in body axes: X, Y in N, N in N m about midship."""
         _check(lib.ihi_ship_set_external_force(self._p(), x, y, n), self._err)
+
+    def set_azimuth_order(self, index: int, angle: float) -> None:
+        """Azimuth order of azimuthing unit index, rad (0: thrust ahead, +: to starboard)."""
+        _check(lib.ihi_ship_set_azimuth_order(self._p(), index, angle), self._err)
+
+    def set_azimuth_propulsion(self, index: int, mode: str, value: float) -> None:
+        """Propulsion of azimuthing unit index: mode 'rps' (rev/s) or 'power' (W)."""
+        if mode not in ("rps", "power"):
+            raise ValueError("mode must be 'rps' or 'power', got %r" % (mode,))
+        _check(lib.ihi_ship_set_azimuth_propulsion(self._p(), index,
+                                                   getattr(lib, _PROPULSION[mode]), value),
+               self._err)
+
+    def azimuth(self, index: int) -> dict:
+        """What azimuthing unit index does now: angle rad, rps, thrust N, power W, force (X, Y
+        N; N N m) on the ship, advance_ratio."""
+        a = ffi.new("ihi_azimuth_state *")
+        a.struct_size = ffi.sizeof("ihi_azimuth_state")
+        _check(lib.ihi_ship_get_azimuth(self._p(), index, a), self._err)
+        return _to_dict(a[0])
 
     def set_pitch_order(self, pitch_ratio: float) -> None:
         """P/D order of a controllable-pitch propeller (moves at its pitch rate)."""

@@ -375,3 +375,31 @@ def test_the_rest_of_the_api_through_the_binding():
             assert v1 == v0 + 1 and len(boxes) >= 1
             res = ice.commit(s.hull, {"x0": 3.0, "u": 2.0})
             assert set(res) >= {"breaks", "crush_clears", "broken_area"}
+
+
+def test_a_pod_ship_from_keywords():
+    """Two pulling pods instead of the Araon's shafts and rudders, set through nested keywords;
+    steered by the rudder order, the aft units turn the other way; power mode per unit."""
+    h = ihi.Hull("araon")
+    L = h.particulars["lpp"]
+    kw = dict(propeller__count=0, rudder__count=0, azimuth_count=2, initial__u=5.0)
+    for i, y in enumerate((4.0, -4.0)):
+        kw.update({"azimuth__%d__x" % i: -0.42 * L, "azimuth__%d__y" % i: y,
+                   "azimuth__%d__diameter" % i: 3.9, "azimuth__%d__pitch_ratio" % i: 0.9,
+                   "azimuth__%d__area_ratio" % i: 0.6, "azimuth__%d__max_rps" % i: 3.0,
+                   "azimuth__%d__housing_area" % i: 12.0})
+    with ihi.Ship(h, "araon", **kw) as s:
+        for i in range(2):
+            s.set_azimuth_propulsion(i, "power", 3e6)
+        s.set_rudder_order(ihi.deg(20))
+        for _ in range(500):
+            s.step(0.02)
+        a0, a1 = s.azimuth(0), s.azimuth(1)
+        assert a0["angle"] == pytest.approx(-ihi.deg(20)) and a1["angle"] == a0["angle"]
+        assert a0["power"] == pytest.approx(3e6, rel=1e-6)
+        assert s.state["r"] > 0.0  # turning to starboard
+        assert s.forces["azimuth_power"] == pytest.approx(6e6, rel=1e-6)
+        with pytest.raises(ihi.NotFoundError):
+            s.azimuth(2)
+    with pytest.raises(AttributeError, match="element 9"):
+        ihi.Ship(h, "araon", azimuth__9__x=1.0)

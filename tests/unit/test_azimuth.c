@@ -1,0 +1,227 @@
+/* Azimuthing thrusters and pods: the thrust vector and moment of a unit against hand values
+ * from the B-series, the azimuth rate limit, the housing's lift against the cross-flow, power
+ * mode, steering without a rudder, and a pod ship's turning circle mirrored to both sides. */
+#include "test_util.h"
+
+#define RHO 1025.0
+
+/* The Araon's hull with its propellers and rudders replaced by two pulling pods at the stern
+ * (D 3.9 m, P/D 0.9, A_E/A_0 0.6, Z 4 as the preset's estimates; positions, wake, thrust
+ * deduction and housing estimated). */
+static ihi_ship *pod_ship(ihi_hull **hull, double housing_area, double u0)
+{
+    ihi_hull_def hd;
+    ASSERT_OK(ihi_preset_hull_def("araon", &hd));
+    ASSERT_OK(ihi_hull_create(&hd, hull));
+    ihi_hull_particulars p = IHI_OUT_INIT(ihi_hull_particulars);
+    ASSERT_OK(ihi_hull_get_particulars(*hull, &p));
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("araon", *hull, &sd));
+    sd.propeller.count = 0;
+    sd.rudder.count = 0;
+    sd.azimuth_count = 2;
+    for (int i = 0; i < 2; i++) {
+        ihi_azimuth_def *a = &sd.azimuth[i];
+        a->x = -0.42 * p.lpp, a->y = i ? -4.0 : 4.0;
+        a->diameter = 3.9, a->pitch_ratio = 0.9, a->area_ratio = 0.6, a->blades = 4;
+        a->wake = 0.05, a->thrust_deduction = 0.12;
+        a->max_rps = 3.0, a->rate = 10.0 * IHI_DEG;
+        a->housing_area = housing_area;
+    }
+    sd.initial.u = u0;
+    ihi_ship *s;
+    ASSERT_OK(ihi_ship_create(&sd, &s));
+    return s;
+}
+
+static ihi_azimuth_state unit(const ihi_ship *s, int i)
+{
+    ihi_azimuth_state a = IHI_OUT_INIT(ihi_azimuth_state);
+    ASSERT_OK(ihi_ship_get_azimuth(s, i, &a));
+    return a;
+}
+
+static void thrust_vector_and_moment_against_hand_values(void **state)
+{
+    (void)state;
+    ihi_hull *h;
+    ihi_ship *s = pod_ship(&h, 0.0, 0.0);
+    ASSERT_OK(ihi_ship_set_azimuth_order(s, 0, 30.0 * IHI_DEG));
+    ASSERT_OK(ihi_ship_set_azimuth_propulsion(s, 0, IHI_PROPULSION_RPS, 2.0));
+    for (int i = 0; i < 400; i++) /* 30 deg at 10 deg/s: 3 s; then held */
+        ASSERT_OK(ihi_ship_step(s, 0.01));
+    /* at rest again (the actuators stay): J = 0, the bollard point */
+    ihi_state st;
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    st.u = st.v = st.r = 0.0;
+    ASSERT_OK(ihi_ship_set_state(s, &st));
+    ihi_azimuth_state a = unit(s, 0);
+    ASSERT_NEAR(a.angle, 30.0 * IHI_DEG, 1e-12);
+    ASSERT_NEAR(a.rps, 2.0, 0.0);
+    double kt, kq;
+    ASSERT_OK(ihi_bseries(0.0, 0.9, 0.6, 4, 0.0, &kt, &kq));
+    double D = 3.9, T = RHO * 4.0 * pow(D, 4) * kt, Q = RHO * 4.0 * pow(D, 5) * kq;
+    ASSERT_REL(a.thrust, T, 1e-12);
+    ASSERT_REL(a.power, 2.0 * IHI_PI * 2.0 * Q, 1e-12);
+    double F = 0.88 * T, X = F * cos(30.0 * IHI_DEG), Y = F * sin(30.0 * IHI_DEG);
+    ihi_hull_particulars p = IHI_OUT_INIT(ihi_hull_particulars);
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    double x = -0.42 * p.lpp, y = 4.0;
+    ASSERT_REL(a.force[0], X, 1e-12);
+    ASSERT_REL(a.force[1], Y, 1e-12);
+    ASSERT_REL(a.force[2], x * Y - y * X, 1e-12);
+    /* the other unit, straight ahead and stopped, gives nothing; the ship's sums say so too */
+    ihi_azimuth_state b = unit(s, 1);
+    assert_true(b.thrust == 0.0 && b.force[0] == 0.0 && b.force[2] == 0.0);
+    ihi_forces f = IHI_OUT_INIT(ihi_forces);
+    ASSERT_OK(ihi_ship_query_forces(s, NULL, &f));
+    ASSERT_REL(f.azimuth[0], X, 1e-12);
+    ASSERT_REL(f.azimuth[2], x * Y - y * X, 1e-12);
+    ASSERT_REL(f.azimuth_power, a.power, 1e-12);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+static void azimuth_turns_at_its_rate_within_its_limit(void **state)
+{
+    (void)state;
+    ihi_hull *h;
+    ihi_ship *s = pod_ship(&h, 0.0, 2.0);
+    ASSERT_OK(ihi_ship_set_azimuth_order(s, 1, -90.0 * IHI_DEG));
+    for (int i = 0; i < 200; i++) /* 2 s */
+        ASSERT_OK(ihi_ship_step(s, 0.01));
+    ASSERT_NEAR(unit(s, 1).angle, -20.0 * IHI_DEG, 1e-9);
+    assert_true(unit(s, 0).angle == 0.0);
+    for (int i = 0; i < 1000; i++)
+        ASSERT_OK(ihi_ship_step(s, 0.01));
+    ASSERT_NEAR(unit(s, 1).angle, -90.0 * IHI_DEG, 0.0); /* reached and held */
+    /* limits: the order, the index, the mode */
+    assert_int_equal(ihi_ship_set_azimuth_order(s, 0, 4.0), IHI_ERR_OUT_OF_RANGE);
+    assert_int_equal(ihi_ship_set_azimuth_order(s, 2, 0.1), IHI_ERR_NOT_FOUND);
+    assert_int_equal(ihi_ship_set_azimuth_propulsion(s, 0, IHI_PROPULSION_RPS, 3.5),
+                     IHI_ERR_OUT_OF_RANGE);
+    assert_int_equal(ihi_ship_set_azimuth_propulsion(s, 0, IHI_PROPULSION_THRUST, 1e5),
+                     IHI_ERR_INVALID_KIND);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+static void housing_lifts_against_the_cross_flow_and_rests_at_rest(void **state)
+{
+    (void)state;
+    ihi_hull *h;
+    ihi_ship *s = pod_ship(&h, 12.0, 0.0);
+    ihi_state st;
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    assert_true(unit(s, 0).force[1] == 0.0 && unit(s, 0).force[0] == 0.0); /* at rest: nothing */
+    st.u = 4.0, st.v = 0.5; /* drifting to starboard, the units straight and stopped */
+    ASSERT_OK(ihi_ship_set_state(s, &st));
+    ihi_azimuth_state a = unit(s, 0);
+    /* a stopped unit's housing in the inflow: lift 1/2 rho A C_L' V_h V_c against V_c = v, drag
+     * against u */
+    double Vh = hypot(4.0, 0.5), q = 0.5 * RHO * 12.0 * Vh;
+    ASSERT_REL(a.force[1], -q * 2.0 * 0.5, 1e-12);
+    ASSERT_REL(a.force[0], -q * 0.1 * 4.0, 1e-12);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+static void power_mode_absorbs_the_ordered_power(void **state)
+{
+    (void)state;
+    ihi_hull *h;
+    ihi_ship *s = pod_ship(&h, 12.0, 5.0);
+    for (int i = 0; i < 2; i++)
+        ASSERT_OK(ihi_ship_set_azimuth_propulsion(s, i, IHI_PROPULSION_POWER, 3.0e6));
+    for (int i = 0; i < 500; i++)
+        ASSERT_OK(ihi_ship_step(s, 0.05));
+    for (int i = 0; i < 2; i++) {
+        ihi_azimuth_state a = unit(s, i);
+        assert_true(a.rps > 0.5 && a.rps < 3.0);
+        ASSERT_REL(a.power, 3.0e6, 1e-6);
+    }
+    ihi_state st;
+    ASSERT_OK(ihi_ship_get_state(s, &st));
+    assert_true(st.u > 5.0); /* 6 MW drive the Araon's hull faster than 5 m/s */
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+/* 35 deg of steering, turned both ways: the same circle mirrored. */
+static void pod_ship_turns_mirror_to_both_sides(void **state)
+{
+    (void)state;
+    double td[2], adv[2];
+    for (int side = 0; side < 2; side++) {
+        ihi_hull *h;
+        ihi_ship *s = pod_ship(&h, 12.0, 6.0);
+        for (int i = 0; i < 2; i++)
+            ASSERT_OK(ihi_ship_set_azimuth_propulsion(s, i, IHI_PROPULSION_POWER, 5.0e6));
+        ihi_run_def rd;
+        ihi_run_def_init(&rd, IHI_MANOEUVRE_TURNING);
+        rd.dt = 0.05, rd.max_time = 1200.0;
+        rd.rudder_angle = (side ? -35.0 : 35.0) * IHI_DEG;
+        rd.heading_change = 180.0 * IHI_DEG;
+        ihi_run_result r = IHI_OUT_INIT(ihi_run_result);
+        ASSERT_OK(ihi_ship_run(s, &rd, &r));
+        assert_int_equal(r.completed, 1);
+        td[side] = r.tactical_diameter, adv[side] = r.advance;
+        /* steering a pod ship: the units aft turn to -delta */
+        ASSERT_NEAR(unit(s, 0).angle, side ? 35.0 * IHI_DEG : -35.0 * IHI_DEG, 1e-12);
+        ihi_ship_destroy(s);
+        ihi_hull_destroy(h);
+    }
+    print_message("pod Araon, 35 deg: tactical diameter %.2f / %.2f m, advance %.2f / %.2f m\n",
+                  td[0], td[1], adv[0], adv[1]);
+    assert_true(td[0] > 111.0 && td[0] < 5.0 * 111.0);
+    ASSERT_REL(td[1], td[0], 1e-9);
+    ASSERT_REL(adv[1], adv[0], 1e-9);
+}
+
+/* A pod ship saved mid-turn and restored steps on to the same bits (the units' actuators and
+ * orders are in the snapshot). */
+static void pod_ship_restores_to_the_same_bits(void **state)
+{
+    (void)state;
+    ihi_hull *h;
+    ihi_ship *s = pod_ship(&h, 12.0, 6.0);
+    ASSERT_OK(ihi_ship_set_azimuth_propulsion(s, 0, IHI_PROPULSION_POWER, 4.0e6));
+    ASSERT_OK(ihi_ship_set_azimuth_propulsion(s, 1, IHI_PROPULSION_RPS, 2.5));
+    ASSERT_OK(ihi_ship_set_rudder_order(s, 25.0 * IHI_DEG));
+    for (int i = 0; i < 100; i++) /* mid-slew: the units at 10 deg of their 25 */
+        ASSERT_OK(ihi_ship_step(s, 0.01));
+    size_t n;
+    ASSERT_OK(ihi_ship_save(s, NULL, 0, &n));
+    void *buf = malloc(n);
+    assert_non_null(buf);
+    ASSERT_OK(ihi_ship_save(s, buf, n, &n));
+    ihi_state a, b;
+    for (int i = 0; i < 3000; i++)
+        ASSERT_OK(ihi_ship_step(s, 0.01));
+    ASSERT_OK(ihi_ship_get_state(s, &a));
+    ihi_azimuth_state ua = unit(s, 0);
+    ASSERT_OK(ihi_ship_restore(s, buf, n));
+    for (int i = 0; i < 3000; i++)
+        ASSERT_OK(ihi_ship_step(s, 0.01));
+    ASSERT_OK(ihi_ship_get_state(s, &b));
+    ihi_azimuth_state ub = unit(s, 0);
+    assert_memory_equal(&a, &b, sizeof a);
+    assert_memory_equal(&ua, &ub, sizeof ua);
+    assert_true(a.r > 0.0); /* it was turning to starboard */
+    free(buf);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(thrust_vector_and_moment_against_hand_values),
+        cmocka_unit_test(azimuth_turns_at_its_rate_within_its_limit),
+        cmocka_unit_test(housing_lifts_against_the_cross_flow_and_rests_at_rest),
+        cmocka_unit_test(power_mode_absorbs_the_ordered_power),
+        cmocka_unit_test(pod_ship_turns_mirror_to_both_sides),
+        cmocka_unit_test(pod_ship_restores_to_the_same_bits),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
