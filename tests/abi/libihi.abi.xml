@@ -24,6 +24,7 @@
     <elf-symbol name='ihi_ice_edges_polyline' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_changes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_clear_hull' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ice_field_clone' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_commit' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_create' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_def_check' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -35,6 +36,8 @@
     <elf-symbol name='ihi_ice_field_get_stats' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_last_error' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ice_field_query' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ice_field_restore' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ice_field_save' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ittc57_cf' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_last_error' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_lindqvist_resistance' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -47,18 +50,24 @@
     <elf-symbol name='ihi_riska_resistance' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_run_def_check' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_run_def_init' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ship_clone' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_create' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_def_check' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_def_init' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_destroy' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ship_get_azimuth' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_get_hydro' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_get_last_forces' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_get_state' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_last_error' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_query_forces' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_query_forces_in_ice' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ship_restore' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_run' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ship_save' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_self_propulsion_rps' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ship_set_azimuth_order' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='ihi_ship_set_azimuth_propulsion' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_set_external_force' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_set_pitch_order' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_ship_set_propulsion' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -71,110 +80,110 @@
     <elf-symbol name='ihi_version_number' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='ihi_version_string' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
   </elf-function-symbols>
-  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/captive/captive.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <type-decl name='long long int' size-in-bits='64' id='type-id-1'/>
-    <class-decl name='ihi_captive_def' size-in-bits='1216' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='314' column='1' id='type-id-2'>
+    <class-decl name='ihi_captive_def' size-in-bits='1216' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='331' column='1' id='type-id-2'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='315' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='332' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='316' column='1'/>
+        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='333' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='317' column='1'/>
+        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='334' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='318' column='1'/>
+        <var-decl name='amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='335' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='yaw_amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='319' column='1'/>
+        <var-decl name='yaw_amplitude' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='336' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='period' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='320' column='1'/>
+        <var-decl name='period' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='337' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='321' column='1'/>
+        <var-decl name='radius' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='338' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='322' column='1'/>
+        <var-decl name='x0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='339' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='322' column='1'/>
+        <var-decl name='y0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='339' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='psi0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='322' column='1'/>
+        <var-decl name='psi0' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='339' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='323' column='1'/>
+        <var-decl name='dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='340' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='duration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='324' column='1'/>
+        <var-decl name='duration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='341' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='window_start' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='325' column='1'/>
+        <var-decl name='window_start' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='342' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='series_t' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='326' column='1'/>
+        <var-decl name='series_t' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='343' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='series_a' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='327' column='1'/>
+        <var-decl name='series_a' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='344' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='series_b' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='327' column='1'/>
+        <var-decl name='series_b' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='344' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='series_c' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='327' column='1'/>
+        <var-decl name='series_c' type-id='type-id-6' visibility='default' filepath='/work/main/include/ihi/ice.h' line='344' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='series_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='328' column='1'/>
+        <var-decl name='series_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='345' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='record' type-id='type-id-7' visibility='default' filepath='/work/main/include/ihi/ice.h' line='329' column='1'/>
+        <var-decl name='record' type-id='type-id-7' visibility='default' filepath='/work/main/include/ihi/ice.h' line='346' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
-        <var-decl name='record_capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='330' column='1'/>
+        <var-decl name='record_capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='347' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_captive_result' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='333' column='1' id='type-id-8'>
+    <class-decl name='ihi_captive_result' size-in-bits='1536' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='350' column='1' id='type-id-8'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='334' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='351' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='335' column='1'/>
+        <var-decl name='steps' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='352' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='recorded' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='335' column='1'/>
+        <var-decl name='recorded' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='352' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='96'>
-        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='335' column='1'/>
+        <var-decl name='breaks' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='352' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='mean' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='336' column='1'/>
+        <var-decl name='mean' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='353' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='peak' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='337' column='1'/>
+        <var-decl name='peak' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='354' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='mean_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='338' column='1'/>
+        <var-decl name='mean_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='355' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='mean_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='338' column='1'/>
+        <var-decl name='mean_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='355' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='mean_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='338' column='1'/>
+        <var-decl name='mean_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='355' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1088'>
-        <var-decl name='std' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='339' column='1'/>
+        <var-decl name='std' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='356' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='ci95' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='340' column='1'/>
+        <var-decl name='ci95' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ice.h' line='357' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1472'>
-        <var-decl name='batches' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='341' column='1'/>
+        <var-decl name='batches' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='358' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_captive_def' type-id='type-id-2' filepath='/work/main/include/ihi/ice.h' line='331' column='1' id='type-id-10'/>
-    <typedef-decl name='ihi_captive_result' type-id='type-id-8' filepath='/work/main/include/ihi/ice.h' line='342' column='1' id='type-id-11'/>
+    <typedef-decl name='ihi_captive_def' type-id='type-id-2' filepath='/work/main/include/ihi/ice.h' line='348' column='1' id='type-id-10'/>
+    <typedef-decl name='ihi_captive_result' type-id='type-id-8' filepath='/work/main/include/ihi/ice.h' line='359' column='1' id='type-id-11'/>
     <qualified-type-def type-id='type-id-10' const='yes' id='type-id-12'/>
     <pointer-type-def type-id='type-id-12' size-in-bits='64' id='type-id-13'/>
     <pointer-type-def type-id='type-id-10' size-in-bits='64' id='type-id-14'/>
@@ -304,7 +313,13 @@
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/channel_geometry/channel.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <function-decl name='memcpy' filepath='/usr/include/string.h' line='43' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-18'/>
+      <return type-id='type-id-16'/>
+    </function-decl>
     <function-decl name='floor' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='165' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -328,7 +343,7 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/core.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <type-decl name='char' size-in-bits='8' id='type-id-31'/>
     <type-decl name='int' size-in-bits='32' id='type-id-17'/>
     <class-decl name='__va_list_tag' size-in-bits='192' is-struct='yes' visibility='default' id='type-id-32'>
@@ -383,12 +398,6 @@
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='memcpy' filepath='/usr/include/string.h' line='43' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-16'/>
-      <parameter type-id='type-id-16'/>
-      <parameter type-id='type-id-18'/>
-      <return type-id='type-id-16'/>
-    </function-decl>
     <function-decl name='strncmp' filepath='/usr/include/string.h' line='159' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-23'/>
@@ -407,13 +416,21 @@
       <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/snapshot.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <function-decl name='memcmp' filepath='/usr/include/string.h' line='64' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-18'/>
+      <return type-id='type-id-17'/>
+    </function-decl>
+  </abi-instr>
+  <abi-instr address-size='64' path='/work/main/lib/core/status.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <function-decl name='ihi_status_name' mangled-name='ihi_status_name' filepath='/work/main/lib/core/status.c' line='17' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_status_name'>
       <parameter type-id='type-id-4' name='status' filepath='/work/main/lib/core/status.c' line='17' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/core/version.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <typedef-decl name='__uint32_t' type-id='type-id-33' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='42' column='1' id='type-id-39'/>
     <typedef-decl name='uint32_t' type-id='type-id-39' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='26' column='1' id='type-id-3'/>
     <function-decl name='ihi_version_number' mangled-name='ihi_version_number' filepath='/work/main/lib/core/version.c' line='5' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_version_number'>
@@ -423,7 +440,7 @@
       <return type-id='type-id-23'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/hull.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <type-decl name='double' size-in-bits='64' id='type-id-5'/>
     <class-decl name='ihi__field' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='103' column='1' id='type-id-40'>
       <data-member access='public' layout-offset-in-bits='0'>
@@ -855,7 +872,7 @@
       <return type-id='type-id-16'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hull/waterline.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <function-decl name='atan' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -866,7 +883,7 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/hydrodynamics/estimate.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <class-decl name='ihi_hydro_def' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='31' column='1' id='type-id-74'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='dimensional' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='32' column='1'/>
@@ -955,24 +972,18 @@
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/breaking.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <qualified-type-def type-id='type-id-77' const='yes' id='type-id-78'/>
     <pointer-type-def type-id='type-id-78' size-in-bits='64' id='type-id-79'/>
     <pointer-type-def type-id='type-id-80' size-in-bits='64' id='type-id-81'/>
-    <function-decl name='memcmp' filepath='/usr/include/string.h' line='64' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-16'/>
-      <parameter type-id='type-id-16'/>
-      <parameter type-id='type-id-18'/>
-      <return type-id='type-id-17'/>
-    </function-decl>
-    <function-decl name='ihi__channel_psi' filepath='/work/main/lib/channel_geometry/channel.h' line='69' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_psi' filepath='/work/main/lib/channel_geometry/channel.h' line='70' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-83'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__channel_psi_grad' filepath='/work/main/lib/channel_geometry/channel.h' line='71' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_psi_grad' filepath='/work/main/lib/channel_geometry/channel.h' line='72' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1037,7 +1048,7 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/buoyancy.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <qualified-type-def type-id='type-id-60' const='yes' id='type-id-84'/>
     <pointer-type-def type-id='type-id-84' size-in-bits='64' id='type-id-85'/>
     <qualified-type-def type-id='type-id-4' const='yes' id='type-id-86'/>
@@ -1056,9 +1067,9 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/clearing.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/edges.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/edges.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <class-decl name='ihi_ice_edges' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='9' column='1' id='type-id-88'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='10' column='1'/>
@@ -1082,15 +1093,15 @@
         <var-decl name='closed' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/edges.c' line='15' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__segment_fn' type-id='type-id-89' filepath='/work/main/lib/channel_geometry/channel.h' line='96' column='1' id='type-id-90'/>
-    <typedef-decl name='ihi_ice_edges' type-id='type-id-88' filepath='/work/main/include/ihi/ice.h' line='236' column='1' id='type-id-91'/>
+    <typedef-decl name='ihi__segment_fn' type-id='type-id-89' filepath='/work/main/lib/channel_geometry/channel.h' line='97' column='1' id='type-id-90'/>
+    <typedef-decl name='ihi_ice_edges' type-id='type-id-88' filepath='/work/main/include/ihi/ice.h' line='253' column='1' id='type-id-91'/>
     <pointer-type-def type-id='type-id-6' size-in-bits='64' id='type-id-92'/>
     <qualified-type-def type-id='type-id-91' const='yes' id='type-id-93'/>
     <pointer-type-def type-id='type-id-93' size-in-bits='64' id='type-id-94'/>
     <pointer-type-def type-id='type-id-91' size-in-bits='64' id='type-id-95'/>
     <pointer-type-def type-id='type-id-95' size-in-bits='64' id='type-id-96'/>
     <pointer-type-def type-id='type-id-97' size-in-bits='64' id='type-id-89'/>
-    <function-decl name='ihi__channel_contour' filepath='/work/main/lib/channel_geometry/channel.h' line='98' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_contour' filepath='/work/main/lib/channel_geometry/channel.h' line='99' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1154,36 +1165,36 @@
       <return type-id='type-id-19'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <class-decl name='ihi__lookup' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='62' column='1' id='type-id-100'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_field.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <class-decl name='ihi__lookup' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='63' column='1' id='type-id-100'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='work' type-id='type-id-101' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='63' column='1'/>
+        <var-decl name='work' type-id='type-id-101' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
+        <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='96'>
-        <var-decl name='tj' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
+        <var-decl name='tj' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='has' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='64' column='1'/>
+        <var-decl name='has' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='t' type-id='type-id-102' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='65' column='1'/>
+        <var-decl name='t' type-id='type-id-102' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='66' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_clear_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='198' column='1' id='type-id-103'>
+    <class-decl name='ihi_ice_clear_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='215' column='1' id='type-id-103'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='199' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='216' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='embedded_panels' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='200' column='1'/>
+        <var-decl name='embedded_panels' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='217' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='201' column='1'/>
+        <var-decl name='max_penetration' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='218' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='boxes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='202' column='1'/>
+        <var-decl name='boxes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ice.h' line='219' column='1'/>
       </data-member>
     </class-decl>
     <class-decl name='ihi_ice_field_stats' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='159' column='1' id='type-id-104'>
@@ -1260,9 +1271,9 @@
     </class-decl>
     <typedef-decl name='__syscall_slong_t' type-id='type-id-109' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='197' column='1' id='type-id-108'/>
     <typedef-decl name='__time_t' type-id='type-id-109' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='160' column='1' id='type-id-107'/>
-    <typedef-decl name='ihi__lookup' type-id='type-id-100' filepath='/work/main/lib/channel_geometry/channel.h' line='66' column='1' id='type-id-110'/>
-    <typedef-decl name='ihi__sd_fn' type-id='type-id-111' filepath='/work/main/lib/channel_geometry/channel.h' line='46' column='1' id='type-id-112'/>
-    <typedef-decl name='ihi_ice_clear_result' type-id='type-id-103' filepath='/work/main/include/ihi/ice.h' line='203' column='1' id='type-id-113'/>
+    <typedef-decl name='ihi__lookup' type-id='type-id-100' filepath='/work/main/lib/channel_geometry/channel.h' line='67' column='1' id='type-id-110'/>
+    <typedef-decl name='ihi__sd_fn' type-id='type-id-111' filepath='/work/main/lib/channel_geometry/channel.h' line='47' column='1' id='type-id-112'/>
+    <typedef-decl name='ihi_ice_clear_result' type-id='type-id-103' filepath='/work/main/include/ihi/ice.h' line='220' column='1' id='type-id-113'/>
     <typedef-decl name='ihi_ice_field_stats' type-id='type-id-104' filepath='/work/main/include/ihi/ice.h' line='168' column='1' id='type-id-114'/>
     <typedef-decl name='ihi_ice_node' type-id='type-id-105' filepath='/work/main/include/ihi/ice.h' line='130' column='1' id='type-id-115'/>
     <qualified-type-def type-id='type-id-116' const='yes' id='type-id-117'/>
@@ -1284,24 +1295,24 @@
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-17'/>
     </function-decl>
-    <function-decl name='ihi__channel_check_reach' filepath='/work/main/lib/channel_geometry/channel.h' line='43' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_check_reach' filepath='/work/main/lib/channel_geometry/channel.h' line='44' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__channel_init' filepath='/work/main/lib/channel_geometry/channel.h' line='48' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_init' filepath='/work/main/lib/channel_geometry/channel.h' line='49' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-123'/>
       <parameter type-id='type-id-30'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__channel_free' filepath='/work/main/lib/channel_geometry/channel.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_free' filepath='/work/main/lib/channel_geometry/channel.h' line='51' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-123'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__channel_new_tiles' filepath='/work/main/lib/channel_geometry/channel.h' line='53' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_new_tiles' filepath='/work/main/lib/channel_geometry/channel.h' line='54' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1311,12 +1322,12 @@
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__channel_reserve' filepath='/work/main/lib/channel_geometry/channel.h' line='57' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_reserve' filepath='/work/main/lib/channel_geometry/channel.h' line='58' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-123'/>
       <parameter type-id='type-id-4'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__channel_union' filepath='/work/main/lib/channel_geometry/channel.h' line='76' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_union' filepath='/work/main/lib/channel_geometry/channel.h' line='77' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-123'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1326,25 +1337,25 @@
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__sd_disc' filepath='/work/main/lib/channel_geometry/channel.h' line='89' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__sd_disc' filepath='/work/main/lib/channel_geometry/channel.h' line='90' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__sd_box' filepath='/work/main/lib/channel_geometry/channel.h' line='90' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__sd_box' filepath='/work/main/lib/channel_geometry/channel.h' line='91' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__sd_capsule' filepath='/work/main/lib/channel_geometry/channel.h' line='91' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__sd_capsule' filepath='/work/main/lib/channel_geometry/channel.h' line='92' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-5'/>
     </function-decl>
-    <function-decl name='ihi__channel_edges' filepath='/work/main/lib/channel_geometry/channel.h' line='103' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__channel_edges' filepath='/work/main/lib/channel_geometry/channel.h' line='104' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-82'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1365,82 +1376,82 @@
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_def_init' mangled-name='ihi_ice_field_def_init' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_init'>
-      <parameter type-id='type-id-126' name='d' filepath='/work/main/lib/ice_forces/ice_field.c' line='10' column='1'/>
+    <function-decl name='ihi_ice_field_def_init' mangled-name='ihi_ice_field_def_init' filepath='/work/main/lib/ice_forces/ice_field.c' line='11' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_init'>
+      <parameter type-id='type-id-126' name='d' filepath='/work/main/lib/ice_forces/ice_field.c' line='11' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_def_check' mangled-name='ihi_ice_field_def_check' filepath='/work/main/lib/ice_forces/ice_field.c' line='216' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_check'>
-      <parameter type-id='type-id-122' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='216' column='1'/>
-      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/ice_forces/ice_field.c' line='216' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='216' column='1'/>
+    <function-decl name='ihi_ice_field_def_check' mangled-name='ihi_ice_field_def_check' filepath='/work/main/lib/ice_forces/ice_field.c' line='217' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_def_check'>
+      <parameter type-id='type-id-122' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='217' column='1'/>
+      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/ice_forces/ice_field.c' line='217' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='217' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_characteristic_length' mangled-name='ihi_ice_characteristic_length' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_characteristic_length'>
-      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
-      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
-      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
-      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
-      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='226' column='1'/>
+    <function-decl name='ihi_ice_characteristic_length' mangled-name='ihi_ice_characteristic_length' filepath='/work/main/lib/ice_forces/ice_field.c' line='227' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_characteristic_length'>
+      <parameter type-id='type-id-5' name='E' filepath='/work/main/lib/ice_forces/ice_field.c' line='227' column='1'/>
+      <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/ice_field.c' line='227' column='1'/>
+      <parameter type-id='type-id-5' name='nu' filepath='/work/main/lib/ice_forces/ice_field.c' line='227' column='1'/>
+      <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/ice_field.c' line='227' column='1'/>
+      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='227' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_destroy' mangled-name='ihi_ice_field_destroy' filepath='/work/main/lib/ice_forces/ice_field.c' line='260' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_destroy'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='260' column='1'/>
+    <function-decl name='ihi_ice_field_destroy' mangled-name='ihi_ice_field_destroy' filepath='/work/main/lib/ice_forces/ice_field.c' line='261' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_destroy'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='261' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_create' mangled-name='ihi_ice_field_create' filepath='/work/main/lib/ice_forces/ice_field.c' line='319' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_create'>
-      <parameter type-id='type-id-122' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='319' column='1'/>
-      <parameter type-id='type-id-125' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='319' column='1'/>
+    <function-decl name='ihi_ice_field_create' mangled-name='ihi_ice_field_create' filepath='/work/main/lib/ice_forces/ice_field.c' line='336' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_create'>
+      <parameter type-id='type-id-122' name='def' filepath='/work/main/lib/ice_forces/ice_field.c' line='336' column='1'/>
+      <parameter type-id='type-id-125' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='336' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_last_error' mangled-name='ihi_ice_field_last_error' filepath='/work/main/lib/ice_forces/ice_field.c' line='428' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_last_error'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='428' column='1'/>
+    <function-decl name='ihi_ice_field_last_error' mangled-name='ihi_ice_field_last_error' filepath='/work/main/lib/ice_forces/ice_field.c' line='450' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_last_error'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='450' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='436' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='436' column='1'/>
-      <parameter type-id='type-id-127' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='436' column='1'/>
+    <function-decl name='ihi_ice_field_get_stats' mangled-name='ihi_ice_field_get_stats' filepath='/work/main/lib/ice_forces/ice_field.c' line='458' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_stats'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='458' column='1'/>
+      <parameter type-id='type-id-127' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='458' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='541' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
-      <parameter type-id='type-id-26' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='541' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='541' column='1'/>
-      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='541' column='1'/>
-      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='542' column='1'/>
-      <parameter type-id='type-id-128' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='542' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='542' column='1'/>
+    <function-decl name='ihi_ice_field_query' mangled-name='ihi_ice_field_query' filepath='/work/main/lib/ice_forces/ice_field.c' line='563' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_query'>
+      <parameter type-id='type-id-26' name='cf' filepath='/work/main/lib/ice_forces/ice_field.c' line='563' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='563' column='1'/>
+      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='563' column='1'/>
+      <parameter type-id='type-id-7' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='564' column='1'/>
+      <parameter type-id='type-id-128' name='nodes' filepath='/work/main/lib/ice_forces/ice_field.c' line='564' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='564' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='802' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='802' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='802' column='1'/>
-      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='802' column='1'/>
-      <parameter type-id='type-id-29' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='803' column='1'/>
+    <function-decl name='ihi_ice_field_commit' mangled-name='ihi_ice_field_commit' filepath='/work/main/lib/ice_forces/ice_field.c' line='824' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_commit'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='824' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='824' column='1'/>
+      <parameter type-id='type-id-27' name='s' filepath='/work/main/lib/ice_forces/ice_field.c' line='824' column='1'/>
+      <parameter type-id='type-id-29' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='825' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_clear_hull' mangled-name='ihi_ice_field_clear_hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_clear_hull'>
-      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
-      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
-      <parameter type-id='type-id-27' name='pose' filepath='/work/main/lib/ice_forces/ice_field.c' line='905' column='1'/>
-      <parameter type-id='type-id-5' name='margin' filepath='/work/main/lib/ice_forces/ice_field.c' line='906' column='1'/>
-      <parameter type-id='type-id-124' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='906' column='1'/>
+    <function-decl name='ihi_ice_field_clear_hull' mangled-name='ihi_ice_field_clear_hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='927' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_clear_hull'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='927' column='1'/>
+      <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/ice_forces/ice_field.c' line='927' column='1'/>
+      <parameter type-id='type-id-27' name='pose' filepath='/work/main/lib/ice_forces/ice_field.c' line='927' column='1'/>
+      <parameter type-id='type-id-5' name='margin' filepath='/work/main/lib/ice_forces/ice_field.c' line='928' column='1'/>
+      <parameter type-id='type-id-124' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='928' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1'/>
-      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1'/>
-      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1'/>
-      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='934' column='1'/>
+    <function-decl name='ihi_ice_field_distance' mangled-name='ihi_ice_field_distance' filepath='/work/main/lib/ice_forces/ice_field.c' line='956' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_distance'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='956' column='1'/>
+      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/ice_forces/ice_field.c' line='956' column='1'/>
+      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/ice_forces/ice_field.c' line='956' column='1'/>
+      <parameter type-id='type-id-50' name='out' filepath='/work/main/lib/ice_forces/ice_field.c' line='956' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
-      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1'/>
-      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1'/>
-      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1'/>
-      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='983' column='1'/>
-      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='984' column='1'/>
-      <parameter type-id='type-id-50' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='984' column='1'/>
-      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='984' column='1'/>
-      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='984' column='1'/>
+    <function-decl name='ihi_ice_field_get_edges' mangled-name='ihi_ice_field_get_edges' filepath='/work/main/lib/ice_forces/ice_field.c' line='1005' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_get_edges'>
+      <parameter type-id='type-id-26' name='f' filepath='/work/main/lib/ice_forces/ice_field.c' line='1005' column='1'/>
+      <parameter type-id='type-id-5' name='x0' filepath='/work/main/lib/ice_forces/ice_field.c' line='1005' column='1'/>
+      <parameter type-id='type-id-5' name='y0' filepath='/work/main/lib/ice_forces/ice_field.c' line='1005' column='1'/>
+      <parameter type-id='type-id-5' name='x1' filepath='/work/main/lib/ice_forces/ice_field.c' line='1005' column='1'/>
+      <parameter type-id='type-id-5' name='y1' filepath='/work/main/lib/ice_forces/ice_field.c' line='1006' column='1'/>
+      <parameter type-id='type-id-50' name='xy' filepath='/work/main/lib/ice_forces/ice_field.c' line='1006' column='1'/>
+      <parameter type-id='type-id-4' name='capacity' filepath='/work/main/lib/ice_forces/ice_field.c' line='1006' column='1'/>
+      <parameter type-id='type-id-72' name='count' filepath='/work/main/lib/ice_forces/ice_field.c' line='1006' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__ice_evaluate' filepath='/work/main/lib/ice_forces/ice_internal.h' line='246' column='1' visibility='default' binding='global' size-in-bits='64'>
@@ -1467,32 +1478,105 @@
       <return type-id='type-id-5'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <class-decl name='ihi_ice_resistance' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='275' column='1' id='type-id-132'>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/ice_snapshot.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <function-decl name='ihi__channel_save' filepath='/work/main/lib/channel_geometry/channel.h' line='110' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-82'/>
+      <parameter type-id='type-id-132'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__channel_load' filepath='/work/main/lib/channel_geometry/channel.h' line='111' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-123'/>
+      <parameter type-id='type-id-82'/>
+      <parameter type-id='type-id-133'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__snap_save' filepath='/work/main/lib/core/snapshot.h' line='88' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-134'/>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-18'/>
+      <parameter type-id='type-id-135'/>
+      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-99'/>
+      <parameter type-id='type-id-23'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__snap_open' filepath='/work/main/lib/core/snapshot.h' line='99' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-18'/>
+      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-99'/>
+      <parameter type-id='type-id-23'/>
+      <parameter type-id='type-id-133'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__field_put' filepath='/work/main/lib/ice_forces/ice_internal.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-21'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__ice_field_fingerprint' filepath='/work/main/lib/ice_forces/ice_internal.h' line='334' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
+      <return type-id='type-id-99'/>
+    </function-decl>
+    <function-decl name='ihi__ice_field_new_identity' filepath='/work/main/lib/ice_forces/ice_internal.h' line='335' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-26'/>
+      <return type-id='type-id-99'/>
+    </function-decl>
+    <function-decl name='ihi__ice_field_create' filepath='/work/main/lib/ice_forces/ice_internal.h' line='337' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-122'/>
+      <parameter type-id='type-id-125'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ice_field_save' mangled-name='ihi_ice_field_save' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='75' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_save'>
+      <parameter type-id='type-id-26' name='field' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='75' column='1'/>
+      <parameter type-id='type-id-16' name='buffer' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='75' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='75' column='1'/>
+      <parameter type-id='type-id-135' name='size' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='76' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ice_field_restore' mangled-name='ihi_ice_field_restore' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='81' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_restore'>
+      <parameter type-id='type-id-21' name='f' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='81' column='1'/>
+      <parameter type-id='type-id-16' name='buffer' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='81' column='1'/>
+      <parameter type-id='type-id-18' name='size' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='81' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ice_field_clone' mangled-name='ihi_ice_field_clone' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='127' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ice_field_clone'>
+      <parameter type-id='type-id-26' name='field' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='127' column='1'/>
+      <parameter type-id='type-id-125' name='out' filepath='/work/main/lib/ice_forces/ice_snapshot.c' line='127' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-type size-in-bits='64' id='type-id-136'>
+      <parameter type-id='type-id-16'/>
+      <parameter type-id='type-id-132'/>
+      <return type-id='type-id-19'/>
+    </function-type>
+  </abi-instr>
+  <abi-instr address-size='64' path='/work/main/lib/ice_forces/regressions.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <class-decl name='ihi_ice_resistance' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='292' column='1' id='type-id-137'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='276' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='293' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='277' column='1'/>
+        <var-decl name='crushing' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='294' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='bending' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='278' column='1'/>
+        <var-decl name='bending' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='295' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='submersion' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='279' column='1'/>
+        <var-decl name='submersion' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='296' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='280' column='1'/>
+        <var-decl name='total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='297' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='c1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='281' column='1'/>
+        <var-decl name='c1' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='298' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='c2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='281' column='1'/>
+        <var-decl name='c2' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='298' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi_ice_resistance' type-id='type-id-132' filepath='/work/main/include/ihi/ice.h' line='282' column='1' id='type-id-133'/>
-    <pointer-type-def type-id='type-id-133' size-in-bits='64' id='type-id-134'/>
+    <typedef-decl name='ihi_ice_resistance' type-id='type-id-137' filepath='/work/main/include/ihi/ice.h' line='299' column='1' id='type-id-138'/>
+    <pointer-type-def type-id='type-id-138' size-in-bits='64' id='type-id-139'/>
     <function-decl name='ihi_lindqvist_resistance' mangled-name='ihi_lindqvist_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_lindqvist_resistance'>
       <parameter type-id='type-id-5' name='L' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
       <parameter type-id='type-id-5' name='B' filepath='/work/main/lib/ice_forces/regressions.c' line='67' column='1'/>
@@ -1507,7 +1591,7 @@
       <parameter type-id='type-id-5' name='rho_i' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
       <parameter type-id='type-id-5' name='rho_w' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
       <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
-      <parameter type-id='type-id-134' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
+      <parameter type-id='type-id-139' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='69' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_riska_resistance' mangled-name='ihi_riska_resistance' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_riska_resistance'>
@@ -1519,12 +1603,12 @@
       <parameter type-id='type-id-5' name='phi' filepath='/work/main/lib/ice_forces/regressions.c' line='104' column='1'/>
       <parameter type-id='type-id-5' name='h' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
       <parameter type-id='type-id-5' name='V' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
-      <parameter type-id='type-id-134' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
+      <parameter type-id='type-id-139' name='out' filepath='/work/main/lib/ice_forces/regressions.c' line='105' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <class-decl name='ihi__stepper' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='15' column='1' id='type-id-135'>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/rk4.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <class-decl name='ihi__stepper' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='15' column='1' id='type-id-140'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='name' type-id='type-id-23' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='16' column='1'/>
       </data-member>
@@ -1538,24 +1622,24 @@
         <var-decl name='evals' type-id='type-id-4' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='19' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='step' type-id='type-id-136' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='22' column='1'/>
+        <var-decl name='step' type-id='type-id-141' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='22' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__deriv_fn' type-id='type-id-137' filepath='/work/main/lib/integrators/integrator.h' line='13' column='1' id='type-id-138'/>
-    <typedef-decl name='ihi__stepper' type-id='type-id-135' filepath='/work/main/lib/integrators/integrator.h' line='24' column='1' id='type-id-139'/>
-    <qualified-type-def type-id='type-id-139' const='yes' id='type-id-140'/>
-    <pointer-type-def type-id='type-id-141' size-in-bits='64' id='type-id-137'/>
-    <pointer-type-def type-id='type-id-142' size-in-bits='64' id='type-id-136'/>
-    <var-decl name='ihi__stepper_rk4' type-id='type-id-140' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='26' column='1'/>
-    <function-type size-in-bits='64' id='type-id-141'>
+    <typedef-decl name='ihi__deriv_fn' type-id='type-id-142' filepath='/work/main/lib/integrators/integrator.h' line='13' column='1' id='type-id-143'/>
+    <typedef-decl name='ihi__stepper' type-id='type-id-140' filepath='/work/main/lib/integrators/integrator.h' line='24' column='1' id='type-id-144'/>
+    <qualified-type-def type-id='type-id-144' const='yes' id='type-id-145'/>
+    <pointer-type-def type-id='type-id-146' size-in-bits='64' id='type-id-142'/>
+    <pointer-type-def type-id='type-id-147' size-in-bits='64' id='type-id-141'/>
+    <var-decl name='ihi__stepper_rk4' type-id='type-id-145' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='26' column='1'/>
+    <function-type size-in-bits='64' id='type-id-146'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-6'/>
       <parameter type-id='type-id-50'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-type>
-    <function-type size-in-bits='64' id='type-id-142'>
-      <parameter type-id='type-id-138'/>
+    <function-type size-in-bits='64' id='type-id-147'>
+      <parameter type-id='type-id-143'/>
       <parameter type-id='type-id-16'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -1566,18 +1650,18 @@
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <var-decl name='ihi__stepper_semi_implicit_euler' type-id='type-id-140' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='27' column='1'/>
+  <abi-instr address-size='64' path='/work/main/lib/integrators/semi_implicit_euler.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <var-decl name='ihi__stepper_semi_implicit_euler' type-id='type-id-145' visibility='default' filepath='/work/main/lib/integrators/integrator.h' line='27' column='1'/>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/autopilot.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <function-decl name='fmod' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='168' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <class-decl name='ihi__los' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='17' column='1' id='type-id-143'>
+  <abi-instr address-size='64' path='/work/main/lib/manoeuvres/run.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <class-decl name='ihi__los' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='17' column='1' id='type-id-148'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='wx' type-id='type-id-6' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='18' column='1'/>
       </data-member>
@@ -1600,7 +1684,7 @@
         <var-decl name='done' type-id='type-id-4' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='21' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__pid' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='10' column='1' id='type-id-144'>
+    <class-decl name='ihi__pid' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='10' column='1' id='type-id-149'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='kp' type-id='type-id-5' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='11' column='1'/>
       </data-member>
@@ -1617,7 +1701,7 @@
         <var-decl name='limit' type-id='type-id-5' visibility='default' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='11' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_run_def' size-in-bits='1984' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='51' column='1' id='type-id-145'>
+    <class-decl name='ihi_run_def' size-in-bits='1984' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='51' column='1' id='type-id-150'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='52' column='1'/>
       </data-member>
@@ -1700,7 +1784,7 @@
         <var-decl name='steady_window' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='75' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='buffer' type-id='type-id-146' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='77' column='1'/>
+        <var-decl name='buffer' type-id='type-id-151' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='77' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1728'>
         <var-decl name='capacity' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='78' column='1'/>
@@ -1709,7 +1793,7 @@
         <var-decl name='stride' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='79' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='observer' type-id='type-id-147' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='80' column='1'/>
+        <var-decl name='observer' type-id='type-id-152' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='80' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
         <var-decl name='user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='81' column='1'/>
@@ -1718,7 +1802,7 @@
         <var-decl name='ice' type-id='type-id-21' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='82' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_run_result' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='85' column='1' id='type-id-148'>
+    <class-decl name='ihi_run_result' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='85' column='1' id='type-id-153'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='86' column='1'/>
       </data-member>
@@ -1804,18 +1888,18 @@
         <var-decl name='final_cross_track' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/manoeuvre.h' line='109' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__los' type-id='type-id-143' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='22' column='1' id='type-id-149'/>
-    <typedef-decl name='ihi__pid' type-id='type-id-144' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='12' column='1' id='type-id-150'/>
-    <typedef-decl name='ihi_observer_fn' type-id='type-id-151' filepath='/work/main/include/ihi/manoeuvre.h' line='49' column='1' id='type-id-147'/>
-    <typedef-decl name='ihi_run_def' type-id='type-id-145' filepath='/work/main/include/ihi/manoeuvre.h' line='83' column='1' id='type-id-152'/>
-    <typedef-decl name='ihi_run_result' type-id='type-id-148' filepath='/work/main/include/ihi/manoeuvre.h' line='110' column='1' id='type-id-153'/>
-    <qualified-type-def type-id='type-id-152' const='yes' id='type-id-154'/>
-    <pointer-type-def type-id='type-id-154' size-in-bits='64' id='type-id-155'/>
-    <pointer-type-def type-id='type-id-149' size-in-bits='64' id='type-id-156'/>
-    <pointer-type-def type-id='type-id-150' size-in-bits='64' id='type-id-157'/>
-    <pointer-type-def type-id='type-id-152' size-in-bits='64' id='type-id-158'/>
-    <pointer-type-def type-id='type-id-153' size-in-bits='64' id='type-id-159'/>
-    <pointer-type-def type-id='type-id-160' size-in-bits='64' id='type-id-151'/>
+    <typedef-decl name='ihi__los' type-id='type-id-148' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='22' column='1' id='type-id-154'/>
+    <typedef-decl name='ihi__pid' type-id='type-id-149' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='12' column='1' id='type-id-155'/>
+    <typedef-decl name='ihi_observer_fn' type-id='type-id-156' filepath='/work/main/include/ihi/manoeuvre.h' line='49' column='1' id='type-id-152'/>
+    <typedef-decl name='ihi_run_def' type-id='type-id-150' filepath='/work/main/include/ihi/manoeuvre.h' line='83' column='1' id='type-id-157'/>
+    <typedef-decl name='ihi_run_result' type-id='type-id-153' filepath='/work/main/include/ihi/manoeuvre.h' line='110' column='1' id='type-id-158'/>
+    <qualified-type-def type-id='type-id-157' const='yes' id='type-id-159'/>
+    <pointer-type-def type-id='type-id-159' size-in-bits='64' id='type-id-160'/>
+    <pointer-type-def type-id='type-id-154' size-in-bits='64' id='type-id-161'/>
+    <pointer-type-def type-id='type-id-155' size-in-bits='64' id='type-id-162'/>
+    <pointer-type-def type-id='type-id-157' size-in-bits='64' id='type-id-163'/>
+    <pointer-type-def type-id='type-id-158' size-in-bits='64' id='type-id-164'/>
+    <pointer-type-def type-id='type-id-165' size-in-bits='64' id='type-id-156'/>
     <function-decl name='ihi__downgrade' filepath='/work/main/lib/core/core.h' line='64' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-130'/>
       <return type-id='type-id-19'/>
@@ -1824,19 +1908,15 @@
       <parameter type-id='type-id-130'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__field_put' filepath='/work/main/lib/ice_forces/ice_internal.h' line='50' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-21'/>
-      <return type-id='type-id-19'/>
-    </function-decl>
     <function-decl name='ihi__pid_rudder' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='13' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-157'/>
+      <parameter type-id='type-id-162'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__los_heading' filepath='/work/main/lib/manoeuvres/manoeuvres.h' line='23' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-156'/>
+      <parameter type-id='type-id-161'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-50'/>
@@ -1847,49 +1927,59 @@
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi_run_def_init' mangled-name='ihi_run_def_init' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_init'>
-      <parameter type-id='type-id-158' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
+      <parameter type-id='type-id-163' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
       <parameter type-id='type-id-4' name='kind' filepath='/work/main/lib/manoeuvres/run.c' line='34' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_run_def_check' mangled-name='ihi_run_def_check' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_check'>
-      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
-      <parameter type-id='type-id-155' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
-      <parameter type-id='type-id-22' name='m' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
-      <parameter type-id='type-id-18' name='c' filepath='/work/main/lib/manoeuvres/run.c' line='82' column='1'/>
+    <function-decl name='ihi_run_def_check' mangled-name='ihi_run_def_check' filepath='/work/main/lib/manoeuvres/run.c' line='83' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_run_def_check'>
+      <parameter type-id='type-id-166' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='83' column='1'/>
+      <parameter type-id='type-id-160' name='d' filepath='/work/main/lib/manoeuvres/run.c' line='83' column='1'/>
+      <parameter type-id='type-id-22' name='m' filepath='/work/main/lib/manoeuvres/run.c' line='83' column='1'/>
+      <parameter type-id='type-id-18' name='c' filepath='/work/main/lib/manoeuvres/run.c' line='83' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_run' mangled-name='ihi_ship_run' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_run'>
-      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
-      <parameter type-id='type-id-155' name='def' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
-      <parameter type-id='type-id-159' name='res' filepath='/work/main/lib/manoeuvres/run.c' line='338' column='1'/>
+    <function-decl name='ihi_ship_run' mangled-name='ihi_ship_run' filepath='/work/main/lib/manoeuvres/run.c' line='340' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_run'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/manoeuvres/run.c' line='340' column='1'/>
+      <parameter type-id='type-id-160' name='def' filepath='/work/main/lib/manoeuvres/run.c' line='340' column='1'/>
+      <parameter type-id='type-id-164' name='res' filepath='/work/main/lib/manoeuvres/run.c' line='340' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_enter' filepath='/work/main/lib/motion_solver/ship_internal.h' line='66' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-162'/>
+    <function-decl name='ihi__ship_steer' filepath='/work/main/lib/motion_solver/ship_internal.h' line='79' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-167'/>
+      <parameter type-id='type-id-5'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__ship_steer_limit' filepath='/work/main/lib/motion_solver/ship_internal.h' line='80' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-166'/>
+      <return type-id='type-id-5'/>
+    </function-decl>
+    <function-decl name='ihi__ship_enter' filepath='/work/main/lib/motion_solver/ship_internal.h' line='89' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-167'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_leave' filepath='/work/main/lib/motion_solver/ship_internal.h' line='67' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-162'/>
+    <function-decl name='ihi__ship_leave' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-167'/>
       <parameter type-id='type-id-17'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ship_step' filepath='/work/main/lib/motion_solver/ship_internal.h' line='78' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-162'/>
+    <function-decl name='ihi__ship_step' filepath='/work/main/lib/motion_solver/ship_internal.h' line='103' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-167'/>
       <parameter type-id='type-id-21'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-160'>
-      <parameter type-id='type-id-161'/>
+    <function-type size-in-bits='64' id='type-id-165'>
+      <parameter type-id='type-id-166'/>
       <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-16'/>
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/fleet.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <qualified-type-def type-id='type-id-162' const='yes' id='type-id-163'/>
-    <pointer-type-def type-id='type-id-163' size-in-bits='64' id='type-id-164'/>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/fleet.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <pointer-type-def type-id='type-id-168' size-in-bits='64' id='type-id-169'/>
+    <qualified-type-def type-id='type-id-167' const='yes' id='type-id-170'/>
+    <pointer-type-def type-id='type-id-170' size-in-bits='64' id='type-id-171'/>
     <function-decl name='ihi__panel_cache_bind' filepath='/work/main/lib/ice_forces/ice_internal.h' line='221' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-28'/>
       <parameter type-id='type-id-26'/>
@@ -1907,142 +1997,174 @@
       <parameter type-id='type-id-21'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_fleet_step' mangled-name='ihi_fleet_step' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_fleet_step'>
-      <parameter type-id='type-id-164' name='ships' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1'/>
-      <parameter type-id='type-id-4' name='count' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1'/>
-      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/fleet.c' line='68' column='1'/>
+    <function-decl name='ihi_fleet_step' mangled-name='ihi_fleet_step' filepath='/work/main/lib/motion_solver/fleet.c' line='69' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_fleet_step'>
+      <parameter type-id='type-id-171' name='ships' filepath='/work/main/lib/motion_solver/fleet.c' line='69' column='1'/>
+      <parameter type-id='type-id-4' name='count' filepath='/work/main/lib/motion_solver/fleet.c' line='69' column='1'/>
+      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/fleet.c' line='69' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/fleet.c' line='69' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_settle' filepath='/work/main/lib/motion_solver/ship_internal.h' line='112' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-162'/>
+    <function-decl name='ihi__ship_settle' filepath='/work/main/lib/motion_solver/ship_internal.h' line='137' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-167'/>
       <parameter type-id='type-id-26'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ship_check_dt' filepath='/work/main/lib/motion_solver/ship_internal.h' line='116' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-162'/>
+    <function-decl name='ihi__ship_check_dt' filepath='/work/main/lib/motion_solver/ship_internal.h' line='141' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-167'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_advance' filepath='/work/main/lib/motion_solver/ship_internal.h' line='117' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-162'/>
+    <function-decl name='ihi__ship_advance' filepath='/work/main/lib/motion_solver/ship_internal.h' line='142' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-167'/>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-146'/>
+      <parameter type-id='type-id-151'/>
+      <parameter type-id='type-id-169'/>
       <return type-id='type-id-4'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <array-type-def dimensions='1' type-id='type-id-165' size-in-bits='17408' id='type-id-166'>
-      <subrange length='16' type-id='type-id-35' id='type-id-167'/>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <array-type-def dimensions='1' type-id='type-id-172' size-in-bits='17408' id='type-id-173'>
+      <subrange length='16' type-id='type-id-35' id='type-id-174'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-31' size-in-bits='4096' id='type-id-168'>
-      <subrange length='512' type-id='type-id-35' id='type-id-169'/>
+    <array-type-def dimensions='1' type-id='type-id-31' size-in-bits='4096' id='type-id-175'>
+      <subrange length='512' type-id='type-id-35' id='type-id-176'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='256' id='type-id-170'>
-      <subrange length='4' type-id='type-id-35' id='type-id-171'/>
+    <array-type-def dimensions='2' type-id='type-id-5' size-in-bits='1024' id='type-id-177'>
+      <subrange length='4' type-id='type-id-35' id='type-id-178'/>
+      <subrange length='4' type-id='type-id-35' id='type-id-178'/>
     </array-type-def>
-    <array-type-def dimensions='2' type-id='type-id-5' size-in-bits='1024' id='type-id-172'>
-      <subrange length='4' type-id='type-id-35' id='type-id-171'/>
-      <subrange length='4' type-id='type-id-35' id='type-id-171'/>
+    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='384' id='type-id-179'>
+      <subrange length='6' type-id='type-id-35' id='type-id-180'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='384' id='type-id-173'>
-      <subrange length='6' type-id='type-id-35' id='type-id-174'/>
+    <array-type-def dimensions='1' type-id='type-id-181' size-in-bits='13568' id='type-id-182'>
+      <subrange length='4' type-id='type-id-35' id='type-id-178'/>
+    </array-type-def>
+    <array-type-def dimensions='1' type-id='type-id-183' size-in-bits='3840' id='type-id-184'>
+      <subrange length='4' type-id='type-id-35' id='type-id-178'/>
+    </array-type-def>
+    <array-type-def dimensions='1' type-id='type-id-4' size-in-bits='128' id='type-id-185'>
+      <subrange length='4' type-id='type-id-35' id='type-id-178'/>
     </array-type-def>
     <type-decl name='long int' size-in-bits='64' id='type-id-109'/>
-    <type-decl name='short int' size-in-bits='16' id='type-id-175'/>
-    <class-decl name='ihi__box' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='83' column='1' id='type-id-176'>
+    <type-decl name='short int' size-in-bits='16' id='type-id-186'/>
+    <class-decl name='ihi__az_act' size-in-bits='512' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='25' column='1' id='type-id-187'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='ux' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='uy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
+        <var-decl name='angle' type-id='type-id-188' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='hl' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='hw' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1'/>
+        <var-decl name='rps' type-id='type-id-188' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__channel' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='26' column='1' id='type-id-177'>
+    <class-decl name='ihi__az_out' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/azimuth.h' line='16' column='1' id='type-id-189'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='27' column='1'/>
+        <var-decl name='n' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/azimuth.h' line='17' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='64'>
+        <var-decl name='j' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/azimuth.h' line='17' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='28' column='1'/>
+        <var-decl name='thrust' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/azimuth.h' line='17' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='inv_c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='28' column='1'/>
+        <var-decl name='power' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/azimuth.h' line='17' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='W' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='28' column='1'/>
+        <var-decl name='force' type-id='type-id-9' visibility='default' filepath='/work/main/lib/propulsion/azimuth.h' line='18' column='1'/>
+      </data-member>
+    </class-decl>
+    <class-decl name='ihi__box' size-in-bits='384' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='84' column='1' id='type-id-190'>
+      <data-member access='public' layout-offset-in-bits='0'>
+        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='64'>
+        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='128'>
+        <var-decl name='ux' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='192'>
+        <var-decl name='uy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='256'>
+        <var-decl name='hl' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
-        <var-decl name='q' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='28' column='1'/>
+        <var-decl name='hw' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1'/>
+      </data-member>
+    </class-decl>
+    <class-decl name='ihi__channel' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='27' column='1' id='type-id-191'>
+      <data-member access='public' layout-offset-in-bits='0'>
+        <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='28' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='128'>
+        <var-decl name='c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='29' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='192'>
+        <var-decl name='inv_c' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='29' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='256'>
+        <var-decl name='W' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='29' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='320'>
+        <var-decl name='q' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='29' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='384'>
-        <var-decl name='halfplane' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='29' column='1'/>
+        <var-decl name='halfplane' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='30' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='ex' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='30' column='1'/>
+        <var-decl name='ex' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='512'>
-        <var-decl name='ey' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='30' column='1'/>
+        <var-decl name='ey' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
-        <var-decl name='enx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='30' column='1'/>
+        <var-decl name='enx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='eny' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='30' column='1'/>
+        <var-decl name='eny' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='704'>
-        <var-decl name='slots' type-id='type-id-178' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='31' column='1'/>
+        <var-decl name='slots' type-id='type-id-192' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='32' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='768'>
-        <var-decl name='cap' type-id='type-id-3' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='32' column='1'/>
+        <var-decl name='cap' type-id='type-id-3' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='33' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='800'>
-        <var-decl name='used' type-id='type-id-3' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='32' column='1'/>
+        <var-decl name='used' type-id='type-id-3' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='33' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='stored' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='33' column='1'/>
+        <var-decl name='stored' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='34' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='864'>
-        <var-decl name='collapsed' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='33' column='1'/>
+        <var-decl name='collapsed' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='34' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='896'>
-        <var-decl name='bytes' type-id='type-id-101' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='34' column='1'/>
+        <var-decl name='bytes' type-id='type-id-101' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='35' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='960'>
-        <var-decl name='pool' type-id='type-id-179' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='35' column='1'/>
+        <var-decl name='pool' type-id='type-id-193' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='36' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='pool_n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='36' column='1'/>
+        <var-decl name='pool_n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='37' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1056'>
-        <var-decl name='pool_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='36' column='1'/>
+        <var-decl name='pool_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='37' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__disc' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='80' column='1' id='type-id-180'>
+    <class-decl name='ihi__disc' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1' id='type-id-194'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
+        <var-decl name='cx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='82' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
+        <var-decl name='cy' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='82' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='81' column='1'/>
+        <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='82' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__handle' size-in-bits='64' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='50' column='1' id='type-id-181'/>
-    <class-decl name='ihi__node_tmp' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1' id='type-id-182'>
+    <class-decl name='ihi__handle' size-in-bits='64' is-struct='yes' visibility='default' filepath='/work/main/lib/core/core.h' line='50' column='1' id='type-id-195'/>
+    <class-decl name='ihi__node_tmp' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='61' column='1' id='type-id-196'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='px' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='62' column='1'/>
       </data-member>
@@ -2187,7 +2309,7 @@
         <var-decl name='nin' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='192' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2304'>
-        <var-decl name='skip' type-id='type-id-183' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='193' column='1'/>
+        <var-decl name='skip' type-id='type-id-197' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='193' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2368'>
         <var-decl name='sj' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='194' column='1'/>
@@ -2229,99 +2351,58 @@
         <var-decl name='memo_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='210' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3136'>
-        <var-decl name='memo_pose' type-id='type-id-173' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='211' column='1'/>
+        <var-decl name='memo_pose' type-id='type-id-179' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='211' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='3520'>
-        <var-decl name='memo' type-id='type-id-184' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='212' column='1'/>
+        <var-decl name='memo' type-id='type-id-198' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='212' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__prop' size-in-bits='3392' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='20' column='1' id='type-id-185'>
+    <class-decl name='ihi__rps_memo' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='18' column='1' id='type-id-199'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='d' type-id='type-id-186' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='21' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2240'>
-        <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='22' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2304'>
-        <var-decl name='nu' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='22' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2368'>
-        <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='22' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='w0' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='23' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2496'>
-        <var-decl name='t' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='23' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2560'>
-        <var-decl name='eta_r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='23' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2624'>
-        <var-decl name='kt0' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='24' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2688'>
-        <var-decl name='kq0' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='24' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2752'>
-        <var-decl name='ktc' type-id='type-id-170' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='3008'>
-        <var-decl name='kqc' type-id='type-id-170' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='3264'>
-        <var-decl name='j0t' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='3328'>
-        <var-decl name='j0q' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
-      </data-member>
-    </class-decl>
-    <class-decl name='ihi__rps_memo' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='17' column='1' id='type-id-187'>
-      <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='18' column='1'/>
+        <var-decl name='ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='19' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='mode' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='18' column='1'/>
+        <var-decl name='mode' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='19' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='va' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='19' column='1'/>
+        <var-decl name='va' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='value' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='19' column='1'/>
+        <var-decl name='value' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='n' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='19' column='1'/>
+        <var-decl name='n' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__shape' size-in-bits='704' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='98' column='1' id='type-id-188'>
+    <class-decl name='ihi__shape' size-in-bits='704' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='98' column='1' id='type-id-200'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='is_box' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='99' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='disc' type-id='type-id-189' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='100' column='1'/>
+        <var-decl name='disc' type-id='type-id-201' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='100' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='box' type-id='type-id-190' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='101' column='1'/>
+        <var-decl name='box' type-id='type-id-202' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='101' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
         <var-decl name='r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='102' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__tile' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='20' column='1' id='type-id-191'>
+    <class-decl name='ihi__tile' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='21' column='1' id='type-id-203'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='21' column='1'/>
+        <var-decl name='ti' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='22' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='32'>
-        <var-decl name='tj' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='21' column='1'/>
+        <var-decl name='tj' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='22' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='state' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='22' column='1'/>
+        <var-decl name='state' type-id='type-id-4' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='23' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='v' type-id='type-id-192' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='23' column='1'/>
+        <var-decl name='v' type-id='type-id-204' visibility='default' filepath='/work/main/lib/channel_geometry/channel.h' line='24' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__zone' size-in-bits='832' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='88' column='1' id='type-id-193'>
+    <class-decl name='ihi__zone' size-in-bits='832' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='88' column='1' id='type-id-205'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='first' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='89' column='1'/>
       </data-member>
@@ -2365,108 +2446,187 @@
         <var-decl name='failing' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='94' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_forces' size-in-bits='3456' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='190' column='1' id='type-id-194'>
+    <class-decl name='ihi_azimuth_def' size-in-bits='960' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='162' column='1' id='type-id-206'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='191' column='1'/>
+        <var-decl name='x' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='163' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='hull' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='192' column='1'/>
+        <var-decl name='y' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='163' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='128'>
+        <var-decl name='kind' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='164' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='160'>
+        <var-decl name='blades' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='165' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='192'>
+        <var-decl name='diameter' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='resistance' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='193' column='1'/>
+        <var-decl name='pitch_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='167' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='320'>
+        <var-decl name='area_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='168' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='384'>
+        <var-decl name='wake' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='169' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='448'>
-        <var-decl name='propeller' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='194' column='1'/>
+        <var-decl name='thrust_deduction' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='170' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='512'>
+        <var-decl name='max_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='171' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='576'>
+        <var-decl name='rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='172' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='640'>
-        <var-decl name='rudder' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='195' column='1'/>
+        <var-decl name='max_rps' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='173' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='704'>
+        <var-decl name='rps_rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='174' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='768'>
+        <var-decl name='housing_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='175' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='832'>
-        <var-decl name='external' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='196' column='1'/>
+        <var-decl name='housing_lift_slope' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='176' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='1024'>
-        <var-decl name='ice' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='197' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1216'>
-        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='198' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1408'>
-        <var-decl name='accel' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='199' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1600'>
-        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='200' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='drift' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='201' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1728'>
-        <var-decl name='advance_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='202' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1792'>
-        <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='203' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='kq' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='203' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1920'>
-        <var-decl name='rps' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='204' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='wake' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='205' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2048'>
-        <var-decl name='thrust' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='206' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2112'>
-        <var-decl name='torque' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='207' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2176'>
-        <var-decl name='resistance_total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='208' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2240'>
-        <var-decl name='effective_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='209' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2304'>
-        <var-decl name='delivered_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='210' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2368'>
-        <var-decl name='shaft_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='211' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='shaft_power_eq6' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='212' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2496'>
-        <var-decl name='rudder_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='213' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2560'>
-        <var-decl name='rudder_inflow_u' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='214' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2624'>
-        <var-decl name='rudder_inflow_v' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='214' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2688'>
-        <var-decl name='rudder_attack_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='215' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2752'>
-        <var-decl name='rudder_normal_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='216' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='2816'>
-        <var-decl name='ice_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='217' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='3008'>
-        <var-decl name='ice_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='218' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='3200'>
-        <var-decl name='ice_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='219' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='3392'>
-        <var-decl name='ice_contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='220' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='3424'>
-        <var-decl name='ice_failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='221' column='1'/>
+      <data-member access='public' layout-offset-in-bits='896'>
+        <var-decl name='housing_drag' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='177' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field' size-in-bits='27456' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='105' column='1' id='type-id-195'>
+    <class-decl name='ihi_azimuth_state' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='306' column='1' id='type-id-207'>
+      <data-member access='public' layout-offset-in-bits='0'>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='307' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='64'>
+        <var-decl name='angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='308' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='128'>
+        <var-decl name='rps' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='309' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='192'>
+        <var-decl name='thrust' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='310' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='256'>
+        <var-decl name='power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='311' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='320'>
+        <var-decl name='force' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='312' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='512'>
+        <var-decl name='advance_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='313' column='1'/>
+      </data-member>
+    </class-decl>
+    <class-decl name='ihi_forces' size-in-bits='3712' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='218' column='1' id='type-id-208'>
+      <data-member access='public' layout-offset-in-bits='0'>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='219' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='64'>
+        <var-decl name='hull' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='220' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='256'>
+        <var-decl name='resistance' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='221' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='448'>
+        <var-decl name='propeller' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='222' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='640'>
+        <var-decl name='rudder' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='223' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='832'>
+        <var-decl name='external' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='224' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1024'>
+        <var-decl name='ice' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='225' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1216'>
+        <var-decl name='total' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='226' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1408'>
+        <var-decl name='accel' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='227' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1600'>
+        <var-decl name='speed' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='228' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1664'>
+        <var-decl name='drift' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='229' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1728'>
+        <var-decl name='advance_ratio' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='230' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1792'>
+        <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='231' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1856'>
+        <var-decl name='kq' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='231' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1920'>
+        <var-decl name='rps' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='232' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1984'>
+        <var-decl name='wake' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='233' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2048'>
+        <var-decl name='thrust' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='234' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2112'>
+        <var-decl name='torque' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='235' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2176'>
+        <var-decl name='resistance_total' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='236' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2240'>
+        <var-decl name='effective_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='237' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2304'>
+        <var-decl name='delivered_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='238' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2368'>
+        <var-decl name='shaft_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='239' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2432'>
+        <var-decl name='shaft_power_eq6' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='240' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2496'>
+        <var-decl name='rudder_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='241' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2560'>
+        <var-decl name='rudder_inflow_u' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='242' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2624'>
+        <var-decl name='rudder_inflow_v' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='242' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2688'>
+        <var-decl name='rudder_attack_angle' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='243' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2752'>
+        <var-decl name='rudder_normal_force' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='244' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2816'>
+        <var-decl name='ice_breaking' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='245' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3008'>
+        <var-decl name='ice_buoyancy' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='246' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3200'>
+        <var-decl name='ice_clearing' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='247' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3392'>
+        <var-decl name='ice_contact_nodes' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='248' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3424'>
+        <var-decl name='ice_failing_zones' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='249' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3456'>
+        <var-decl name='azimuth' type-id='type-id-9' visibility='default' filepath='/work/main/include/ihi/ship.h' line='250' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3648'>
+        <var-decl name='azimuth_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='251' column='1'/>
+      </data-member>
+    </class-decl>
+    <class-decl name='ihi_ice_field' size-in-bits='27456' is-struct='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='105' column='1' id='type-id-209'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='106' column='1'/>
       </data-member>
@@ -2507,25 +2667,25 @@
         <var-decl name='version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='118' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5376'>
-        <var-decl name='log' type-id='type-id-166' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='122' column='1'/>
+        <var-decl name='log' type-id='type-id-173' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='122' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22784'>
-        <var-decl name='h' type-id='type-id-196' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='123' column='1'/>
+        <var-decl name='h' type-id='type-id-210' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='123' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22912'>
-        <var-decl name='tmp' type-id='type-id-197' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='126' column='1'/>
+        <var-decl name='tmp' type-id='type-id-211' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='126' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='22976'>
-        <var-decl name='flag' type-id='type-id-183' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='127' column='1'/>
+        <var-decl name='flag' type-id='type-id-197' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='127' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23040'>
         <var-decl name='clist' type-id='type-id-72' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='128' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23104'>
-        <var-decl name='zones' type-id='type-id-198' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='129' column='1'/>
+        <var-decl name='zones' type-id='type-id-212' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='129' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23168'>
-        <var-decl name='shapes' type-id='type-id-199' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='130' column='1'/>
+        <var-decl name='shapes' type-id='type-id-213' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='130' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23232'>
         <var-decl name='nshapes' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='131' column='1'/>
@@ -2537,10 +2697,10 @@
         <var-decl name='scratch_cap' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='132' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='23328'>
-        <var-decl name='err' type-id='type-id-168' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='133' column='1'/>
+        <var-decl name='err' type-id='type-id-175' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='133' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_field_def' size-in-bits='3584' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='87' column='1' id='type-id-200'>
+    <class-decl name='ihi_ice_field_def' size-in-bits='3584' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='87' column='1' id='type-id-214'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='88' column='1'/>
       </data-member>
@@ -2599,10 +2759,10 @@
         <var-decl name='channel_width' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='103' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1280'>
-        <var-decl name='thickness_fn' type-id='type-id-201' visibility='default' filepath='/work/main/include/ihi/ice.h' line='104' column='1'/>
+        <var-decl name='thickness_fn' type-id='type-id-215' visibility='default' filepath='/work/main/include/ihi/ice.h' line='104' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1344'>
-        <var-decl name='strength_fn' type-id='type-id-201' visibility='default' filepath='/work/main/include/ihi/ice.h' line='105' column='1'/>
+        <var-decl name='strength_fn' type-id='type-id-215' visibility='default' filepath='/work/main/include/ihi/ice.h' line='105' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1408'>
         <var-decl name='variation_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ice.h' line='106' column='1'/>
@@ -2635,10 +2795,10 @@
         <var-decl name='cell_size' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='113' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1984'>
-        <var-decl name='params' type-id='type-id-202' visibility='default' filepath='/work/main/include/ihi/ice.h' line='114' column='1'/>
+        <var-decl name='params' type-id='type-id-216' visibility='default' filepath='/work/main/include/ihi/ice.h' line='114' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_forces' size-in-bits='1280' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='133' column='1' id='type-id-203'>
+    <class-decl name='ihi_ice_forces' size-in-bits='1280' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='133' column='1' id='type-id-217'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='134' column='1'/>
       </data-member>
@@ -2682,7 +2842,7 @@
         <var-decl name='cells_visited' type-id='type-id-101' visibility='default' filepath='/work/main/include/ihi/ice.h' line='147' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_params' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='47' column='1' id='type-id-204'>
+    <class-decl name='ihi_ice_params' size-in-bits='1600' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='47' column='1' id='type-id-218'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='bending_coefficient' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='48' column='1'/>
       </data-member>
@@ -2759,7 +2919,7 @@
         <var-decl name='crushing_eccentricity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='72' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_rudder_def' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='111' column='1' id='type-id-205'>
+    <class-decl name='ihi_rudder_def' size-in-bits='1088' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='111' column='1' id='type-id-219'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='112' column='1'/>
       </data-member>
@@ -2812,161 +2972,185 @@
         <var-decl name='rate' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='127' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship' size-in-bits='33728' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='22' column='1' id='type-id-206'>
+    <class-decl name='ihi_ship' size-in-bits='52608' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1' id='type-id-220'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='h' type-id='type-id-196' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='23' column='1'/>
+        <var-decl name='h' type-id='type-id-210' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='24' column='1'/>
+        <var-decl name='alloc' type-id='type-id-46' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='31' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='hull' type-id='type-id-25' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='25' column='1'/>
+        <var-decl name='hull' type-id='type-id-25' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='32' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='def' type-id='type-id-207' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='26' column='1'/>
+        <var-decl name='def' type-id='type-id-221' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='33' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7040'>
-        <var-decl name='tables' type-id='type-id-50' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='27' column='1'/>
+      <data-member access='public' layout-offset-in-bits='10880'>
+        <var-decl name='tables' type-id='type-id-50' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='34' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7104'>
-        <var-decl name='tables_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='28' column='1'/>
+      <data-member access='public' layout-offset-in-bits='10944'>
+        <var-decl name='tables_bytes' type-id='type-id-18' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='35' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7168'>
-        <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11008'>
+        <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7232'>
-        <var-decl name='d' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11072'>
+        <var-decl name='d' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7296'>
-        <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11136'>
+        <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7360'>
-        <var-decl name='m' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11200'>
+        <var-decl name='m' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7424'>
-        <var-decl name='xg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11264'>
+        <var-decl name='xg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7488'>
-        <var-decl name='izg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11328'>
+        <var-decl name='izg' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7552'>
-        <var-decl name='mx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11392'>
+        <var-decl name='mx' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7616'>
-        <var-decl name='my' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11456'>
+        <var-decl name='my' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7680'>
-        <var-decl name='jz' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='29' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11520'>
+        <var-decl name='jz' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7744'>
-        <var-decl name='u_floor' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11584'>
+        <var-decl name='u_floor' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='37' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7808'>
-        <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11648'>
+        <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='37' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7872'>
-        <var-decl name='f_alpha' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='30' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11712'>
+        <var-decl name='f_alpha' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='37' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='7936'>
-        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='31' column='1'/>
+      <data-member access='public' layout-offset-in-bits='11776'>
+        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='38' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='9536'>
-        <var-decl name='hin' type-id='type-id-208' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='32' column='1'/>
+      <data-member access='public' layout-offset-in-bits='13376'>
+        <var-decl name='hin' type-id='type-id-222' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='39' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='16320'>
-        <var-decl name='prop' type-id='type-id-209' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='33' column='1'/>
+      <data-member access='public' layout-offset-in-bits='20160'>
+        <var-decl name='prop' type-id='type-id-181' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='40' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='19712'>
-        <var-decl name='stepper' type-id='type-id-210' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='34' column='1'/>
+      <data-member access='public' layout-offset-in-bits='23552'>
+        <var-decl name='stepper' type-id='type-id-223' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='41' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='19776'>
-        <var-decl name='st' type-id='type-id-211' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='35' column='1'/>
+      <data-member access='public' layout-offset-in-bits='23616'>
+        <var-decl name='st' type-id='type-id-224' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='42' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20416'>
-        <var-decl name='rudder_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='36' column='1'/>
+      <data-member access='public' layout-offset-in-bits='24256'>
+        <var-decl name='rudder_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='43' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20480'>
-        <var-decl name='prop_mode' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='37' column='1'/>
+      <data-member access='public' layout-offset-in-bits='24320'>
+        <var-decl name='prop_mode' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='44' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20544'>
-        <var-decl name='prop_value' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='38' column='1'/>
+      <data-member access='public' layout-offset-in-bits='24384'>
+        <var-decl name='prop_value' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='45' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20608'>
-        <var-decl name='pitch_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='39' column='1'/>
+      <data-member access='public' layout-offset-in-bits='24448'>
+        <var-decl name='pitch_order' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='46' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20672'>
-        <var-decl name='ext' type-id='type-id-9' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='40' column='1'/>
+      <data-member access='public' layout-offset-in-bits='24512'>
+        <var-decl name='ext' type-id='type-id-9' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='47' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='20864'>
-        <var-decl name='cache' type-id='type-id-212' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='41' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='25664'>
-        <var-decl name='rps_memo' type-id='type-id-213' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='43' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='25920'>
-        <var-decl name='last' type-id='type-id-214' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='47' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='29376'>
-        <var-decl name='last_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='48' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='29440'>
-        <var-decl name='last_ice' type-id='type-id-26' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='49' column='1'/>
+      <data-member access='public' layout-offset-in-bits='24704'>
+        <var-decl name='cache' type-id='type-id-225' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='48' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='29504'>
-        <var-decl name='last_uid' type-id='type-id-99' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='50' column='1'/>
+        <var-decl name='rps_memo' type-id='type-id-226' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='50' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='29568'>
-        <var-decl name='last_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='51' column='1'/>
+      <data-member access='public' layout-offset-in-bits='29760'>
+        <var-decl name='last' type-id='type-id-227' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='54' column='1'/>
       </data-member>
-      <data-member access='public' layout-offset-in-bits='29600'>
-        <var-decl name='err' type-id='type-id-168' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='52' column='1'/>
+      <data-member access='public' layout-offset-in-bits='33472'>
+        <var-decl name='last_ok' type-id='type-id-4' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='55' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='33536'>
+        <var-decl name='az_prop' type-id='type-id-182' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='58' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='47104'>
+        <var-decl name='az' type-id='type-id-168' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='59' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='47616'>
+        <var-decl name='az_order' type-id='type-id-188' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='60' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='47872'>
+        <var-decl name='az_value' type-id='type-id-188' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='60' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='48128'>
+        <var-decl name='az_mode' type-id='type-id-185' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='61' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='48256'>
+        <var-decl name='az_stage' type-id='type-id-228' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='62' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='48320'>
+        <var-decl name='last_ice' type-id='type-id-26' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='63' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='48384'>
+        <var-decl name='last_uid' type-id='type-id-99' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='64' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='48448'>
+        <var-decl name='last_version' type-id='type-id-3' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='65' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='48480'>
+        <var-decl name='err' type-id='type-id-175' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='66' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ship_def' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='165' column='1' id='type-id-215'>
+    <class-decl name='ihi_ship_def' size-in-bits='10624' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='191' column='1' id='type-id-229'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='166' column='1'/>
+        <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ship.h' line='192' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/ship.h' line='167' column='1'/>
+        <var-decl name='allocator' type-id='type-id-46' visibility='default' filepath='/work/main/include/ihi/ship.h' line='193' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='hull' type-id='type-id-20' visibility='default' filepath='/work/main/include/ihi/ship.h' line='168' column='1'/>
+        <var-decl name='hull' type-id='type-id-20' visibility='default' filepath='/work/main/include/ihi/ship.h' line='194' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/include/ihi/ship.h' line='169' column='1'/>
+        <var-decl name='hydro' type-id='type-id-75' visibility='default' filepath='/work/main/include/ihi/ship.h' line='195' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1856'>
-        <var-decl name='resistance' type-id='type-id-216' visibility='default' filepath='/work/main/include/ihi/ship.h' line='170' column='1'/>
+        <var-decl name='resistance' type-id='type-id-230' visibility='default' filepath='/work/main/include/ihi/ship.h' line='196' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='2432'>
-        <var-decl name='propeller' type-id='type-id-186' visibility='default' filepath='/work/main/include/ihi/ship.h' line='171' column='1'/>
+        <var-decl name='propeller' type-id='type-id-231' visibility='default' filepath='/work/main/include/ihi/ship.h' line='197' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='4672'>
-        <var-decl name='rudder' type-id='type-id-217' visibility='default' filepath='/work/main/include/ihi/ship.h' line='172' column='1'/>
+        <var-decl name='rudder' type-id='type-id-232' visibility='default' filepath='/work/main/include/ihi/ship.h' line='198' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5760'>
-        <var-decl name='integrator' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='173' column='1'/>
+        <var-decl name='integrator' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='199' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5824'>
-        <var-decl name='low_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='174' column='1'/>
+        <var-decl name='low_speed_floor' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='200' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5888'>
-        <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='175' column='1'/>
+        <var-decl name='max_dt' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='201' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='5952'>
-        <var-decl name='initial' type-id='type-id-211' visibility='default' filepath='/work/main/include/ihi/ship.h' line='176' column='1'/>
+        <var-decl name='initial' type-id='type-id-224' visibility='default' filepath='/work/main/include/ihi/ship.h' line='202' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6592'>
-        <var-decl name='external_force' type-id='type-id-218' visibility='default' filepath='/work/main/include/ihi/ship.h' line='177' column='1'/>
+        <var-decl name='external_force' type-id='type-id-233' visibility='default' filepath='/work/main/include/ihi/ship.h' line='203' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6656'>
-        <var-decl name='external_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ship.h' line='178' column='1'/>
+        <var-decl name='external_user_data' type-id='type-id-16' visibility='default' filepath='/work/main/include/ihi/ship.h' line='204' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='6720'>
-        <var-decl name='ice_coupling' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='179' column='1'/>
+        <var-decl name='ice_coupling' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='205' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='6752'>
+        <var-decl name='azimuth_count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='206' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='6784'>
+        <var-decl name='azimuth' type-id='type-id-184' visibility='default' filepath='/work/main/include/ihi/ship.h' line='207' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_state' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='131' column='1' id='type-id-219'>
+    <class-decl name='ihi_state' size-in-bits='640' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='131' column='1' id='type-id-234'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='t' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='132' column='1'/>
       </data-member>
@@ -2998,72 +3182,78 @@
         <var-decl name='pitch' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='138' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='__anonymous_struct__' size-in-bits='1088' is-struct='yes' is-anonymous='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='119' column='1' id='type-id-165'>
+    <class-decl name='__anonymous_struct__' size-in-bits='1088' is-struct='yes' is-anonymous='yes' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='119' column='1' id='type-id-172'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='n' type-id='type-id-4' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='120' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='box' type-id='type-id-172' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='121' column='1'/>
+        <var-decl name='box' type-id='type-id-177' visibility='default' filepath='/work/main/lib/ice_forces/ice_internal.h' line='121' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='__int16_t' type-id='type-id-175' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='39' column='1' id='type-id-220'/>
-    <typedef-decl name='__int64_t' type-id='type-id-109' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='44' column='1' id='type-id-221'/>
-    <typedef-decl name='__uint64_t' type-id='type-id-35' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='45' column='1' id='type-id-222'/>
-    <typedef-decl name='__uint8_t' type-id='type-id-223' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='38' column='1' id='type-id-224'/>
-    <typedef-decl name='ihi__box' type-id='type-id-176' filepath='/work/main/lib/channel_geometry/channel.h' line='85' column='1' id='type-id-190'/>
-    <typedef-decl name='ihi__channel' type-id='type-id-177' filepath='/work/main/lib/channel_geometry/channel.h' line='37' column='1' id='type-id-116'/>
-    <typedef-decl name='ihi__disc' type-id='type-id-180' filepath='/work/main/lib/channel_geometry/channel.h' line='82' column='1' id='type-id-189'/>
-    <typedef-decl name='ihi__handle' type-id='type-id-181' filepath='/work/main/lib/core/core.h' line='53' column='1' id='type-id-196'/>
-    <typedef-decl name='ihi__node_tmp' type-id='type-id-182' filepath='/work/main/lib/ice_forces/ice_internal.h' line='65' column='1' id='type-id-225'/>
-    <typedef-decl name='ihi__panel_cache' type-id='type-id-80' filepath='/work/main/lib/ice_forces/ice_internal.h' line='213' column='1' id='type-id-212'/>
-    <typedef-decl name='ihi__prop' type-id='type-id-185' filepath='/work/main/lib/propulsion/propulsion.h' line='28' column='1' id='type-id-209'/>
-    <typedef-decl name='ihi__rps_memo' type-id='type-id-187' filepath='/work/main/lib/motion_solver/ship_internal.h' line='20' column='1' id='type-id-213'/>
-    <typedef-decl name='ihi__shape' type-id='type-id-188' filepath='/work/main/lib/ice_forces/ice_internal.h' line='103' column='1' id='type-id-226'/>
-    <typedef-decl name='ihi__tile' type-id='type-id-191' filepath='/work/main/lib/channel_geometry/channel.h' line='24' column='1' id='type-id-118'/>
-    <typedef-decl name='ihi__zone' type-id='type-id-193' filepath='/work/main/lib/ice_forces/ice_internal.h' line='95' column='1' id='type-id-227'/>
-    <typedef-decl name='ihi_external_force_fn' type-id='type-id-228' filepath='/work/main/include/ihi/ship.h' line='145' column='1' id='type-id-218'/>
-    <typedef-decl name='ihi_forces' type-id='type-id-194' filepath='/work/main/include/ihi/ship.h' line='222' column='1' id='type-id-214'/>
-    <typedef-decl name='ihi_ice_field' type-id='type-id-195' filepath='/work/main/include/ihi/ship.h' line='275' column='1' id='type-id-229'/>
-    <typedef-decl name='ihi_ice_field_def' type-id='type-id-200' filepath='/work/main/include/ihi/ice.h' line='115' column='1' id='type-id-120'/>
-    <typedef-decl name='ihi_ice_forces' type-id='type-id-203' filepath='/work/main/include/ihi/ice.h' line='148' column='1' id='type-id-184'/>
-    <typedef-decl name='ihi_ice_params' type-id='type-id-204' filepath='/work/main/include/ihi/ice.h' line='73' column='1' id='type-id-202'/>
-    <typedef-decl name='ihi_ice_variation_fn' type-id='type-id-111' filepath='/work/main/include/ihi/ice.h' line='85' column='1' id='type-id-201'/>
-    <typedef-decl name='ihi_rudder_def' type-id='type-id-205' filepath='/work/main/include/ihi/ship.h' line='128' column='1' id='type-id-217'/>
-    <typedef-decl name='ihi_ship' type-id='type-id-206' filepath='/work/main/include/ihi/ship.h' line='23' column='1' id='type-id-230'/>
-    <typedef-decl name='ihi_ship_def' type-id='type-id-215' filepath='/work/main/include/ihi/ship.h' line='180' column='1' id='type-id-207'/>
-    <typedef-decl name='ihi_state' type-id='type-id-219' filepath='/work/main/include/ihi/ship.h' line='139' column='1' id='type-id-211'/>
-    <typedef-decl name='int16_t' type-id='type-id-220' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='25' column='1' id='type-id-231'/>
-    <typedef-decl name='int64_t' type-id='type-id-221' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='27' column='1' id='type-id-101'/>
-    <typedef-decl name='uint64_t' type-id='type-id-222' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='27' column='1' id='type-id-99'/>
-    <typedef-decl name='uint8_t' type-id='type-id-224' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='24' column='1' id='type-id-77'/>
-    <type-decl name='unsigned char' size-in-bits='8' id='type-id-223'/>
-    <pointer-type-def type-id='type-id-140' size-in-bits='64' id='type-id-210'/>
-    <qualified-type-def type-id='type-id-229' const='yes' id='type-id-232'/>
-    <pointer-type-def type-id='type-id-232' size-in-bits='64' id='type-id-26'/>
-    <qualified-type-def type-id='type-id-230' const='yes' id='type-id-233'/>
-    <pointer-type-def type-id='type-id-233' size-in-bits='64' id='type-id-161'/>
-    <qualified-type-def type-id='type-id-207' const='yes' id='type-id-234'/>
-    <pointer-type-def type-id='type-id-234' size-in-bits='64' id='type-id-235'/>
-    <qualified-type-def type-id='type-id-211' const='yes' id='type-id-236'/>
-    <pointer-type-def type-id='type-id-236' size-in-bits='64' id='type-id-27'/>
+    <typedef-decl name='__int16_t' type-id='type-id-186' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='39' column='1' id='type-id-235'/>
+    <typedef-decl name='__int64_t' type-id='type-id-109' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='44' column='1' id='type-id-236'/>
+    <typedef-decl name='__uint64_t' type-id='type-id-35' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='45' column='1' id='type-id-237'/>
+    <typedef-decl name='__uint8_t' type-id='type-id-238' filepath='/usr/include/x86_64-linux-gnu/bits/types.h' line='38' column='1' id='type-id-239'/>
+    <typedef-decl name='ihi__az_act' type-id='type-id-187' filepath='/work/main/lib/motion_solver/ship_internal.h' line='27' column='1' id='type-id-168'/>
+    <typedef-decl name='ihi__az_out' type-id='type-id-189' filepath='/work/main/lib/propulsion/azimuth.h' line='19' column='1' id='type-id-240'/>
+    <typedef-decl name='ihi__box' type-id='type-id-190' filepath='/work/main/lib/channel_geometry/channel.h' line='86' column='1' id='type-id-202'/>
+    <typedef-decl name='ihi__channel' type-id='type-id-191' filepath='/work/main/lib/channel_geometry/channel.h' line='38' column='1' id='type-id-116'/>
+    <typedef-decl name='ihi__disc' type-id='type-id-194' filepath='/work/main/lib/channel_geometry/channel.h' line='83' column='1' id='type-id-201'/>
+    <typedef-decl name='ihi__handle' type-id='type-id-195' filepath='/work/main/lib/core/core.h' line='53' column='1' id='type-id-210'/>
+    <typedef-decl name='ihi__node_tmp' type-id='type-id-196' filepath='/work/main/lib/ice_forces/ice_internal.h' line='65' column='1' id='type-id-241'/>
+    <typedef-decl name='ihi__panel_cache' type-id='type-id-80' filepath='/work/main/lib/ice_forces/ice_internal.h' line='213' column='1' id='type-id-225'/>
+    <typedef-decl name='ihi__rps_memo' type-id='type-id-199' filepath='/work/main/lib/motion_solver/ship_internal.h' line='21' column='1' id='type-id-226'/>
+    <typedef-decl name='ihi__shape' type-id='type-id-200' filepath='/work/main/lib/ice_forces/ice_internal.h' line='103' column='1' id='type-id-242'/>
+    <typedef-decl name='ihi__tile' type-id='type-id-203' filepath='/work/main/lib/channel_geometry/channel.h' line='25' column='1' id='type-id-118'/>
+    <typedef-decl name='ihi__zone' type-id='type-id-205' filepath='/work/main/lib/ice_forces/ice_internal.h' line='95' column='1' id='type-id-243'/>
+    <typedef-decl name='ihi_azimuth_def' type-id='type-id-206' filepath='/work/main/include/ihi/ship.h' line='178' column='1' id='type-id-183'/>
+    <typedef-decl name='ihi_azimuth_state' type-id='type-id-207' filepath='/work/main/include/ihi/ship.h' line='314' column='1' id='type-id-244'/>
+    <typedef-decl name='ihi_external_force_fn' type-id='type-id-245' filepath='/work/main/include/ihi/ship.h' line='145' column='1' id='type-id-233'/>
+    <typedef-decl name='ihi_forces' type-id='type-id-208' filepath='/work/main/include/ihi/ship.h' line='252' column='1' id='type-id-227'/>
+    <typedef-decl name='ihi_ice_field' type-id='type-id-209' filepath='/work/main/include/ihi/ship.h' line='327' column='1' id='type-id-246'/>
+    <typedef-decl name='ihi_ice_field_def' type-id='type-id-214' filepath='/work/main/include/ihi/ice.h' line='115' column='1' id='type-id-120'/>
+    <typedef-decl name='ihi_ice_forces' type-id='type-id-217' filepath='/work/main/include/ihi/ice.h' line='148' column='1' id='type-id-198'/>
+    <typedef-decl name='ihi_ice_params' type-id='type-id-218' filepath='/work/main/include/ihi/ice.h' line='73' column='1' id='type-id-216'/>
+    <typedef-decl name='ihi_ice_variation_fn' type-id='type-id-111' filepath='/work/main/include/ihi/ice.h' line='85' column='1' id='type-id-215'/>
+    <typedef-decl name='ihi_rudder_def' type-id='type-id-219' filepath='/work/main/include/ihi/ship.h' line='128' column='1' id='type-id-232'/>
+    <typedef-decl name='ihi_ship' type-id='type-id-220' filepath='/work/main/include/ihi/ship.h' line='23' column='1' id='type-id-247'/>
+    <typedef-decl name='ihi_ship_def' type-id='type-id-229' filepath='/work/main/include/ihi/ship.h' line='208' column='1' id='type-id-221'/>
+    <typedef-decl name='ihi_state' type-id='type-id-234' filepath='/work/main/include/ihi/ship.h' line='139' column='1' id='type-id-224'/>
+    <typedef-decl name='int16_t' type-id='type-id-235' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='25' column='1' id='type-id-248'/>
+    <typedef-decl name='int64_t' type-id='type-id-236' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-intn.h' line='27' column='1' id='type-id-101'/>
+    <typedef-decl name='uint64_t' type-id='type-id-237' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='27' column='1' id='type-id-99'/>
+    <typedef-decl name='uint8_t' type-id='type-id-239' filepath='/usr/include/x86_64-linux-gnu/bits/stdint-uintn.h' line='24' column='1' id='type-id-77'/>
+    <type-decl name='unsigned char' size-in-bits='8' id='type-id-238'/>
+    <qualified-type-def type-id='type-id-168' const='yes' id='type-id-249'/>
+    <pointer-type-def type-id='type-id-249' size-in-bits='64' id='type-id-228'/>
+    <pointer-type-def type-id='type-id-145' size-in-bits='64' id='type-id-223'/>
+    <qualified-type-def type-id='type-id-246' const='yes' id='type-id-250'/>
+    <pointer-type-def type-id='type-id-250' size-in-bits='64' id='type-id-26'/>
+    <qualified-type-def type-id='type-id-247' const='yes' id='type-id-251'/>
+    <pointer-type-def type-id='type-id-251' size-in-bits='64' id='type-id-166'/>
+    <qualified-type-def type-id='type-id-221' const='yes' id='type-id-252'/>
+    <pointer-type-def type-id='type-id-252' size-in-bits='64' id='type-id-253'/>
+    <qualified-type-def type-id='type-id-224' const='yes' id='type-id-254'/>
+    <pointer-type-def type-id='type-id-254' size-in-bits='64' id='type-id-27'/>
     <pointer-type-def type-id='type-id-131' size-in-bits='64' id='type-id-111'/>
-    <pointer-type-def type-id='type-id-196' size-in-bits='64' id='type-id-130'/>
-    <pointer-type-def type-id='type-id-225' size-in-bits='64' id='type-id-197'/>
-    <pointer-type-def type-id='type-id-212' size-in-bits='64' id='type-id-28'/>
-    <pointer-type-def type-id='type-id-209' size-in-bits='64' id='type-id-237'/>
-    <pointer-type-def type-id='type-id-226' size-in-bits='64' id='type-id-199'/>
-    <pointer-type-def type-id='type-id-118' size-in-bits='64' id='type-id-178'/>
-    <pointer-type-def type-id='type-id-227' size-in-bits='64' id='type-id-198'/>
-    <pointer-type-def type-id='type-id-214' size-in-bits='64' id='type-id-238'/>
-    <pointer-type-def type-id='type-id-229' size-in-bits='64' id='type-id-21'/>
-    <pointer-type-def type-id='type-id-230' size-in-bits='64' id='type-id-162'/>
-    <pointer-type-def type-id='type-id-162' size-in-bits='64' id='type-id-239'/>
-    <pointer-type-def type-id='type-id-211' size-in-bits='64' id='type-id-146'/>
-    <pointer-type-def type-id='type-id-231' size-in-bits='64' id='type-id-192'/>
-    <pointer-type-def type-id='type-id-192' size-in-bits='64' id='type-id-179'/>
-    <pointer-type-def type-id='type-id-240' size-in-bits='64' id='type-id-228'/>
+    <pointer-type-def type-id='type-id-240' size-in-bits='64' id='type-id-255'/>
+    <pointer-type-def type-id='type-id-210' size-in-bits='64' id='type-id-130'/>
+    <pointer-type-def type-id='type-id-241' size-in-bits='64' id='type-id-211'/>
+    <pointer-type-def type-id='type-id-225' size-in-bits='64' id='type-id-28'/>
+    <pointer-type-def type-id='type-id-242' size-in-bits='64' id='type-id-213'/>
+    <pointer-type-def type-id='type-id-118' size-in-bits='64' id='type-id-192'/>
+    <pointer-type-def type-id='type-id-243' size-in-bits='64' id='type-id-212'/>
+    <pointer-type-def type-id='type-id-244' size-in-bits='64' id='type-id-256'/>
+    <pointer-type-def type-id='type-id-227' size-in-bits='64' id='type-id-257'/>
+    <pointer-type-def type-id='type-id-246' size-in-bits='64' id='type-id-21'/>
+    <pointer-type-def type-id='type-id-247' size-in-bits='64' id='type-id-167'/>
+    <pointer-type-def type-id='type-id-167' size-in-bits='64' id='type-id-258'/>
+    <pointer-type-def type-id='type-id-224' size-in-bits='64' id='type-id-151'/>
+    <pointer-type-def type-id='type-id-248' size-in-bits='64' id='type-id-204'/>
+    <pointer-type-def type-id='type-id-204' size-in-bits='64' id='type-id-193'/>
+    <pointer-type-def type-id='type-id-259' size-in-bits='64' id='type-id-245'/>
     <pointer-type-def type-id='type-id-3' size-in-bits='64' id='type-id-98'/>
-    <pointer-type-def type-id='type-id-77' size-in-bits='64' id='type-id-183'/>
+    <pointer-type-def type-id='type-id-77' size-in-bits='64' id='type-id-197'/>
     <function-decl name='ihi__panel_cache_init' filepath='/work/main/lib/ice_forces/ice_internal.h' line='217' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-28'/>
       <parameter type-id='type-id-30'/>
@@ -3075,136 +3265,163 @@
       <parameter type-id='type-id-30'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ship_destroy' mangled-name='ihi_ship_destroy' filepath='/work/main/lib/motion_solver/ship.c' line='102' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_destroy'>
-      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='102' column='1'/>
+    <function-decl name='ihi_ship_destroy' mangled-name='ihi_ship_destroy' filepath='/work/main/lib/motion_solver/ship.c' line='112' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_destroy'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='112' column='1'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi_ship_last_error' mangled-name='ihi_ship_last_error' filepath='/work/main/lib/motion_solver/ship.c' line='131' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_last_error'>
-      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='131' column='1'/>
+    <function-decl name='ihi_ship_last_error' mangled-name='ihi_ship_last_error' filepath='/work/main/lib/motion_solver/ship.c' line='141' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_last_error'>
+      <parameter type-id='type-id-166' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='141' column='1'/>
       <return type-id='type-id-23'/>
     </function-decl>
-    <function-decl name='ihi_ship_def_check' mangled-name='ihi_ship_def_check' filepath='/work/main/lib/motion_solver/ship.c' line='268' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_check'>
-      <parameter type-id='type-id-235' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='268' column='1'/>
-      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/motion_solver/ship.c' line='268' column='1'/>
-      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/motion_solver/ship.c' line='268' column='1'/>
+    <function-decl name='ihi_ship_def_check' mangled-name='ihi_ship_def_check' filepath='/work/main/lib/motion_solver/ship.c' line='362' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_check'>
+      <parameter type-id='type-id-253' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='362' column='1'/>
+      <parameter type-id='type-id-22' name='msg' filepath='/work/main/lib/motion_solver/ship.c' line='362' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/motion_solver/ship.c' line='362' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_create' mangled-name='ihi_ship_create' filepath='/work/main/lib/motion_solver/ship.c' line='274' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_create'>
-      <parameter type-id='type-id-235' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='274' column='1'/>
-      <parameter type-id='type-id-239' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='274' column='1'/>
+    <function-decl name='ihi_ship_create' mangled-name='ihi_ship_create' filepath='/work/main/lib/motion_solver/ship.c' line='368' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_create'>
+      <parameter type-id='type-id-253' name='def' filepath='/work/main/lib/motion_solver/ship.c' line='368' column='1'/>
+      <parameter type-id='type-id-258' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='368' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_get_hydro' mangled-name='ihi_ship_get_hydro' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_hydro'>
-      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1'/>
-      <parameter type-id='type-id-76' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='280' column='1'/>
+    <function-decl name='ihi_ship_get_hydro' mangled-name='ihi_ship_get_hydro' filepath='/work/main/lib/motion_solver/ship.c' line='374' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_hydro'>
+      <parameter type-id='type-id-166' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='374' column='1'/>
+      <parameter type-id='type-id-76' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='374' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_get_state' mangled-name='ihi_ship_get_state' filepath='/work/main/lib/motion_solver/ship.c' line='285' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_state'>
-      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='285' column='1'/>
-      <parameter type-id='type-id-146' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='285' column='1'/>
+    <function-decl name='ihi_ship_get_state' mangled-name='ihi_ship_get_state' filepath='/work/main/lib/motion_solver/ship.c' line='379' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_state'>
+      <parameter type-id='type-id-166' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='379' column='1'/>
+      <parameter type-id='type-id-151' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='379' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_state' mangled-name='ihi_ship_set_state' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_state'>
-      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1'/>
-      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='290' column='1'/>
+    <function-decl name='ihi_ship_set_state' mangled-name='ihi_ship_set_state' filepath='/work/main/lib/motion_solver/ship.c' line='384' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_state'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='384' column='1'/>
+      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='384' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_rudder_order' mangled-name='ihi_ship_set_rudder_order' filepath='/work/main/lib/motion_solver/ship.c' line='295' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_rudder_order'>
-      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='295' column='1'/>
-      <parameter type-id='type-id-5' name='order' filepath='/work/main/lib/motion_solver/ship.c' line='295' column='1'/>
+    <function-decl name='ihi_ship_set_rudder_order' mangled-name='ihi_ship_set_rudder_order' filepath='/work/main/lib/motion_solver/ship.c' line='389' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_rudder_order'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='389' column='1'/>
+      <parameter type-id='type-id-5' name='order' filepath='/work/main/lib/motion_solver/ship.c' line='389' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_propulsion' mangled-name='ihi_ship_set_propulsion' filepath='/work/main/lib/motion_solver/ship.c' line='300' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_propulsion'>
-      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='300' column='1'/>
-      <parameter type-id='type-id-4' name='mode' filepath='/work/main/lib/motion_solver/ship.c' line='300' column='1'/>
-      <parameter type-id='type-id-5' name='value' filepath='/work/main/lib/motion_solver/ship.c' line='300' column='1'/>
+    <function-decl name='ihi_ship_set_propulsion' mangled-name='ihi_ship_set_propulsion' filepath='/work/main/lib/motion_solver/ship.c' line='394' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_propulsion'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='394' column='1'/>
+      <parameter type-id='type-id-4' name='mode' filepath='/work/main/lib/motion_solver/ship.c' line='394' column='1'/>
+      <parameter type-id='type-id-5' name='value' filepath='/work/main/lib/motion_solver/ship.c' line='394' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_get_last_forces' mangled-name='ihi_ship_get_last_forces' filepath='/work/main/lib/motion_solver/ship.c' line='305' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_last_forces'>
-      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='305' column='1'/>
-      <parameter type-id='type-id-238' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='305' column='1'/>
+    <function-decl name='ihi_ship_get_last_forces' mangled-name='ihi_ship_get_last_forces' filepath='/work/main/lib/motion_solver/ship.c' line='399' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_last_forces'>
+      <parameter type-id='type-id-166' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='399' column='1'/>
+      <parameter type-id='type-id-257' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='399' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_pitch_order' mangled-name='ihi_ship_set_pitch_order' filepath='/work/main/lib/motion_solver/ship.c' line='310' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_pitch_order'>
-      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='310' column='1'/>
-      <parameter type-id='type-id-5' name='pitch_ratio' filepath='/work/main/lib/motion_solver/ship.c' line='310' column='1'/>
+    <function-decl name='ihi_ship_set_pitch_order' mangled-name='ihi_ship_set_pitch_order' filepath='/work/main/lib/motion_solver/ship.c' line='404' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_pitch_order'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='404' column='1'/>
+      <parameter type-id='type-id-5' name='pitch_ratio' filepath='/work/main/lib/motion_solver/ship.c' line='404' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_set_external_force' mangled-name='ihi_ship_set_external_force' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_external_force'>
-      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1'/>
-      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1'/>
-      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1'/>
-      <parameter type-id='type-id-5' name='n' filepath='/work/main/lib/motion_solver/ship.c' line='315' column='1'/>
+    <function-decl name='ihi_ship_set_external_force' mangled-name='ihi_ship_set_external_force' filepath='/work/main/lib/motion_solver/ship.c' line='409' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_external_force'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='409' column='1'/>
+      <parameter type-id='type-id-5' name='x' filepath='/work/main/lib/motion_solver/ship.c' line='409' column='1'/>
+      <parameter type-id='type-id-5' name='y' filepath='/work/main/lib/motion_solver/ship.c' line='409' column='1'/>
+      <parameter type-id='type-id-5' name='n' filepath='/work/main/lib/motion_solver/ship.c' line='409' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_query_forces_in_ice' mangled-name='ihi_ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='320' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces_in_ice'>
-      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='320' column='1'/>
-      <parameter type-id='type-id-26' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='320' column='1'/>
-      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='321' column='1'/>
-      <parameter type-id='type-id-238' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='321' column='1'/>
+    <function-decl name='ihi_ship_set_azimuth_order' mangled-name='ihi_ship_set_azimuth_order' filepath='/work/main/lib/motion_solver/ship.c' line='414' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_azimuth_order'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='414' column='1'/>
+      <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/motion_solver/ship.c' line='414' column='1'/>
+      <parameter type-id='type-id-5' name='angle' filepath='/work/main/lib/motion_solver/ship.c' line='414' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_query_forces' mangled-name='ihi_ship_query_forces' filepath='/work/main/lib/motion_solver/ship.c' line='326' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces'>
-      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='326' column='1'/>
-      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='326' column='1'/>
-      <parameter type-id='type-id-238' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='326' column='1'/>
+    <function-decl name='ihi_ship_set_azimuth_propulsion' mangled-name='ihi_ship_set_azimuth_propulsion' filepath='/work/main/lib/motion_solver/ship.c' line='419' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_set_azimuth_propulsion'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='419' column='1'/>
+      <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/motion_solver/ship.c' line='419' column='1'/>
+      <parameter type-id='type-id-4' name='mode' filepath='/work/main/lib/motion_solver/ship.c' line='419' column='1'/>
+      <parameter type-id='type-id-5' name='value' filepath='/work/main/lib/motion_solver/ship.c' line='419' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_step_in_ice' mangled-name='ihi_ship_step_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='331' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step_in_ice'>
-      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='331' column='1'/>
-      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='331' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='331' column='1'/>
+    <function-decl name='ihi_ship_get_azimuth' mangled-name='ihi_ship_get_azimuth' filepath='/work/main/lib/motion_solver/ship.c' line='424' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_get_azimuth'>
+      <parameter type-id='type-id-166' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='424' column='1'/>
+      <parameter type-id='type-id-4' name='index' filepath='/work/main/lib/motion_solver/ship.c' line='424' column='1'/>
+      <parameter type-id='type-id-256' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='424' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_step' mangled-name='ihi_ship_step' filepath='/work/main/lib/motion_solver/ship.c' line='336' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step'>
-      <parameter type-id='type-id-162' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='336' column='1'/>
-      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='336' column='1'/>
+    <function-decl name='ihi_ship_query_forces_in_ice' mangled-name='ihi_ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='429' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces_in_ice'>
+      <parameter type-id='type-id-166' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='429' column='1'/>
+      <parameter type-id='type-id-26' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='429' column='1'/>
+      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='430' column='1'/>
+      <parameter type-id='type-id-257' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='430' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi_ship_self_propulsion_rps' mangled-name='ihi_ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship.c' line='338' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_self_propulsion_rps'>
-      <parameter type-id='type-id-161' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='338' column='1'/>
-      <parameter type-id='type-id-5' name='u' filepath='/work/main/lib/motion_solver/ship.c' line='338' column='1'/>
-      <parameter type-id='type-id-50' name='rps' filepath='/work/main/lib/motion_solver/ship.c' line='338' column='1'/>
+    <function-decl name='ihi_ship_query_forces' mangled-name='ihi_ship_query_forces' filepath='/work/main/lib/motion_solver/ship.c' line='435' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_query_forces'>
+      <parameter type-id='type-id-166' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='435' column='1'/>
+      <parameter type-id='type-id-27' name='state' filepath='/work/main/lib/motion_solver/ship.c' line='435' column='1'/>
+      <parameter type-id='type-id-257' name='out' filepath='/work/main/lib/motion_solver/ship.c' line='435' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_def_check' filepath='/work/main/lib/motion_solver/ship_internal.h' line='84' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-235'/>
-      <parameter type-id='type-id-22'/>
-      <parameter type-id='type-id-18'/>
+    <function-decl name='ihi_ship_step_in_ice' mangled-name='ihi_ship_step_in_ice' filepath='/work/main/lib/motion_solver/ship.c' line='440' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step_in_ice'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='440' column='1'/>
+      <parameter type-id='type-id-21' name='ice' filepath='/work/main/lib/motion_solver/ship.c' line='440' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='440' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_prepare' filepath='/work/main/lib/motion_solver/ship_internal.h' line='85' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-162'/>
-      <parameter type-id='type-id-235'/>
-      <parameter type-id='type-id-22'/>
-      <parameter type-id='type-id-18'/>
+    <function-decl name='ihi_ship_step' mangled-name='ihi_ship_step' filepath='/work/main/lib/motion_solver/ship.c' line='445' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_step'>
+      <parameter type-id='type-id-167' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='445' column='1'/>
+      <parameter type-id='type-id-5' name='dt' filepath='/work/main/lib/motion_solver/ship.c' line='445' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_prop_bollard' filepath='/work/main/lib/motion_solver/ship_internal.h' line='86' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-237'/>
+    <function-decl name='ihi_ship_self_propulsion_rps' mangled-name='ihi_ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship.c' line='447' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_self_propulsion_rps'>
+      <parameter type-id='type-id-166' name='s' filepath='/work/main/lib/motion_solver/ship.c' line='447' column='1'/>
+      <parameter type-id='type-id-5' name='u' filepath='/work/main/lib/motion_solver/ship.c' line='447' column='1'/>
+      <parameter type-id='type-id-50' name='rps' filepath='/work/main/lib/motion_solver/ship.c' line='447' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__ship_azimuth_at' filepath='/work/main/lib/motion_solver/ship_internal.h' line='74' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-166'/>
+      <parameter type-id='type-id-27'/>
+      <parameter type-id='type-id-228'/>
+      <parameter type-id='type-id-4'/>
+      <parameter type-id='type-id-255'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ship_check_state' filepath='/work/main/lib/motion_solver/ship_internal.h' line='87' column='1' visibility='default' binding='global' size-in-bits='64'>
+    <function-decl name='ihi__ship_def_check' filepath='/work/main/lib/motion_solver/ship_internal.h' line='109' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-253'/>
+      <parameter type-id='type-id-22'/>
+      <parameter type-id='type-id-18'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__ship_prepare' filepath='/work/main/lib/motion_solver/ship_internal.h' line='110' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-167'/>
+      <parameter type-id='type-id-253'/>
+      <parameter type-id='type-id-22'/>
+      <parameter type-id='type-id-18'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__ship_prop_bollard' filepath='/work/main/lib/motion_solver/ship_internal.h' line='111' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-260'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__ship_check_state' filepath='/work/main/lib/motion_solver/ship_internal.h' line='112' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-235'/>
+      <parameter type-id='type-id-253'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship_internal.h' line='100' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-161'/>
+    <function-decl name='ihi__ship_query_forces_in_ice' filepath='/work/main/lib/motion_solver/ship_internal.h' line='125' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-166'/>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-238'/>
+      <parameter type-id='type-id-257'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='102' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-161'/>
+    <function-decl name='ihi__ship_self_propulsion_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='127' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-166'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-type size-in-bits='64' id='type-id-240'>
+    <function-type size-in-bits='64' id='type-id-259'>
       <parameter type-id='type-id-27'/>
       <parameter type-id='type-id-50'/>
       <parameter type-id='type-id-50'/>
@@ -3213,10 +3430,10 @@
       <return type-id='type-id-4'/>
     </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_def.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <qualified-type-def type-id='type-id-209' const='yes' id='type-id-241'/>
-    <pointer-type-def type-id='type-id-241' size-in-bits='64' id='type-id-242'/>
-    <pointer-type-def type-id='type-id-207' size-in-bits='64' id='type-id-243'/>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_def.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <qualified-type-def type-id='type-id-183' const='yes' id='type-id-261'/>
+    <pointer-type-def type-id='type-id-261' size-in-bits='64' id='type-id-262'/>
+    <pointer-type-def type-id='type-id-221' size-in-bits='64' id='type-id-263'/>
     <function-decl name='strcmp' filepath='/usr/include/string.h' line='156' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-23'/>
       <parameter type-id='type-id-23'/>
@@ -3237,18 +3454,24 @@
     </function-decl>
     <function-decl name='ihi__stepper_by_id' filepath='/work/main/lib/integrators/integrator.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-4'/>
-      <return type-id='type-id-210'/>
+      <return type-id='type-id-223'/>
     </function-decl>
-    <function-decl name='ihi_ship_def_init' mangled-name='ihi_ship_def_init' filepath='/work/main/lib/motion_solver/ship_def.c' line='12' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_init'>
-      <parameter type-id='type-id-243' name='def' filepath='/work/main/lib/motion_solver/ship_def.c' line='12' column='1'/>
+    <function-decl name='ihi_ship_def_init' mangled-name='ihi_ship_def_init' filepath='/work/main/lib/motion_solver/ship_def.c' line='13' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_def_init'>
+      <parameter type-id='type-id-263' name='def' filepath='/work/main/lib/motion_solver/ship_def.c' line='13' column='1'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi__azimuth_prepare' filepath='/work/main/lib/propulsion/azimuth.h' line='10' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-262'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-260'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_prepare' filepath='/work/main/lib/propulsion/propulsion.h' line='32' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-237'/>
+      <parameter type-id='type-id-260'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_kt_kq' filepath='/work/main/lib/propulsion/propulsion.h' line='36' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-242'/>
+      <parameter type-id='type-id-264'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -3258,48 +3481,31 @@
     </function-decl>
     <function-decl name='ihi__holtrop_inputs' filepath='/work/main/lib/resistance/resistance.h' line='18' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-20'/>
-      <parameter type-id='type-id-244'/>
-      <parameter type-id='type-id-245'/>
-      <parameter type-id='type-id-246'/>
+      <parameter type-id='type-id-265'/>
+      <parameter type-id='type-id-266'/>
+      <parameter type-id='type-id-267'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_check' filepath='/work/main/lib/resistance/resistance.h' line='22' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-247'/>
+      <parameter type-id='type-id-268'/>
       <parameter type-id='type-id-22'/>
       <parameter type-id='type-id-18'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi__holtrop' filepath='/work/main/lib/resistance/resistance.h' line='23' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-247'/>
+      <parameter type-id='type-id-268'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-248'/>
+      <parameter type-id='type-id-269'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__holtrop_prepare' filepath='/work/main/lib/resistance/resistance.h' line='30' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-246'/>
+      <parameter type-id='type-id-267'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_forces.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <class-decl name='ihi__prop_out' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='46' column='1' id='type-id-249'>
-      <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='j' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='kq' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='thrust' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
-      </data-member>
-      <data-member access='public' layout-offset-in-bits='256'>
-        <var-decl name='torque' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
-      </data-member>
-    </class-decl>
-    <class-decl name='ihi__rudder_in' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='8' column='1' id='type-id-250'>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_forces.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <class-decl name='ihi__rudder_in' size-in-bits='768' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='8' column='1' id='type-id-270'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='u' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='9' column='1'/>
       </data-member>
@@ -3337,7 +3543,7 @@
         <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='13' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi__rudder_out' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='16' column='1' id='type-id-251'>
+    <class-decl name='ihi__rudder_out' size-in-bits='448' is-struct='yes' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='16' column='1' id='type-id-271'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='x' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='17' column='1'/>
       </data-member>
@@ -3360,20 +3566,18 @@
         <var-decl name='fn' type-id='type-id-5' visibility='default' filepath='/work/main/lib/rudder/rudder.h' line='18' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__prop_out' type-id='type-id-249' filepath='/work/main/lib/propulsion/propulsion.h' line='48' column='1' id='type-id-252'/>
-    <typedef-decl name='ihi__rudder_in' type-id='type-id-250' filepath='/work/main/lib/rudder/rudder.h' line='14' column='1' id='type-id-253'/>
-    <typedef-decl name='ihi__rudder_out' type-id='type-id-251' filepath='/work/main/lib/rudder/rudder.h' line='19' column='1' id='type-id-254'/>
-    <qualified-type-def type-id='type-id-253' const='yes' id='type-id-255'/>
-    <pointer-type-def type-id='type-id-255' size-in-bits='64' id='type-id-256'/>
-    <qualified-type-def type-id='type-id-75' const='yes' id='type-id-257'/>
-    <pointer-type-def type-id='type-id-257' size-in-bits='64' id='type-id-258'/>
-    <qualified-type-def type-id='type-id-217' const='yes' id='type-id-259'/>
-    <pointer-type-def type-id='type-id-259' size-in-bits='64' id='type-id-260'/>
-    <pointer-type-def type-id='type-id-252' size-in-bits='64' id='type-id-261'/>
-    <pointer-type-def type-id='type-id-254' size-in-bits='64' id='type-id-262'/>
-    <pointer-type-def type-id='type-id-184' size-in-bits='64' id='type-id-7'/>
+    <typedef-decl name='ihi__rudder_in' type-id='type-id-270' filepath='/work/main/lib/rudder/rudder.h' line='14' column='1' id='type-id-272'/>
+    <typedef-decl name='ihi__rudder_out' type-id='type-id-271' filepath='/work/main/lib/rudder/rudder.h' line='19' column='1' id='type-id-273'/>
+    <qualified-type-def type-id='type-id-272' const='yes' id='type-id-274'/>
+    <pointer-type-def type-id='type-id-274' size-in-bits='64' id='type-id-275'/>
+    <qualified-type-def type-id='type-id-75' const='yes' id='type-id-276'/>
+    <pointer-type-def type-id='type-id-276' size-in-bits='64' id='type-id-277'/>
+    <qualified-type-def type-id='type-id-232' const='yes' id='type-id-278'/>
+    <pointer-type-def type-id='type-id-278' size-in-bits='64' id='type-id-279'/>
+    <pointer-type-def type-id='type-id-273' size-in-bits='64' id='type-id-280'/>
+    <pointer-type-def type-id='type-id-198' size-in-bits='64' id='type-id-7'/>
     <function-decl name='ihi__hull_forces' filepath='/work/main/lib/hydrodynamics/hydrodynamics.h' line='13' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-258'/>
+      <parameter type-id='type-id-277'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -3384,69 +3588,153 @@
       <parameter type-id='type-id-50'/>
       <return type-id='type-id-19'/>
     </function-decl>
+    <function-decl name='ihi__azimuth_inflow' filepath='/work/main/lib/propulsion/azimuth.h' line='13' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-262'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <return type-id='type-id-5'/>
+    </function-decl>
+    <function-decl name='ihi__azimuth_force' filepath='/work/main/lib/propulsion/azimuth.h' line='22' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-262'/>
+      <parameter type-id='type-id-264'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-5'/>
+      <parameter type-id='type-id-255'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
     <function-decl name='ihi__prop_wake' filepath='/work/main/lib/propulsion/propulsion.h' line='40' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-242'/>
+      <parameter type-id='type-id-264'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_eval' filepath='/work/main/lib/propulsion/propulsion.h' line='49' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-242'/>
+      <parameter type-id='type-id-264'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-261'/>
+      <parameter type-id='type-id-281'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_eval_pitch' filepath='/work/main/lib/propulsion/propulsion.h' line='52' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-242'/>
+      <parameter type-id='type-id-264'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-261'/>
+      <parameter type-id='type-id-281'/>
       <return type-id='type-id-19'/>
     </function-decl>
     <function-decl name='ihi__prop_rps_for_power' filepath='/work/main/lib/propulsion/propulsion.h' line='65' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-242'/>
+      <parameter type-id='type-id-264'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_rps_for_thrust' filepath='/work/main/lib/propulsion/propulsion.h' line='66' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-242'/>
+      <parameter type-id='type-id-264'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__holtrop_total' filepath='/work/main/lib/resistance/resistance.h' line='31' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-247'/>
+      <parameter type-id='type-id-268'/>
       <parameter type-id='type-id-4'/>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__rudder_force' filepath='/work/main/lib/rudder/rudder.h' line='21' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-260'/>
+      <parameter type-id='type-id-279'/>
       <parameter type-id='type-id-5'/>
-      <parameter type-id='type-id-256'/>
-      <parameter type-id='type-id-262'/>
+      <parameter type-id='type-id-275'/>
+      <parameter type-id='type-id-280'/>
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_step.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
-    <class-decl name='ihi__kinematics' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='91' column='1' id='type-id-263'>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_snapshot.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <class-decl name='ihi__rbuf' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/core/snapshot.h' line='38' column='1' id='type-id-282'>
       <data-member access='public' layout-offset-in-bits='0'>
-        <var-decl name='U' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1'/>
+        <var-decl name='buf' type-id='type-id-283' visibility='default' filepath='/work/main/lib/core/snapshot.h' line='39' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='64'>
-        <var-decl name='beta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1'/>
+        <var-decl name='n' type-id='type-id-18' visibility='default' filepath='/work/main/lib/core/snapshot.h' line='40' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='128'>
-        <var-decl name='beta_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1'/>
+        <var-decl name='at' type-id='type-id-18' visibility='default' filepath='/work/main/lib/core/snapshot.h' line='40' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='192'>
-        <var-decl name='r_prime' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='92' column='1'/>
+        <var-decl name='bad' type-id='type-id-17' visibility='default' filepath='/work/main/lib/core/snapshot.h' line='41' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_ice_commit_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='151' column='1' id='type-id-264'>
+    <class-decl name='ihi__wbuf' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/lib/core/snapshot.h' line='22' column='1' id='type-id-284'>
+      <data-member access='public' layout-offset-in-bits='0'>
+        <var-decl name='buf' type-id='type-id-285' visibility='default' filepath='/work/main/lib/core/snapshot.h' line='23' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='64'>
+        <var-decl name='cap' type-id='type-id-18' visibility='default' filepath='/work/main/lib/core/snapshot.h' line='24' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='128'>
+        <var-decl name='n' type-id='type-id-18' visibility='default' filepath='/work/main/lib/core/snapshot.h' line='24' column='1'/>
+      </data-member>
+    </class-decl>
+    <typedef-decl name='ihi__rbuf' type-id='type-id-282' filepath='/work/main/lib/core/snapshot.h' line='42' column='1' id='type-id-286'/>
+    <typedef-decl name='ihi__snap_writer' type-id='type-id-287' filepath='/work/main/lib/core/snapshot.h' line='87' column='1' id='type-id-134'/>
+    <typedef-decl name='ihi__wbuf' type-id='type-id-284' filepath='/work/main/lib/core/snapshot.h' line='25' column='1' id='type-id-288'/>
+    <qualified-type-def type-id='type-id-238' const='yes' id='type-id-289'/>
+    <pointer-type-def type-id='type-id-289' size-in-bits='64' id='type-id-283'/>
+    <pointer-type-def type-id='type-id-286' size-in-bits='64' id='type-id-133'/>
+    <pointer-type-def type-id='type-id-288' size-in-bits='64' id='type-id-132'/>
+    <pointer-type-def type-id='type-id-18' size-in-bits='64' id='type-id-135'/>
+    <pointer-type-def type-id='type-id-238' size-in-bits='64' id='type-id-285'/>
+    <pointer-type-def type-id='type-id-136' size-in-bits='64' id='type-id-287'/>
+    <function-decl name='ihi__ship_create' filepath='/work/main/lib/motion_solver/ship_internal.h' line='91' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-253'/>
+      <parameter type-id='type-id-258'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi__ship_put' filepath='/work/main/lib/motion_solver/ship_internal.h' line='93' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-167'/>
+      <return type-id='type-id-19'/>
+    </function-decl>
+    <function-decl name='ihi_ship_save' mangled-name='ihi_ship_save' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='139' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_save'>
+      <parameter type-id='type-id-166' name='ship' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='139' column='1'/>
+      <parameter type-id='type-id-16' name='buffer' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='139' column='1'/>
+      <parameter type-id='type-id-18' name='capacity' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='139' column='1'/>
+      <parameter type-id='type-id-135' name='size' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='139' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ship_restore' mangled-name='ihi_ship_restore' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='144' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_restore'>
+      <parameter type-id='type-id-167' name='ship' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='144' column='1'/>
+      <parameter type-id='type-id-16' name='buffer' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='144' column='1'/>
+      <parameter type-id='type-id-18' name='size' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='144' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+    <function-decl name='ihi_ship_clone' mangled-name='ihi_ship_clone' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='149' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ship_clone'>
+      <parameter type-id='type-id-166' name='ship' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='149' column='1'/>
+      <parameter type-id='type-id-258' name='out' filepath='/work/main/lib/motion_solver/ship_snapshot.c' line='149' column='1'/>
+      <return type-id='type-id-4'/>
+    </function-decl>
+  </abi-instr>
+  <abi-instr address-size='64' path='/work/main/lib/motion_solver/ship_step.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <class-decl name='ihi__kinematics' size-in-bits='256' is-struct='yes' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='116' column='1' id='type-id-290'>
+      <data-member access='public' layout-offset-in-bits='0'>
+        <var-decl name='U' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='117' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='64'>
+        <var-decl name='beta' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='117' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='128'>
+        <var-decl name='beta_fwd' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='117' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='192'>
+        <var-decl name='r_prime' type-id='type-id-5' visibility='default' filepath='/work/main/lib/motion_solver/ship_internal.h' line='117' column='1'/>
+      </data-member>
+    </class-decl>
+    <class-decl name='ihi_ice_commit_result' size-in-bits='192' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ice.h' line='151' column='1' id='type-id-291'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/ice.h' line='152' column='1'/>
       </data-member>
@@ -3460,43 +3748,43 @@
         <var-decl name='broken_area' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ice.h' line='155' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__kinematics' type-id='type-id-263' filepath='/work/main/lib/motion_solver/ship_internal.h' line='93' column='1' id='type-id-265'/>
-    <typedef-decl name='ihi_ice_commit_result' type-id='type-id-264' filepath='/work/main/include/ihi/ice.h' line='156' column='1' id='type-id-266'/>
-    <qualified-type-def type-id='type-id-265' const='yes' id='type-id-267'/>
-    <pointer-type-def type-id='type-id-267' size-in-bits='64' id='type-id-268'/>
-    <pointer-type-def type-id='type-id-213' size-in-bits='64' id='type-id-269'/>
-    <pointer-type-def type-id='type-id-266' size-in-bits='64' id='type-id-29'/>
-    <function-decl name='ihi__ship_accel' filepath='/work/main/lib/motion_solver/ship_internal.h' line='59' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-161'/>
+    <typedef-decl name='ihi__kinematics' type-id='type-id-290' filepath='/work/main/lib/motion_solver/ship_internal.h' line='118' column='1' id='type-id-292'/>
+    <typedef-decl name='ihi_ice_commit_result' type-id='type-id-291' filepath='/work/main/include/ihi/ice.h' line='156' column='1' id='type-id-293'/>
+    <qualified-type-def type-id='type-id-292' const='yes' id='type-id-294'/>
+    <pointer-type-def type-id='type-id-294' size-in-bits='64' id='type-id-295'/>
+    <pointer-type-def type-id='type-id-226' size-in-bits='64' id='type-id-296'/>
+    <pointer-type-def type-id='type-id-293' size-in-bits='64' id='type-id-29'/>
+    <function-decl name='ihi__ship_accel' filepath='/work/main/lib/motion_solver/ship_internal.h' line='82' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-166'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-238'/>
+      <parameter type-id='type-id-257'/>
       <return type-id='type-id-19'/>
     </function-decl>
-    <function-decl name='ihi__ship_eval' filepath='/work/main/lib/motion_solver/ship_internal.h' line='60' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-161'/>
+    <function-decl name='ihi__ship_eval' filepath='/work/main/lib/motion_solver/ship_internal.h' line='83' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-166'/>
       <parameter type-id='type-id-26'/>
       <parameter type-id='type-id-28'/>
-      <parameter type-id='type-id-269'/>
+      <parameter type-id='type-id-296'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-238'/>
+      <parameter type-id='type-id-257'/>
       <return type-id='type-id-4'/>
     </function-decl>
-    <function-decl name='ihi__ship_kinematics' filepath='/work/main/lib/motion_solver/ship_internal.h' line='94' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-161'/>
+    <function-decl name='ihi__ship_kinematics' filepath='/work/main/lib/motion_solver/ship_internal.h' line='119' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-166'/>
       <parameter type-id='type-id-27'/>
-      <return type-id='type-id-265'/>
+      <return type-id='type-id-292'/>
     </function-decl>
-    <function-decl name='ihi__ship_prop_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='97' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-161'/>
+    <function-decl name='ihi__ship_prop_rps' filepath='/work/main/lib/motion_solver/ship_internal.h' line='122' column='1' visibility='default' binding='global' size-in-bits='64'>
+      <parameter type-id='type-id-166'/>
       <parameter type-id='type-id-27'/>
-      <parameter type-id='type-id-268'/>
+      <parameter type-id='type-id-295'/>
       <parameter type-id='type-id-50'/>
       <parameter type-id='type-id-50'/>
-      <parameter type-id='type-id-269'/>
+      <parameter type-id='type-id-296'/>
       <return type-id='type-id-5'/>
     </function-decl>
     <function-decl name='ihi__prop_pitch_for_power' filepath='/work/main/lib/propulsion/propulsion.h' line='59' column='1' visibility='default' binding='global' size-in-bits='64'>
-      <parameter type-id='type-id-242'/>
+      <parameter type-id='type-id-264'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -3504,7 +3792,7 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/presets/presets.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <function-decl name='cbrt' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='152' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
@@ -3528,7 +3816,7 @@
     <function-decl name='ihi_preset_ship_def' mangled-name='ihi_preset_ship_def' filepath='/work/main/lib/presets/presets.c' line='305' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_ship_def'>
       <parameter type-id='type-id-23' name='name' filepath='/work/main/lib/presets/presets.c' line='305' column='1'/>
       <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/presets/presets.c' line='305' column='1'/>
-      <parameter type-id='type-id-243' name='out' filepath='/work/main/lib/presets/presets.c' line='305' column='1'/>
+      <parameter type-id='type-id-263' name='out' filepath='/work/main/lib/presets/presets.c' line='305' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_preset_power' mangled-name='ihi_preset_power' filepath='/work/main/lib/presets/presets.c' line='332' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_preset_power'>
@@ -3547,13 +3835,82 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/azimuth.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
+    <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='256' id='type-id-188'>
+      <subrange length='4' type-id='type-id-35' id='type-id-178'/>
+    </array-type-def>
+    <class-decl name='ihi__prop' size-in-bits='3392' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='20' column='1' id='type-id-297'>
+      <data-member access='public' layout-offset-in-bits='0'>
+        <var-decl name='d' type-id='type-id-231' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='21' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2240'>
+        <var-decl name='rho' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='22' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2304'>
+        <var-decl name='nu' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='22' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2368'>
+        <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='22' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2432'>
+        <var-decl name='w0' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='23' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2496'>
+        <var-decl name='t' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='23' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2560'>
+        <var-decl name='eta_r' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='23' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2624'>
+        <var-decl name='kt0' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='24' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2688'>
+        <var-decl name='kq0' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='24' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='2752'>
+        <var-decl name='ktc' type-id='type-id-188' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3008'>
+        <var-decl name='kqc' type-id='type-id-188' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='25' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3264'>
+        <var-decl name='j0t' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='3328'>
+        <var-decl name='j0q' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='26' column='1'/>
+      </data-member>
+    </class-decl>
+    <class-decl name='ihi__prop_out' size-in-bits='320' is-struct='yes' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='46' column='1' id='type-id-298'>
+      <data-member access='public' layout-offset-in-bits='0'>
+        <var-decl name='j' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='64'>
+        <var-decl name='kt' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='128'>
+        <var-decl name='kq' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='192'>
+        <var-decl name='thrust' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='256'>
+        <var-decl name='torque' type-id='type-id-5' visibility='default' filepath='/work/main/lib/propulsion/propulsion.h' line='47' column='1'/>
+      </data-member>
+    </class-decl>
+    <typedef-decl name='ihi__prop' type-id='type-id-297' filepath='/work/main/lib/propulsion/propulsion.h' line='28' column='1' id='type-id-181'/>
+    <typedef-decl name='ihi__prop_out' type-id='type-id-298' filepath='/work/main/lib/propulsion/propulsion.h' line='48' column='1' id='type-id-299'/>
+    <qualified-type-def type-id='type-id-181' const='yes' id='type-id-300'/>
+    <pointer-type-def type-id='type-id-300' size-in-bits='64' id='type-id-264'/>
+    <pointer-type-def type-id='type-id-181' size-in-bits='64' id='type-id-260'/>
+    <pointer-type-def type-id='type-id-299' size-in-bits='64' id='type-id-281'/>
+  </abi-instr>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/bseries.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <function-decl name='log10' filepath='/usr/include/x86_64-linux-gnu/bits/mathcalls.h' line='107' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/propulsion/propeller.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <function-decl name='ihi__bseries_cubic' filepath='/work/main/lib/propulsion/propulsion.h' line='15' column='1' visibility='default' binding='global' size-in-bits='64'>
       <parameter type-id='type-id-5'/>
       <parameter type-id='type-id-5'/>
@@ -3573,16 +3930,16 @@
       <return type-id='type-id-19'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/holtrop.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/resistance/models_api.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
     <array-type-def dimensions='1' type-id='type-id-5' size-in-bits='192' id='type-id-9'>
-      <subrange length='3' type-id='type-id-35' id='type-id-270'/>
+      <subrange length='3' type-id='type-id-35' id='type-id-301'/>
     </array-type-def>
-    <array-type-def dimensions='1' type-id='type-id-271' size-in-bits='5120' id='type-id-272'>
-      <subrange length='2' type-id='type-id-35' id='type-id-273'/>
+    <array-type-def dimensions='1' type-id='type-id-302' size-in-bits='5120' id='type-id-303'>
+      <subrange length='2' type-id='type-id-35' id='type-id-304'/>
     </array-type-def>
-    <class-decl name='ihi__holtrop_in' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='9' column='1' id='type-id-274'>
+    <class-decl name='ihi__holtrop_in' size-in-bits='6784' is-struct='yes' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='9' column='1' id='type-id-305'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='L' type-id='type-id-5' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='10' column='1'/>
       </data-member>
@@ -3662,10 +4019,10 @@
         <var-decl name='nprop' type-id='type-id-4' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='14' column='1'/>
       </data-member>
       <data-member access='public' layout-offset-in-bits='1664'>
-        <var-decl name='pre' type-id='type-id-272' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='15' column='1'/>
+        <var-decl name='pre' type-id='type-id-303' visibility='default' filepath='/work/main/lib/resistance/resistance.h' line='15' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_holtrop_result' size-in-bits='2560' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/models.h' line='17' column='1' id='type-id-275'>
+    <class-decl name='ihi_holtrop_result' size-in-bits='2560' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/models.h' line='17' column='1' id='type-id-306'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='type-id-3' visibility='default' filepath='/work/main/include/ihi/models.h' line='18' column='1'/>
       </data-member>
@@ -3787,7 +4144,7 @@
         <var-decl name='eta_r' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/models.h' line='36' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_propeller_def' size-in-bits='2240' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='74' column='1' id='type-id-276'>
+    <class-decl name='ihi_propeller_def' size-in-bits='2240' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='74' column='1' id='type-id-307'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='count' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='75' column='1'/>
       </data-member>
@@ -3888,7 +4245,7 @@
         <var-decl name='max_power' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='102' column='1'/>
       </data-member>
     </class-decl>
-    <class-decl name='ihi_resistance_def' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='49' column='1' id='type-id-277'>
+    <class-decl name='ihi_resistance_def' size-in-bits='576' is-struct='yes' visibility='default' filepath='/work/main/include/ihi/ship.h' line='49' column='1' id='type-id-308'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='model' type-id='type-id-4' visibility='default' filepath='/work/main/include/ihi/ship.h' line='50' column='1'/>
       </data-member>
@@ -3917,25 +4274,25 @@
         <var-decl name='kinematic_viscosity' type-id='type-id-5' visibility='default' filepath='/work/main/include/ihi/ship.h' line='58' column='1'/>
       </data-member>
     </class-decl>
-    <typedef-decl name='ihi__holtrop_in' type-id='type-id-274' filepath='/work/main/lib/resistance/resistance.h' line='16' column='1' id='type-id-208'/>
-    <typedef-decl name='ihi_holtrop_result' type-id='type-id-275' filepath='/work/main/include/ihi/models.h' line='37' column='1' id='type-id-271'/>
-    <typedef-decl name='ihi_propeller_def' type-id='type-id-276' filepath='/work/main/include/ihi/ship.h' line='103' column='1' id='type-id-186'/>
-    <typedef-decl name='ihi_resistance_def' type-id='type-id-277' filepath='/work/main/include/ihi/ship.h' line='59' column='1' id='type-id-216'/>
-    <qualified-type-def type-id='type-id-208' const='yes' id='type-id-278'/>
-    <pointer-type-def type-id='type-id-278' size-in-bits='64' id='type-id-247'/>
-    <qualified-type-def type-id='type-id-186' const='yes' id='type-id-279'/>
-    <pointer-type-def type-id='type-id-279' size-in-bits='64' id='type-id-245'/>
-    <qualified-type-def type-id='type-id-216' const='yes' id='type-id-280'/>
-    <pointer-type-def type-id='type-id-280' size-in-bits='64' id='type-id-244'/>
-    <pointer-type-def type-id='type-id-208' size-in-bits='64' id='type-id-246'/>
-    <pointer-type-def type-id='type-id-271' size-in-bits='64' id='type-id-248'/>
+    <typedef-decl name='ihi__holtrop_in' type-id='type-id-305' filepath='/work/main/lib/resistance/resistance.h' line='16' column='1' id='type-id-222'/>
+    <typedef-decl name='ihi_holtrop_result' type-id='type-id-306' filepath='/work/main/include/ihi/models.h' line='37' column='1' id='type-id-302'/>
+    <typedef-decl name='ihi_propeller_def' type-id='type-id-307' filepath='/work/main/include/ihi/ship.h' line='103' column='1' id='type-id-231'/>
+    <typedef-decl name='ihi_resistance_def' type-id='type-id-308' filepath='/work/main/include/ihi/ship.h' line='59' column='1' id='type-id-230'/>
+    <qualified-type-def type-id='type-id-222' const='yes' id='type-id-309'/>
+    <pointer-type-def type-id='type-id-309' size-in-bits='64' id='type-id-268'/>
+    <qualified-type-def type-id='type-id-231' const='yes' id='type-id-310'/>
+    <pointer-type-def type-id='type-id-310' size-in-bits='64' id='type-id-266'/>
+    <qualified-type-def type-id='type-id-230' const='yes' id='type-id-311'/>
+    <pointer-type-def type-id='type-id-311' size-in-bits='64' id='type-id-265'/>
+    <pointer-type-def type-id='type-id-222' size-in-bits='64' id='type-id-267'/>
+    <pointer-type-def type-id='type-id-302' size-in-bits='64' id='type-id-269'/>
     <function-decl name='ihi_holtrop_resistance' mangled-name='ihi_holtrop_resistance' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_holtrop_resistance'>
       <parameter type-id='type-id-20' name='hull' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
       <parameter type-id='type-id-4' name='model' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
-      <parameter type-id='type-id-244' name='opts' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
-      <parameter type-id='type-id-245' name='propeller' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
+      <parameter type-id='type-id-265' name='opts' filepath='/work/main/lib/resistance/models_api.c' line='37' column='1'/>
+      <parameter type-id='type-id-266' name='propeller' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
       <parameter type-id='type-id-5' name='speed' filepath='/work/main/lib/resistance/models_api.c' line='38' column='1'/>
-      <parameter type-id='type-id-248' name='out' filepath='/work/main/lib/resistance/models_api.c' line='39' column='1'/>
+      <parameter type-id='type-id-269' name='out' filepath='/work/main/lib/resistance/models_api.c' line='39' column='1'/>
       <return type-id='type-id-4'/>
     </function-decl>
     <function-decl name='ihi_ittc57_cf' mangled-name='ihi_ittc57_cf' filepath='/work/main/lib/resistance/models_api.c' line='57' column='1' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='ihi_ittc57_cf'>
@@ -3958,6 +4315,6 @@
       <return type-id='type-id-5'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.EMzUJG98jz/b' language='LANG_C11'>
+  <abi-instr address-size='64' path='/work/main/lib/rudder/rudder.c' comp-dir-path='/tmp/tmp.4FQ9pWrWwL/b' language='LANG_C11'>
   </abi-instr>
 </abi-corpus>
