@@ -314,6 +314,26 @@ typedef struct ihi_azimuth_state {
 } ihi_azimuth_state;
 IHI_API int32_t ihi_ship_get_azimuth(const ihi_ship *ship, int32_t index, ihi_azimuth_state *out);
 
+/// A thrust allocation (docs/theory.md 7.4): the azimuthing units' orders for a surge, sway
+/// and yaw demand.
+typedef struct ihi_allocation {
+    uint32_t struct_size;                ///< caller sets sizeof(ihi_allocation)
+    double achieved[3];                  ///< X, Y (N), N (N m) the orders give at the bollard point
+    double angle[IHI_MAX_AZIMUTHS];      ///< each unit's azimuth order, rad
+    double thrust[IHI_MAX_AZIMUTHS];     ///< each unit's thrust T, N
+    double rps[IHI_MAX_AZIMUTHS];        ///< each unit's revolutions order, rev/s
+    int32_t saturated;                   ///< 1 if an azimuth or revolutions limit cut the demand
+} ihi_allocation;
+/// Allocate the demand X, Y (N) and N (N m about midship) over the ship's azimuthing units
+/// (at least two) by least squares, the unit forces of least total square that give it, and
+/// order them: each unit's azimuth to its force's direction and its revolutions (rps mode) to
+/// the thrust (1 - t) T = |force| at zero inflow (the bollard point, a DP ship's case). A unit
+/// whose max_angle or max_rps cannot give its share is held at the limit (saturated = 1, and
+/// achieved says what the orders give). IHI_ERR_UNSUPPORTED for fewer than two units or when
+/// they cannot make a yaw moment apart from a force (all on one point).
+IHI_API int32_t ihi_ship_allocate_thrust(ihi_ship *ship, double x, double y, double n,
+                                         ihi_allocation *out);
+
 /// Advance the ship by dt (0 < dt <= max_dt, and large enough for the clock
 /// to carry: t + dt must advance t by dt to within 0.1 %, else
 /// IHI_ERR_OUT_OF_RANGE). On failure the state is unchanged.

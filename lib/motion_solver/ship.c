@@ -355,6 +355,81 @@ static int32_t ship_get_azimuth(const ihi_ship *s, int32_t index, ihi_azimuth_st
     return IHI_OK;
 }
 
+/* Least-squares thrust allocation (theory 7.4): f = B^T (B B^T)^-1 tau over the units' force
+ * components f = (F_x1, F_y1, F_x2, ...), B's rows giving X, Y and N = sum x F_y - y F_x. */
+static int32_t ship_allocate_thrust(ihi_ship *s, double X, double Y, double N, ihi_allocation *out)
+{
+    TRY(ihi__check_finite(s->err, sizeof s->err, "demand X", X));
+    TRY(ihi__check_finite(s->err, sizeof s->err, "demand Y", Y));
+    TRY(ihi__check_finite(s->err, sizeof s->err, "demand N", N));
+    if (!out)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
+    if (out->struct_size != sizeof *out)
+        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                         "out->struct_size is %u, expected sizeof(ihi_allocation) = %u",
+                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    const int32_t m = s->def.azimuth_count;
+    if (m < 2)
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_UNSUPPORTED,
+                         "a thrust allocation needs at least two azimuthing units, the ship has %d",
+                         (int)m);
+    /* A = B B^T (3 x 3, symmetric): B has, per unit, columns (1, 0, -y) and (0, 1, x) */
+    double A[3][3] = {{0}};
+    for (int32_t i = 0; i < m; i++) {
+        double x = s->def.azimuth[i].x, y = s->def.azimuth[i].y;
+        A[0][0] += 1.0, A[1][1] += 1.0, A[0][2] += -y, A[1][2] += x;
+        A[2][2] += x * x + y * y;
+    }
+    A[2][0] = A[0][2], A[2][1] = A[1][2];
+    double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                 A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                 A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+    if (!(fabs(det) > 1e-9 * A[0][0] * A[0][0] * (A[2][2] + 1.0)))
+        return ihi__fail(s->err, sizeof s->err, IHI_ERR_UNSUPPORTED,
+                         "the azimuthing units stand on one point: they cannot make a yaw moment "
+                         "apart from a force");
+    /* lambda = A^-1 tau by Cramer's rule */
+    double t[3] = {X, Y, N}, lam[3];
+    for (int k = 0; k < 3; k++) {
+        double M[3][3];
+        memcpy(M, A, sizeof M);
+        for (int r = 0; r < 3; r++)
+            M[r][k] = t[r];
+        lam[k] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                  M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                  M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
+                 det;
+    }
+    memset(out->achieved, 0, sizeof out->achieved);
+    out->saturated = 0;
+    for (int32_t i = 0; i < IHI_MAX_AZIMUTHS; i++)
+        out->angle[i] = out->thrust[i] = out->rps[i] = 0.0;
+    for (int32_t i = 0; i < m; i++) {
+        const ihi_azimuth_def *a = &s->def.azimuth[i];
+        double fx = lam[0] - a->y * lam[2], fy = lam[1] + a->x * lam[2];
+        double F = hypot(fx, fy), ang = F > 0.0 ? atan2(fy, fx) : s->az_order[i];
+        if (fabs(ang) > a->max_angle) { /* the nearest reachable direction */
+            ang = ang > 0.0 ? a->max_angle : -a->max_angle;
+            F *= fmax(cos(atan2(fy, fx) - ang), 0.0); /* the share along it */
+            out->saturated = 1;
+        }
+        double T = F / (1.0 - a->thrust_deduction);
+        double n = T > 0.0 ? ihi__prop_rps_for_thrust(&s->az_prop[i], 0.0, T) : 0.0;
+        ihi__prop_out po;
+        ihi__prop_eval(&s->az_prop[i], n, 0.0, &po);
+        if (po.thrust < T * (1.0 - 1e-9))
+            out->saturated = 1; /* max_rps */
+        double Fa = (1.0 - a->thrust_deduction) * po.thrust;
+        double ax = Fa * cos(ang), ay = Fa * sin(ang);
+        out->achieved[0] += ax, out->achieved[1] += ay, out->achieved[2] += a->x * ay - a->y * ax;
+        out->angle[i] = ang, out->thrust[i] = po.thrust, out->rps[i] = n;
+        s->az_order[i] = ang;
+        s->az_mode[i] = IHI_PROPULSION_RPS, s->az_value[i] = n;
+    }
+    s->last_ok = 0;
+    return IHI_OK;
+}
+
 /* ---- the public entry points: the ship held (as its writer where it changes), the message
  * of the calling thread and the ship's set or cleared ---- */
 
@@ -424,6 +499,11 @@ int32_t ihi_ship_set_azimuth_propulsion(ihi_ship *s, int32_t index, int32_t mode
 int32_t ihi_ship_get_azimuth(const ihi_ship *s, int32_t index, ihi_azimuth_state *out)
 {
     SHIP_CALL(s, 0, ship_get_azimuth(s, index, out));
+}
+
+int32_t ihi_ship_allocate_thrust(ihi_ship *s, double x, double y, double n, ihi_allocation *out)
+{
+    SHIP_CALL(s, 1, ship_allocate_thrust(s, x, y, n, out));
 }
 
 int32_t ihi_ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,

@@ -213,6 +213,59 @@ static void pod_ship_restores_to_the_same_bits(void **state)
     ihi_hull_destroy(h);
 }
 
+/* A DP-like allocation: two stern pods and a bow unit hold a pure sway force at rest. The
+ * orders give the demand at the bollard point (by the allocation's own account and, once the
+ * units have turned and spun up, by the ship's force sum); a demand beyond the units' limits
+ * saturates; one unit cannot allocate. */
+static void thrust_allocation_gives_the_demand(void **state)
+{
+    (void)state;
+    ihi_hull_def hd;
+    ASSERT_OK(ihi_preset_hull_def("araon", &hd));
+    ihi_hull *h;
+    ASSERT_OK(ihi_hull_create(&hd, &h));
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("araon", h, &sd));
+    sd.propeller.count = 0, sd.rudder.count = 0, sd.azimuth_count = 3;
+    for (int i = 0; i < 3; i++) {
+        ihi_azimuth_def *a = &sd.azimuth[i];
+        a->x = i < 2 ? -45.0 : 40.0, a->y = i == 0 ? 4.0 : (i == 1 ? -4.0 : 0.0);
+        a->diameter = i < 2 ? 3.9 : 3.0, a->pitch_ratio = 0.9, a->area_ratio = 0.6;
+        a->wake = 0.05, a->thrust_deduction = 0.12, a->max_rps = 3.0, a->rate = 0.5;
+    }
+    ihi_ship *s;
+    ASSERT_OK(ihi_ship_create(&sd, &s));
+    ihi_allocation al = IHI_OUT_INIT(ihi_allocation);
+    ASSERT_OK(ihi_ship_allocate_thrust(s, 0.0, 2.0e5, 0.0, &al));
+    assert_int_equal(al.saturated, 0);
+    ASSERT_NEAR(al.achieved[0], 0.0, 1e-6 * 2.0e5);
+    ASSERT_REL(al.achieved[1], 2.0e5, 1e-6);
+    ASSERT_NEAR(al.achieved[2], 0.0, 1e-6 * 2.0e5 * 45.0);
+    /* held at rest while the units turn (0.5 rad/s) and spin up: the ship's azimuth force sum */
+    ihi_state st;
+    for (int i = 0; i < 1000; i++) {
+        ASSERT_OK(ihi_ship_step(s, 0.01));
+        ASSERT_OK(ihi_ship_get_state(s, &st));
+        st.x0 = st.y0 = st.psi = st.u = st.v = st.r = 0.0;
+        ASSERT_OK(ihi_ship_set_state(s, &st));
+    }
+    ihi_forces f = IHI_OUT_INIT(ihi_forces);
+    ASSERT_OK(ihi_ship_query_forces(s, NULL, &f));
+    ASSERT_NEAR(f.azimuth[0], 0.0, 1e-6 * 2.0e5);
+    ASSERT_REL(f.azimuth[1], 2.0e5, 1e-6);
+    ASSERT_NEAR(f.azimuth[2], 0.0, 1e-6 * 2.0e5 * 45.0);
+    /* beyond the units: saturated, and less achieved */
+    ASSERT_OK(ihi_ship_allocate_thrust(s, 5.0e7, 0.0, 0.0, &al));
+    assert_int_equal(al.saturated, 1);
+    assert_true(al.achieved[0] > 0.0 && al.achieved[0] < 5.0e7);
+    ihi_ship_destroy(s);
+    sd.azimuth_count = 1;
+    ASSERT_OK(ihi_ship_create(&sd, &s));
+    assert_int_equal(ihi_ship_allocate_thrust(s, 0.0, 1e5, 0.0, &al), IHI_ERR_UNSUPPORTED);
+    ihi_ship_destroy(s);
+    ihi_hull_destroy(h);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -222,6 +275,7 @@ int main(void)
         cmocka_unit_test(power_mode_absorbs_the_ordered_power),
         cmocka_unit_test(pod_ship_turns_mirror_to_both_sides),
         cmocka_unit_test(pod_ship_restores_to_the_same_bits),
+        cmocka_unit_test(thrust_allocation_gives_the_demand),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -654,6 +654,14 @@ static void bad_ihi_ship_get_azimuth(void)
     ASSERT_STATUS(ihi_ship_get_azimuth(G.ship, 0, &a), IHI_ERR_NOT_FOUND);
     ASSERT_STATUS(ihi_ship_get_azimuth(G.ship, 7, &a), IHI_ERR_NOT_FOUND);
 }
+static void bad_ihi_ship_allocate_thrust(void)
+{
+    ihi_allocation a = {.struct_size = sizeof a};
+    ASSERT_STATUS(ihi_ship_allocate_thrust(NULL, 0, 0, 0, &a), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_allocate_thrust(G.ship, NaN_, 0, 0, &a), IHI_ERR_NOT_FINITE);
+    ASSERT_STATUS(ihi_ship_allocate_thrust(G.ship, 0, 0, 0, NULL), IHI_ERR_NULL);
+    ASSERT_STATUS(ihi_ship_allocate_thrust(G.ship, 0, 1e5, 0, &a), IHI_ERR_UNSUPPORTED);
+}
 static void bad_ihi_ship_save(void)
 {
     size_t n = 0;
@@ -806,6 +814,7 @@ static const row TABLE[] = {
     BAD(ihi_ship_set_azimuth_order),
     BAD(ihi_ship_set_azimuth_propulsion),
     BAD(ihi_ship_get_azimuth),
+    BAD(ihi_ship_allocate_thrust),
     BAD(ihi_ship_save),
     BAD(ihi_ship_restore),
     BAD(ihi_ship_clone),

@@ -596,6 +596,15 @@ class Ship(_Handle):
         _check(lib.ihi_ship_get_azimuth(self._p(), index, a), self._err)
         return _to_dict(a[0])
 
+    def allocate_thrust(self, x: float, y: float, n: float) -> dict:
+        """Least-squares thrust allocation of a demand X, Y (N) and N (N m) over the azimuthing
+        units, which are ordered accordingly: achieved X Y N, each unit's angle, thrust and rps,
+        and whether a limit saturated."""
+        a = ffi.new("ihi_allocation *")
+        a.struct_size = ffi.sizeof("ihi_allocation")
+        _check(lib.ihi_ship_allocate_thrust(self._p(), x, y, n, a), self._err)
+        return _to_dict(a[0])
+
     def set_pitch_order(self, pitch_ratio: float) -> None:
         """P/D order of a controllable-pitch propeller (moves at its pitch rate)."""
         _check(lib.ihi_ship_set_pitch_order(self._p(), pitch_ratio), self._err)

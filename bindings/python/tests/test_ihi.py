@@ -401,5 +401,7 @@ def test_a_pod_ship_from_keywords():
         assert s.forces["azimuth_power"] == pytest.approx(6e6, rel=1e-6)
         with pytest.raises(ihi.NotFoundError):
             s.azimuth(2)
+        al = s.allocate_thrust(1e5, 0.0, 0.0)  # ahead, at the bollard point
+        assert al["saturated"] == 0 and al["achieved"][0] == pytest.approx(1e5, rel=1e-6)
     with pytest.raises(AttributeError, match="element 9"):
         ihi.Ship(h, "araon", azimuth__9__x=1.0)
