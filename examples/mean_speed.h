@@ -3,7 +3,8 @@
  *
  * mean_speed_at_full_power: the mean speed of a preset at full power in level ice h (sigma_f 500 kPa,
  * sigma_c 1.28 MPa, mu 0.1, the given seed): it starts at u0 with the stem at the edge, sails
- * 400 s at dt 0.05 s and averages over the last 250 s. Returns nonzero if a step failed. */
+ * 400 s at dt 0.05 s and averages over the last 250 s. Returns nonzero if a step failed.
+ * mean_speed_at_full_power_sf: the same at flexural strength sf, Pa. */
 #ifndef IHI_EXAMPLE_MEAN_SPEED_H
 #define IHI_EXAMPLE_MEAN_SPEED_H
 
@@ -12,8 +13,8 @@
 
 #include "ihi/ihi.h"
 
-static int mean_speed_at_full_power(const char *name, const ihi_hull *hull, double h, double u0,
-                                    uint64_t seed, double *speed)
+static inline int mean_speed_at_full_power_sf(const char *name, const ihi_hull *hull, double h,
+                                       double u0, uint64_t seed, double sf, double *speed)
 {
     ihi_hull_particulars p = {.struct_size = sizeof p};
     ihi_hull_get_particulars(hull, &p);
@@ -29,7 +30,7 @@ static int mean_speed_at_full_power(const char *name, const ihi_hull *hull, doub
     ihi_ship_set_propulsion(ship, IHI_PROPULSION_POWER, P);
     ihi_ice_field_def fd;
     ihi_ice_field_def_init(&fd);
-    fd.thickness = h, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+    fd.thickness = h, fd.flexural_strength = sf, fd.crushing_strength = 1.28e6;
     fd.friction = 0.1, fd.seed = seed;
     fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 0.5;
     ihi_ice_field *field = NULL;
@@ -55,6 +56,12 @@ static int mean_speed_at_full_power(const char *name, const ihi_hull *hull, doub
     ihi_ice_field_destroy(field);
     ihi_ship_destroy(ship);
     return rc != IHI_OK;
+}
+
+static inline int mean_speed_at_full_power(const char *name, const ihi_hull *hull, double h, double u0,
+                                    uint64_t seed, double *speed)
+{
+    return mean_speed_at_full_power_sf(name, hull, h, u0, seed, 500e3, speed);
 }
 
 /* The mean of n per-seed results and the half-width of its 95 % confidence interval (Student t

@@ -78,13 +78,14 @@ static int resistance(const ship_ctx *c, double h, double v, double sf, double m
 /* ---- the thickness broken at 3 knots at full power ---- */
 
 /* Bisection on h for a mean speed (over seeds) of 3 kn, h in [0.2, 3.0] m, to 0.05 m. */
-static int h_at_3kn(const char *name, const ship_ctx *c, int seeds, double *h3)
+static int h_at_3kn(const char *name, const ship_ctx *c, int seeds, double sf, double *h3)
 {
     double lo = 0.2, hi = 3.0;
     while (hi - lo > 0.05) {
         double mid = 0.5 * (lo + hi), m = 0.0, v;
         for (int k = 0; k < seeds; k++) {
-            if (mean_speed_at_full_power(name, c->hull, mid, 3.0 * 0.514444, (uint64_t)k + 1, &v))
+            if (mean_speed_at_full_power_sf(name, c->hull, mid, 3.0 * 0.514444, (uint64_t)k + 1,
+                                            sf, &v))
                 return 1;
             m += v / seeds;
         }
@@ -97,19 +98,20 @@ static int h_at_3kn(const char *name, const ship_ctx *c, int seeds, double *h3)
     return 0;
 }
 
-/* Published continuous-icebreaking ratings, recalled from the operators' public fact sheets
- * (docs/validation.md says which are to be verified); 0 where none was found. */
+/* Published continuous-icebreaking ratings (docs/validation.md 5.3 names each source); 0 where
+ * none was found. sigma_f: the flexural strength the rating is stated at, Pa (0: not stated;
+ * the model's 500 kPa is used) */
 typedef struct rating {
-    double h, knots;
+    double h, knots, sigma_f;
     const char *source;
 } rating;
 static const rating ratings[NS] = {
-    {1.37, 3.0, "USCG: 4.5 ft at 3 kn continuous (recalled)"},
-    {0.0, 0.0, "none found"},
-    {0.0, 0.0, "none found"},
-    {0.81, 3.0, "USCG: 32 in at 3 kn (recalled)"},
-    {1.0, 3.0, "KOPRI: 1 m at 3 kn (recalled)"},
-    {1.0, 5.0, "operator: 1 m at 5 kn, not a 3 kn rating (recalled)"},
+    {1.4, 3.0, 0.0, "USCG via the CIA World Factbook: 1.4 m (4.5 ft) at 3 kn continuous"},
+    {0.0, 0.0, 0.0, "none found"},
+    {0.0, 0.0, 0.0, "none found"},
+    {0.81, 3.0, 0.0, "USCG: 32 in at 3 kn (recalled)"},
+    {1.0, 3.0, 630e3, "Kim et al. 2011 (JSNAK): designed for 1 m of 630 kPa at 3 kn"},
+    {1.0, 5.0, 0.0, "operator: 1 m at 5 kn, not a 3 kn rating (recalled)"},
 };
 
 /* ---- convergence ---- */
@@ -240,7 +242,7 @@ int main(int argc, char **argv)
         ihi_hull_destroy(c.hull);
     }
     /* the thickness at 3 knots */
-    double h3[NS];
+    double h3[NS], h3r[NS]; /* at 500 kPa, and at the rating's strength where it is stated */
     int do_h3 = 1;
     printf("Thickness broken at 3 kn at full power (mean speed over the last 250 s of 400 s, %d "
            "seeds, bisection to 0.05 m):\n", seeds);
@@ -249,10 +251,18 @@ int main(int argc, char **argv)
         if (only && strcmp(only, ships[s]) != 0)
             continue;
         ship_ctx c;
-        if (ship_open(ships[s], &c) || h_at_3kn(ships[s], &c, seeds, &h3[s]))
+        h3r[s] = NAN;
+        if (ship_open(ships[s], &c) || h_at_3kn(ships[s], &c, seeds, 500e3, &h3[s]) ||
+            (ratings[s].sigma_f > 0.0 &&
+             h_at_3kn(ships[s], &c, seeds, ratings[s].sigma_f, &h3r[s])))
             return 1;
         ihi_hull_destroy(c.hull);
-        if (ratings[s].h > 0.0)
+        if (ratings[s].h > 0.0 && ratings[s].sigma_f > 0.0)
+            printf("  %-16s %.2f m (%.2f m at the rating's %.0f kPa); published %.2f m at %.0f kn "
+                   "(%s)\n",
+                   ships[s], h3[s], h3r[s], ratings[s].sigma_f / 1e3, ratings[s].h,
+                   ratings[s].knots, ratings[s].source);
+        else if (ratings[s].h > 0.0)
             printf("  %-16s %.2f m; published %.2f m at %.0f kn (%s)\n", ships[s], h3[s],
                    ratings[s].h, ratings[s].knots, ratings[s].source);
         else
@@ -327,7 +337,12 @@ int main(int argc, char **argv)
             if (isnan(h3[s]))
                 continue;
             printf("%s\"%s\":{\"ihi\":%.3f,\"published\":", first ? "" : ",", ships[s], h3[s]);
-            if (ratings[s].h > 0.0)
+            if (ratings[s].h > 0.0 && ratings[s].sigma_f > 0.0)
+                printf("{\"h_m\":%.2f,\"knots\":%.0f,\"sigma_f_kPa\":%.0f,\"source\":\"%s\"},"
+                       "\"ihi_at_rated_strength\":%.3f}",
+                       ratings[s].h, ratings[s].knots, ratings[s].sigma_f / 1e3, ratings[s].source,
+                       h3r[s]);
+            else if (ratings[s].h > 0.0)
                 printf("{\"h_m\":%.2f,\"knots\":%.0f,\"source\":\"%s\"}}", ratings[s].h,
                        ratings[s].knots, ratings[s].source);
             else
