@@ -3,8 +3,10 @@
  * revolutions and stern first at full astern revolutions, in 0.6 m ice for 300 s each; the
  * same hull with its preset's vertical stern backs for comparison. Prints the mean speed over
  * the last 150 s, the mean ice resistance and the cusps broken. The propellers are the preset's
- * shafts (astern thrust 0.7 of the bollard's); the Araon's real azimuthing pods are not
- * modelled yet. Last stdout line: JSON.
+ * shafts (astern thrust 0.7 of the bollard's). Then the same hull on two azimuthing pods (the
+ * Araon's propulsion; the units' sizes and placement as examples/pod_turning_in_ice, estimates)
+ * at 5 MW each, which go astern by turning round (azimuth pi) rather than by reversing their
+ * revolutions. Last stdout line: JSON.
  *   usage: stern_first_in_ice [thickness_m]   (default 0.6) */
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,7 +18,21 @@ typedef struct outcome {
     int32_t breaks;
 } outcome;
 
-static int sail(double h, int astern, double stern_slope, outcome *o)
+/* Two pulling pods for the shafts and rudders (estimates, as examples/pod_turning_in_ice) */
+static int32_t to_pods(ihi_ship_def *sd, const ihi_hull_particulars *p)
+{
+    sd->propeller.count = 0, sd->rudder.count = 0, sd->azimuth_count = 2;
+    for (int i = 0; i < 2; i++) {
+        ihi_azimuth_def *a = &sd->azimuth[i];
+        a->x = -0.42 * p->lpp, a->y = i ? -4.0 : 4.0;
+        a->diameter = 3.9, a->pitch_ratio = 0.9, a->area_ratio = 0.6, a->blades = 4;
+        a->wake = 0.05, a->thrust_deduction = 0.12, a->max_rps = 3.0;
+        a->rate = 10.0 * IHI_DEG, a->housing_area = 12.0;
+    }
+    return IHI_OK;
+}
+
+static int sail(double h, int astern, double stern_slope, int pods, outcome *o)
 {
     ihi_hull_def hd;
     ihi_hull *hull = NULL;
@@ -34,12 +50,21 @@ static int sail(double h, int astern, double stern_slope, outcome *o)
     ihi_ship_def sd;
     if (ihi_preset_ship_def("araon", hull, &sd) != IHI_OK)
         return 1;
-    double n = astern ? -sd.propeller.max_rps : sd.propeller.max_rps;
+    double n = astern ? -sd.propeller.max_rps : sd.propeller.max_rps, P;
     sd.initial.u = astern ? -1.0 : 1.0, sd.initial.rps = n;
+    if (pods)
+        to_pods(&sd, &p), sd.initial.rps = 0.0;
     ihi_ship *ship = NULL;
-    if (ihi_ship_create(&sd, &ship) != IHI_OK ||
-        ihi_ship_set_propulsion(ship, IHI_PROPULSION_RPS, n) != IHI_OK)
+    if (ihi_ship_create(&sd, &ship) != IHI_OK || ihi_preset_power("araon", &P) != IHI_OK)
         return 1;
+    if (pods) {
+        for (int i = 0; i < 2; i++)
+            if (ihi_ship_set_azimuth_propulsion(ship, i, IHI_PROPULSION_POWER, P) != IHI_OK ||
+                ihi_ship_set_azimuth_order(ship, i, astern ? IHI_PI : 0.0) != IHI_OK)
+                return 1;
+    } else if (ihi_ship_set_propulsion(ship, IHI_PROPULSION_RPS, n) != IHI_OK) {
+        return 1;
+    }
     ihi_ice_field_def fd;
     ihi_ice_field_def_init(&fd);
     fd.thickness = h, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
@@ -77,9 +102,10 @@ static int sail(double h, int astern, double stern_slope, outcome *o)
 int main(int argc, char **argv)
 {
     double h = argc > 1 ? atof(argv[1]) : 0.6;
-    outcome ahead, astern, vertical;
-    if (sail(h, 0, 30.0 * IHI_DEG, &ahead) || sail(h, 1, 30.0 * IHI_DEG, &astern) ||
-        sail(h, 1, 0.0, &vertical))
+    outcome ahead, astern, vertical, pod_ahead, pod_astern;
+    if (sail(h, 0, 30.0 * IHI_DEG, 0, &ahead) || sail(h, 1, 30.0 * IHI_DEG, 0, &astern) ||
+        sail(h, 1, 0.0, 0, &vertical) || sail(h, 0, 30.0 * IHI_DEG, 1, &pod_ahead) ||
+        sail(h, 1, 30.0 * IHI_DEG, 1, &pod_astern))
         return 1;
     printf("Araon with an icebreaking stern (30 deg), %.2f m level ice, 300 s each\n", h);
     printf("  bow first, full ahead:    %+.2f m/s, ice resistance %.0f kN, %d cusps\n", ahead.speed,
@@ -89,9 +115,16 @@ int main(int argc, char **argv)
     printf("  stern first, vertical stern (the preset's): %+.2f m/s, ice resistance %.0f kN, %d "
            "cusps\n",
            vertical.speed, vertical.resistance / 1e3, (int)vertical.breaks);
+    printf("  on two pods at 5 MW each, bow first:                 %+.2f m/s, ice resistance %.0f "
+           "kN, %d cusps\n",
+           pod_ahead.speed, pod_ahead.resistance / 1e3, (int)pod_ahead.breaks);
+    printf("  on two pods, turned round, stern first:            %+.2f m/s, ice resistance %.0f "
+           "kN, %d cusps\n",
+           pod_astern.speed, pod_astern.resistance / 1e3, (int)pod_astern.breaks);
     printf("{\"h_m\":%.2f,\"ahead_mps\":%.3f,\"astern_mps\":%.3f,\"astern_vertical_stern_mps\":%.3f,"
-           "\"ahead_kN\":%.1f,\"astern_kN\":%.1f,\"astern_vertical_stern_kN\":%.1f}\n",
+           "\"ahead_kN\":%.1f,\"astern_kN\":%.1f,\"astern_vertical_stern_kN\":%.1f,"
+           "\"pods_ahead_mps\":%.3f,\"pods_astern_mps\":%.3f}\n",
            h, ahead.speed, astern.speed, vertical.speed, ahead.resistance / 1e3,
-           astern.resistance / 1e3, vertical.resistance / 1e3);
+           astern.resistance / 1e3, vertical.resistance / 1e3, pod_ahead.speed, pod_astern.speed);
     return 0;
 }
