@@ -1,0 +1,242 @@
+"""Loads ihi_ship.fmu as a third-party co-simulation master does (unzip, parse
+modelDescription.xml, dlopen the binary, call the fmi2 functions in the standard's order) and
+checks: the description's structure; a zig-zag in ice equal bit for bit to the same run through
+the C API (tests/fmi2/zigzag_capi); rollback through get/set and serialized FMU states; two
+instances on two threads; calls in the wrong state and unknown value references.
+
+usage: test_fmu.py ihi_ship.fmu zigzag_capi
+"""
+import ctypes as C
+import os
+import subprocess
+import sys
+import tempfile
+import threading
+import xml.etree.ElementTree as ET
+import zipfile
+
+FMI2_OK, FMI2_ERROR = 0, 3
+LOGGER = C.CFUNCTYPE(None, C.c_void_p, C.c_char_p, C.c_int, C.c_char_p, C.c_char_p)
+
+
+class Callbacks(C.Structure):
+    _fields_ = [("logger", LOGGER), ("allocateMemory", C.c_void_p), ("freeMemory", C.c_void_p),
+                ("stepFinished", C.c_void_p), ("componentEnvironment", C.c_void_p)]
+
+
+messages = []
+
+
+@LOGGER
+def logger(env, name, status, category, message):
+    messages.append((status, message.decode()))
+
+
+class FMU:
+    def __init__(self, path):
+        self.dir = tempfile.mkdtemp(prefix="ihi-fmu-")
+        with zipfile.ZipFile(path) as z:
+            z.extractall(self.dir)
+        root = ET.parse(os.path.join(self.dir, "modelDescription.xml")).getroot()
+        self.root = root
+        self.guid = root.get("guid").encode()
+        cs = root.find("CoSimulation")
+        self.model = cs.get("modelIdentifier")
+        self.vars = root.find("ModelVariables").findall("ScalarVariable")
+        self.vr = {v.get("name"): int(v.get("valueReference")) for v in self.vars}
+        self.lib = C.CDLL(os.path.join(self.dir, "binaries", "linux64", self.model + ".so"))
+        L = self.lib
+        L.fmi2Instantiate.restype = C.c_void_p
+        L.fmi2Instantiate.argtypes = [C.c_char_p, C.c_int, C.c_char_p, C.c_char_p,
+                                      C.POINTER(Callbacks), C.c_int, C.c_int]
+        for f in ("fmi2FreeInstance",):
+            getattr(L, f).argtypes = [C.c_void_p]
+            getattr(L, f).restype = None
+        for f in ("fmi2EnterInitializationMode", "fmi2ExitInitializationMode",
+                  "fmi2Terminate", "fmi2Reset"):
+            getattr(L, f).argtypes = [C.c_void_p]
+        L.fmi2SetupExperiment.argtypes = [C.c_void_p, C.c_int, C.c_double, C.c_double, C.c_int,
+                                          C.c_double]
+        L.fmi2DoStep.argtypes = [C.c_void_p, C.c_double, C.c_double, C.c_int]
+        for f, t in (("Real", C.c_double), ("Integer", C.c_int)):
+            getattr(L, "fmi2Get" + f).argtypes = [C.c_void_p, C.POINTER(C.c_uint), C.c_size_t,
+                                                  C.POINTER(t)]
+            getattr(L, "fmi2Set" + f).argtypes = [C.c_void_p, C.POINTER(C.c_uint), C.c_size_t,
+                                                  C.POINTER(t)]
+        L.fmi2GetFMUstate.argtypes = [C.c_void_p, C.POINTER(C.c_void_p)]
+        L.fmi2SetFMUstate.argtypes = [C.c_void_p, C.c_void_p]
+        L.fmi2FreeFMUstate.argtypes = [C.c_void_p, C.POINTER(C.c_void_p)]
+        L.fmi2SerializedFMUstateSize.argtypes = [C.c_void_p, C.c_void_p, C.POINTER(C.c_size_t)]
+        L.fmi2SerializeFMUstate.argtypes = [C.c_void_p, C.c_void_p, C.c_char_p, C.c_size_t]
+        L.fmi2DeSerializeFMUstate.argtypes = [C.c_void_p, C.c_char_p, C.c_size_t,
+                                              C.POINTER(C.c_void_p)]
+        self.cb = Callbacks(logger, None, None, None, None)
+
+    def instantiate(self, name="ship"):
+        c = self.lib.fmi2Instantiate(name.encode(), 1, self.guid, b"file://" + self.dir.encode(),
+                                     C.byref(self.cb), 0, 0)
+        assert c, "fmi2Instantiate failed"
+        return c
+
+    def get(self, c, name):
+        vr = (C.c_uint * 1)(self.vr[name])
+        v = (C.c_double * 1)()
+        assert self.lib.fmi2GetReal(c, vr, 1, v) == FMI2_OK
+        return v[0]
+
+    def set(self, c, name, value):
+        vr = (C.c_uint * 1)(self.vr[name])
+        v = (C.c_double * 1)(value)
+        return self.lib.fmi2SetReal(c, vr, 1, v)
+
+
+def start(fmu, c):
+    L = fmu.lib
+    assert L.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == FMI2_OK
+    assert L.fmi2EnterInitializationMode(c) == FMI2_OK
+    assert L.fmi2ExitInitializationMode(c) == FMI2_OK
+
+
+def zigzag(fmu, c, t0, t1, H, order):
+    """The master's 20/20 zig-zag from t0 to t1: the rudder switched at the step boundaries
+    where the heading passes +-20 deg. Returns the rudder order at the end."""
+    lim = 20.0 * (3.14159265358979323846 / 180.0)
+    t, k = t0, 0
+    steps = int(round((t1 - t0) / H))
+    for k in range(steps):
+        assert fmu.set(c, "rudder_order", order) == FMI2_OK
+        assert fmu.lib.fmi2DoStep(c, t0 + k * H, H, 1) == FMI2_OK, messages[-1:]
+        psi = fmu.get(c, "psi")
+        if order > 0.0 and psi >= lim:
+            order = -lim
+        elif order < 0.0 and psi <= -lim:
+            order = lim
+    return order
+
+
+def state_of(fmu, c):
+    return [fmu.get(c, n).hex() for n in ("x0", "y0", "psi", "u", "v", "r")]
+
+
+def main():
+    fmu_path, capi = sys.argv[1:3]
+    fmu = FMU(fmu_path)
+    passed = 0
+
+    # 1. the description
+    r = fmu.root
+    assert r.get("fmiVersion") == "2.0" and fmu.model == "ihi_ship"
+    cs = r.find("CoSimulation")
+    assert cs.get("canGetAndSetFMUstate") == "true" and cs.get("canSerializeFMUstate") == "true"
+    units = {u.get("name") for u in r.find("UnitDefinitions")}
+    outputs = [int(u.get("index")) for u in r.find("ModelStructure").find("Outputs")]
+    for i, v in enumerate(fmu.vars, 1):
+        t = v[0]
+        assert v.get("causality") in ("parameter", "input", "output")
+        if t.get("unit"):
+            assert t.get("unit") in units, t.get("unit")
+        if v.get("causality") == "output":
+            assert i in outputs and v.get("initial") == "calculated" and t.get("start") is None
+        if v.get("causality") == "input":
+            assert v.get("initial") is None and t.get("start") is not None
+        if v.get("causality") == "parameter":
+            assert v.get("variability") == "fixed" and v.get("initial") == "exact"
+    assert len(outputs) == sum(v.get("causality") == "output" for v in fmu.vars)
+    assert len(set(fmu.vr.values())) == len(fmu.vr)  # unique value references
+    passed += 1
+
+    # 2. a zig-zag in ice, bit for bit against the C API
+    H, T = 0.5, 300.0
+    c = fmu.instantiate()
+    start(fmu, c)
+    zigzag(fmu, c, 0.0, T, H, 20.0 * (3.14159265358979323846 / 180.0))
+    got = state_of(fmu, c)
+    ref = subprocess.run([capi, str(H), str(T)], check=True, capture_output=True,
+                         text=True).stdout.split()
+    ref = [float.fromhex(x).hex() for x in ref]
+    assert got == ref, (got, ref)
+    ib = (C.c_uint * 1)(fmu.vr["breaks"])
+    nb = (C.c_int * 1)()
+    assert fmu.lib.fmi2GetInteger(c, ib, 1, nb) == FMI2_OK and nb[0] > 100
+    print("zig-zag %g s in 1 m ice, H %g s: the same bits as the C API (%d breaks)" % (T, H, nb[0]))
+    passed += 1
+
+    # 3. rollback: get the state at T, run on, set it back, run again; and through bytes
+    s = C.c_void_p()
+    assert fmu.lib.fmi2GetFMUstate(c, C.byref(s)) == FMI2_OK
+    order = fmu.get(c, "rudder_order")
+    zigzag(fmu, c, T, T + 60.0, H, order)
+    a = state_of(fmu, c)
+    assert fmu.lib.fmi2SetFMUstate(c, s) == FMI2_OK
+    zigzag(fmu, c, T, T + 60.0, H, order)
+    assert state_of(fmu, c) == a
+    n = C.c_size_t()
+    assert fmu.lib.fmi2SerializedFMUstateSize(c, s, C.byref(n)) == FMI2_OK
+    buf = C.create_string_buffer(n.value)
+    assert fmu.lib.fmi2SerializeFMUstate(c, s, buf, n) == FMI2_OK
+    s2 = C.c_void_p()
+    assert fmu.lib.fmi2DeSerializeFMUstate(c, buf, n, C.byref(s2)) == FMI2_OK
+    assert fmu.lib.fmi2SetFMUstate(c, s2) == FMI2_OK
+    zigzag(fmu, c, T, T + 60.0, H, order)
+    assert state_of(fmu, c) == a
+    bad = C.create_string_buffer(bytes(buf.raw[:-1]))
+    s3 = C.c_void_p()
+    assert fmu.lib.fmi2DeSerializeFMUstate(c, bad, n.value - 1, C.byref(s3)) == FMI2_ERROR
+    corrupt = bytearray(buf.raw)
+    corrupt[-100] ^= 0x5A
+    cb = C.create_string_buffer(bytes(corrupt))
+    assert fmu.lib.fmi2DeSerializeFMUstate(c, cb, n, C.byref(s3)) == FMI2_OK
+    assert fmu.lib.fmi2SetFMUstate(c, s3) == FMI2_ERROR  # the snapshot's checksum
+    assert "corrupt" in messages[-1][1]
+    for x in (s, s2, s3):
+        fmu.lib.fmi2FreeFMUstate(c, C.byref(x))
+    print("rollback: get/set and serialized FMU states run on to the same bits (%d bytes)"
+          % n.value)
+    passed += 1
+
+    # 4. two instances on two threads, each the same as alone
+    results = {}
+
+    def run(name):
+        ci = fmu.instantiate(name)
+        start(fmu, ci)
+        zigzag(fmu, ci, 0.0, 120.0, H, 20.0 * (3.14159265358979323846 / 180.0))
+        results[name] = state_of(fmu, ci)
+        fmu.lib.fmi2FreeInstance(ci)
+
+    run("alone")
+    th = [threading.Thread(target=run, args=(nm,)) for nm in ("one", "two")]
+    for t_ in th:
+        t_.start()
+    for t_ in th:
+        t_.join()
+    assert results["one"] == results["alone"] == results["two"]
+    passed += 1
+
+    # 5. wrong states and unknown references: fmi2Error with a message, never a crash
+    d = fmu.instantiate("wrong")
+    assert fmu.lib.fmi2DoStep(d, 0.0, 0.1, 1) == FMI2_ERROR and "step mode" in messages[-1][1]
+    vr = (C.c_uint * 1)(999)
+    v = (C.c_double * 1)()
+    assert fmu.lib.fmi2GetReal(d, vr, 1, v) == FMI2_ERROR and "999" in messages[-1][1]
+    assert fmu.set(d, "x0", 1.0) == FMI2_ERROR and "output" in messages[-1][1]
+    assert fmu.set(d, "thickness", -1.0) == FMI2_OK  # checked when the model is made
+    start_ok = (fmu.lib.fmi2SetupExperiment(d, 0, 0.0, 0.0, 0, 0.0),
+                fmu.lib.fmi2EnterInitializationMode(d), fmu.lib.fmi2ExitInitializationMode(d))
+    assert start_ok[2] == FMI2_ERROR and "thickness" in messages[-1][1]
+    assert fmu.lib.fmi2DoStep(d, 0.0, 0.1, 1) == FMI2_ERROR
+    fmu.lib.fmi2FreeInstance(d)
+    e = fmu.instantiate("late")
+    start(fmu, e)
+    assert fmu.set(e, "thickness", 2.0) == FMI2_ERROR and "fixed parameter" in messages[-1][1]
+    assert fmu.lib.fmi2DoStep(e, 5.0, 0.1, 1) == FMI2_ERROR  # not at the instance's time
+    assert fmu.lib.fmi2Terminate(e) == FMI2_OK
+    fmu.lib.fmi2FreeInstance(e)
+    fmu.lib.fmi2FreeInstance(c)
+    passed += 1
+    print("test_fmu: %d of 5 checks passed" % passed)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
