@@ -142,6 +142,17 @@ int32_t ihi__check_finite(char *msg, size_t cap, const char *what, double v)
     return IHI_OK;
 }
 
+int32_t ihi__check_out(const void *out, uint32_t struct_size, size_t want, const char *type)
+{
+    if (!out)
+        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
+    if (struct_size != want)
+        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
+                         "out->struct_size is %u, expected sizeof(%s) = %u",
+                         (unsigned)struct_size, type, (unsigned)want);
+    return IHI_OK;
+}
+
 int32_t ihi__check_fields(char *msg, size_t cap, const void *def, const ihi__field *fields,
                           size_t n)
 {

@@ -89,6 +89,12 @@ static inline int ihi__orphaned(ihi__handle *h, int held)
 /* Field checks: each returns IHI_OK or the error status with a message that
  * names `what`, its value and the rule. */
 IHI__HIDDEN int32_t ihi__check_finite(char *msg, size_t cap, const char *what, double v);
+/* A caller's output struct: not NULL, and its struct_size (its first member) that of `type`.
+ * IHI_OK, or IHI_ERR_NULL / IHI_ERR_STRUCT_SIZE with a message. */
+IHI__HIDDEN int32_t ihi__check_out(const void *out, uint32_t struct_size, size_t want,
+                                   const char *type);
+#define IHI__CHECK_OUT(out, type)                                                             \
+    ihi__check_out((out), (out) ? (out)->struct_size : 0u, sizeof(type), #type)
 IHI__HIDDEN int32_t ihi__check_positive(char *msg, size_t cap, const char *what, double v);
 IHI__HIDDEN int32_t ihi__check_nonneg(char *msg, size_t cap, const char *what, double v);
 IHI__HIDDEN int32_t ihi__check_range(char *msg, size_t cap, const char *what, double v, double lo,

@@ -462,12 +462,7 @@ int32_t ihi_ice_field_get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out
 
 static int32_t get_stats(const ihi_ice_field *f, ihi_ice_field_stats *out)
 {
-    if (!out)
-        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
-    if (out->struct_size != sizeof *out)
-        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
-                         "out->struct_size is %u, expected sizeof(ihi_ice_field_stats) = %u",
-                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    TRY(IHI__CHECK_OUT(out, ihi_ice_field_stats));
     out->bytes = (int64_t)sizeof *f + f->ch.bytes + (int64_t)f->channel_bytes +
                  (int64_t)f->grid_bytes +
                  (int64_t)f->scratch_cap *

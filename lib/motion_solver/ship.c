@@ -170,12 +170,7 @@ static int32_t ship_set_state(ihi_ship *s, const ihi_state *state)
 
 static int32_t ship_get_last_forces(const ihi_ship *s, ihi_forces *out)
 {
-    if (!out)
-        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
-    if (out->struct_size != sizeof *out)
-        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
-                         "out->struct_size is %u, expected sizeof(ihi_forces) = %u",
-                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    TRY(IHI__CHECK_OUT(out, ihi_forces));
     if (!s->last_ok)
         return ihi__fail(NULL, 0, IHI_ERR_INCONSISTENT,
                          "no step has found the forces at the ship's state (it was created, or "
@@ -340,12 +335,7 @@ static int32_t ship_set_azimuth_propulsion(ihi_ship *s, int32_t index, int32_t m
 static int32_t ship_get_azimuth(const ihi_ship *s, int32_t index, ihi_azimuth_state *out)
 {
     TRY(check_unit((ihi_ship *)s, index));
-    if (!out)
-        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
-    if (out->struct_size != sizeof *out)
-        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
-                         "out->struct_size is %u, expected sizeof(ihi_azimuth_state) = %u",
-                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    TRY(IHI__CHECK_OUT(out, ihi_azimuth_state));
     ihi__az_out o;
     ihi__ship_azimuth_at(s, &s->st, &s->az, index, &o);
     out->angle = s->az.angle[index];
@@ -362,12 +352,7 @@ static int32_t ship_allocate_thrust(ihi_ship *s, double X, double Y, double N, i
     TRY(ihi__check_finite(s->err, sizeof s->err, "demand X", X));
     TRY(ihi__check_finite(s->err, sizeof s->err, "demand Y", Y));
     TRY(ihi__check_finite(s->err, sizeof s->err, "demand N", N));
-    if (!out)
-        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
-    if (out->struct_size != sizeof *out)
-        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
-                         "out->struct_size is %u, expected sizeof(ihi_allocation) = %u",
-                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    TRY(IHI__CHECK_OUT(out, ihi_allocation));
     const int32_t m = s->def.azimuth_count;
     if (m < 2)
         return ihi__fail(s->err, sizeof s->err, IHI_ERR_UNSUPPORTED,

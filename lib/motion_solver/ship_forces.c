@@ -224,12 +224,7 @@ int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_c
 int32_t ihi__ship_query_forces_in_ice(const ihi_ship *s, const ihi_ice_field *ice,
                                       const ihi_state *state, ihi_forces *out)
 {
-    if (!out)
-        return ihi__fail(NULL, 0, IHI_ERR_NULL, "out is NULL");
-    if (out->struct_size != sizeof *out)
-        return ihi__fail(NULL, 0, IHI_ERR_STRUCT_SIZE,
-                         "out->struct_size is %u, expected sizeof(ihi_forces) = %u",
-                         (unsigned)out->struct_size, (unsigned)sizeof *out);
+    TRY(IHI__CHECK_OUT(out, ihi_forces));
     ihi_state at = state ? *state : s->st; /* a copy: a callback cannot move it */
     if (state)
         TRY(ihi__ship_check_state(NULL, 0, &at, &s->def));
