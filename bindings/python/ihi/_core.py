@@ -146,6 +146,13 @@ _NP = {"double": "<f8", "float": "<f4", "int32_t": "<i4", "uint32_t": "<u4", "in
        "uint64_t": "<u8", "int": "<i4"}
 
 
+def _out(ctype):
+    """A new C output struct of ctype with its struct_size set, as the library asks."""
+    p = ffi.new(ctype + " *")
+    p.struct_size = ffi.sizeof(ctype)
+    return p
+
+
 def _struct_dtype(ctype):
     """The numpy dtype with the C struct's layout (numbers and fixed arrays of them)."""
     names, formats, offsets = [], [], []
@@ -236,8 +243,7 @@ class Hull(_Handle):
     @property
     def particulars(self):
         """Main particulars (L_pp, beam, draft, mass, ...) as a dict, SI units."""
-        p = ffi.new("ihi_hull_particulars *")
-        p.struct_size = ffi.sizeof("ihi_hull_particulars")
+        p = _out("ihi_hull_particulars")
         _check(lib.ihi_hull_get_particulars(self._p(), p))
         return _to_dict(p[0])
 
@@ -247,8 +253,7 @@ class Hull(_Handle):
         models = {"1984": lib.IHI_RESISTANCE_HOLTROP_1984, "1982": lib.IHI_RESISTANCE_HOLTROP_1982}
         if model not in models:
             raise ValueError("model must be '1984' or '1982', got %r" % (model,))
-        out = ffi.new("ihi_holtrop_result *")
-        out.struct_size = ffi.sizeof("ihi_holtrop_result")
+        out = _out("ihi_holtrop_result")
         _check(lib.ihi_holtrop_resistance(self._p(), models[model], ffi.NULL, ffi.NULL, speed,
                                           out))
         return _to_dict(out[0])
@@ -313,8 +318,7 @@ class IceField(_Handle):
     @property
     def stats(self):
         """Memory, tiles, breaks and commits so far, the cell size and l_c, as a dict."""
-        s = ffi.new("ihi_ice_field_stats *")
-        s.struct_size = ffi.sizeof("ihi_ice_field_stats")
+        s = _out("ihi_ice_field_stats")
         _check(lib.ihi_ice_field_get_stats(self._p(), s))
         return _to_dict(s[0])
 
@@ -326,8 +330,7 @@ class IceField(_Handle):
         st = ffi.new("ihi_state *")
         _set_fields(st, {k: state[k] for k in ("x0", "y0", "psi", "u", "v", "r")
                          if k in state}, "ihi_state")
-        out = ffi.new("ihi_ice_forces *")
-        out.struct_size = ffi.sizeof("ihi_ice_forces")
+        out = _out("ihi_ice_forces")
         n = lib.ihi_hull_waterline_count(hull._p()) if detail else 0
         nodes = ffi.new("ihi_ice_node[]", n) if detail else ffi.NULL
         _check(lib.ihi_ice_field_query(self._p(), hull._p(), st, out, nodes, n),
@@ -357,8 +360,7 @@ class IceField(_Handle):
             for i in range(cap):
                 rec[i].struct_size = ffi.sizeof("ihi_ice_forces")
             d.record, d.record_capacity = rec, cap
-        r = ffi.new("ihi_captive_result *")
-        r.struct_size = ffi.sizeof("ihi_captive_result")
+        r = _out("ihi_captive_result")
         _check(lib.ihi_captive_run(hull._p(), self._p(), d, r),
                lambda: ffi.string(lib.ihi_ice_field_last_error(self._p())).decode()
                or ffi.string(lib.ihi_last_error()).decode())
@@ -380,8 +382,7 @@ class IceField(_Handle):
         broken_area (m^2)."""
         st = ffi.new("ihi_state *")
         _set_fields(st, state, "ihi_state")
-        out = ffi.new("ihi_ice_commit_result *")
-        out.struct_size = ffi.sizeof("ihi_ice_commit_result")
+        out = _out("ihi_ice_commit_result")
         _check(lib.ihi_ice_field_commit(self._p(), hull._p(), st, out), self._err)
         return _to_dict(out[0])
 
@@ -390,8 +391,7 @@ class IceField(_Handle):
         can start there in intact ice. Returns what was found and cut."""
         st = ffi.new("ihi_state *")
         _set_fields(st, pose, "ihi_state")
-        out = ffi.new("ihi_ice_clear_result *")
-        out.struct_size = ffi.sizeof("ihi_ice_clear_result")
+        out = _out("ihi_ice_clear_result")
         _check(lib.ihi_ice_field_clear_hull(self._p(), hull._p(), st, margin, out), self._err)
         return _to_dict(out[0])
 
@@ -520,8 +520,7 @@ class Ship(_Handle):
     def forces(self):
         """The force components found at the current state by the last step (ihi_forces), as
         a dict of N, N m and their parts (hull, resistance, propeller, rudder, ice, ...)."""
-        f = ffi.new("ihi_forces *")
-        f.struct_size = ffi.sizeof("ihi_forces")
+        f = _out("ihi_forces")
         _check(lib.ihi_ship_get_last_forces(self._p(), f), self._err)
         return _to_dict(f[0])
 
@@ -545,8 +544,7 @@ class Ship(_Handle):
         d.buffer, d.capacity = buf, cap
         if ice is not None:
             d.ice = ice._p()
-        r = ffi.new("ihi_run_result *")
-        r.struct_size = ffi.sizeof("ihi_run_result")
+        r = _out("ihi_run_result")
         _check(lib.ihi_ship_run(self._p(), d, r), self._err)
         traj = _array(buf, r.samples, "ihi_state")
         return _to_dict(r[0]), traj
@@ -563,8 +561,7 @@ class Ship(_Handle):
         """The forces (ihi_forces, as a dict) at state (a dict of ihi_state fields over the
         ship's own state; None: the ship's state) with the ship's controls, in open water or
         in ice, without stepping or changing anything."""
-        f = ffi.new("ihi_forces *")
-        f.struct_size = ffi.sizeof("ihi_forces")
+        f = _out("ihi_forces")
         st = self._state_in(state)
         if ice is None:
             _check(lib.ihi_ship_query_forces(self._p(), st, f), self._err)
@@ -591,8 +588,7 @@ class Ship(_Handle):
     def azimuth(self, index: int) -> dict:
         """What azimuthing unit index does now: angle rad, rps, thrust N, power W, force (X, Y
         N; N N m) on the ship, advance_ratio."""
-        a = ffi.new("ihi_azimuth_state *")
-        a.struct_size = ffi.sizeof("ihi_azimuth_state")
+        a = _out("ihi_azimuth_state")
         _check(lib.ihi_ship_get_azimuth(self._p(), index, a), self._err)
         return _to_dict(a[0])
 
@@ -600,8 +596,7 @@ class Ship(_Handle):
         """Least-squares thrust allocation of a demand X, Y (N) and N (N m) over the azimuthing
         units, which are ordered accordingly: achieved X Y N, each unit's angle, thrust and rps,
         and whether a limit saturated."""
-        a = ffi.new("ihi_allocation *")
-        a.struct_size = ffi.sizeof("ihi_allocation")
+        a = _out("ihi_allocation")
         _check(lib.ihi_ship_allocate_thrust(self._p(), x, y, n, a), self._err)
         return _to_dict(a[0])
 
@@ -644,8 +639,7 @@ def lindqvist_resistance(length, beam, draft, stem_angle, entrance_angle, thickn
                          friction=0.1, ice_density=900.0, water_density=1025.0):
     """Lindqvist (1989) level-ice resistance, N: a dict of crushing, bending, submersion (the
     static parts) and total (with the speed factors). Angles in rad, lengths in m, V in m/s."""
-    out = ffi.new("ihi_ice_resistance *")
-    out.struct_size = ffi.sizeof("ihi_ice_resistance")
+    out = _out("ihi_ice_resistance")
     _check(lib.ihi_lindqvist_resistance(length, beam, draft, stem_angle, entrance_angle,
                                         thickness, flexural_strength, youngs_modulus,
                                         poisson_ratio, friction, ice_density, water_density,
@@ -656,8 +650,7 @@ def lindqvist_resistance(length, beam, draft, stem_angle, entrance_angle, thickn
 def riska_resistance(length, beam, draft, parallel_midbody_length, bow_length, stem_angle,
                      thickness, speed):
     """Riska (1997) level-ice resistance, N: total = C1 + C2 V (and c1, c2)."""
-    out = ffi.new("ihi_ice_resistance *")
-    out.struct_size = ffi.sizeof("ihi_ice_resistance")
+    out = _out("ihi_ice_resistance")
     _check(lib.ihi_riska_resistance(length, beam, draft, parallel_midbody_length, bow_length,
                                     stem_angle, thickness, speed, out))
     return _to_dict(out[0])

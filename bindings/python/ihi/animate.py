@@ -15,7 +15,7 @@ import shutil
 
 import numpy as np
 
-from ._core import _MANOEUVRES, ffi, lib, _check, _set_fields, _to_dict
+from ._core import _MANOEUVRES, ffi, lib, _check, _out, _set_fields, _to_dict
 
 __all__ = ["record", "save"]
 
@@ -41,8 +41,7 @@ def record(ship, ice, manoeuvre="straight", dt=0.02, max_time=600.0, frame_every
             if next_t[0] is not None and st["t"] < next_t[0] - 1e-3 * frame_every:
                 return 0
             next_t[0] = st["t"] + frame_every
-            f = ffi.new("ihi_forces *")
-            f.struct_size = ffi.sizeof("ihi_forces")
+            f = _out("ihi_forces")
             ice_f = {"ice": [0.0] * 3}
             if lib.ihi_ship_get_last_forces(ship_p, f) == lib.IHI_OK:
                 ice_f = {k: list(getattr(f, k)) for k in
@@ -63,8 +62,7 @@ def record(ship, ice, manoeuvre="straight", dt=0.02, max_time=600.0, frame_every
     keep = _set_fields(d, fields, "ihi_run_def")  # noqa: F841 (alive for the run)
     d.observer = cb
     d.ice = ice._p()
-    r = ffi.new("ihi_run_result *")
-    r.struct_size = ffi.sizeof("ihi_run_result")
+    r = _out("ihi_run_result")
     st = lib.ihi_ship_run(ship._p(), d, r)
     if err:
         raise err[0]
