@@ -77,16 +77,20 @@ void ihi__ship_accel(const ihi_ship *s, const ihi_state *st, ihi_forces *f)
     f->accel[2] = (a11 * b2 - a12 * b1) / det;
 }
 
+double ihi__ship_azimuth_rps(const ihi_ship *s, const ihi_state *st, const ihi__az_act *az,
+                             int32_t i)
+{
+    if (s->az_mode[i] != IHI_PROPULSION_POWER)
+        return az->rps[i];
+    double va = ihi__azimuth_inflow(&s->def.azimuth[i], az->angle[i], st->u, st->v, st->r);
+    return ihi__prop_rps_for_power(&s->az_prop[i], va, s->az_value[i]);
+}
+
 void ihi__ship_azimuth_at(const ihi_ship *s, const ihi_state *st, const ihi__az_act *az,
                           int32_t i, ihi__az_out *o)
 {
-    const ihi_azimuth_def *a = &s->def.azimuth[i];
-    double n = az->rps[i];
-    if (s->az_mode[i] == IHI_PROPULSION_POWER) {
-        double va = ihi__azimuth_inflow(a, az->angle[i], st->u, st->v, st->r);
-        n = ihi__prop_rps_for_power(&s->az_prop[i], va, s->az_value[i]);
-    }
-    ihi__azimuth_force(a, &s->az_prop[i], s->rho, az->angle[i], n, st->u, st->v, st->r, o);
+    ihi__azimuth_force(&s->def.azimuth[i], &s->az_prop[i], s->rho, az->angle[i],
+                       ihi__ship_azimuth_rps(s, st, az, i), st->u, st->v, st->r, o);
 }
 
 int32_t ihi__ship_eval(const ihi_ship *s, const ihi_ice_field *ice, ihi__panel_cache *cache,

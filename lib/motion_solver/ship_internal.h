@@ -69,8 +69,10 @@ struct ihi_ship {
 /* Forces and accelerations at a full state (actuators included), in an ice
  * field or open water (ice NULL). The panel cache and the rps memo are the
  * stepping ship's own (NULL for a query, which must not write the ship). */
-/* Unit i of the azimuthing units at state st with actuators az (its revolutions solved from
- * its power order in power mode) */
+/* Unit i of the azimuthing units at state st with actuators az: its revolutions (solved from
+ * its power order in power mode), and what it does */
+IHI__HIDDEN double ihi__ship_azimuth_rps(const ihi_ship *s, const ihi_state *st,
+                                         const ihi__az_act *az, int32_t i);
 IHI__HIDDEN void ihi__ship_azimuth_at(const ihi_ship *s, const ihi_state *st,
                                       const ihi__az_act *az, int32_t i, ihi__az_out *o);
 /* Steering (the manoeuvres' rudder orders): the rudder's order, or for a ship without a

@@ -46,20 +46,17 @@ static void stage_az(const step_ctx *c, double tau, ihi__az_act *az)
     }
 }
 
-/* The ice parts of f: a + (b - a) w (b itself at w = 1) */
+/* a + (b - a) w, b itself at w = 1 */
+static inline double on_line(double a, double b, double w) { return w == 1.0 ? b : a + (b - a) * w; }
+
+/* The ice parts of f on the line through a and b, w of the way */
 static void ice_linear(const ihi_forces *a, const ihi_forces *b, double w, ihi_forces *f)
 {
     for (int k = 0; k < 3; k++) {
-        f->ice[k] = w == 1.0 ? b->ice[k] : a->ice[k] + (b->ice[k] - a->ice[k]) * w;
-        f->ice_breaking[k] = w == 1.0 ? b->ice_breaking[k]
-                                      : a->ice_breaking[k] +
-                                            (b->ice_breaking[k] - a->ice_breaking[k]) * w;
-        f->ice_buoyancy[k] = w == 1.0 ? b->ice_buoyancy[k]
-                                      : a->ice_buoyancy[k] +
-                                            (b->ice_buoyancy[k] - a->ice_buoyancy[k]) * w;
-        f->ice_clearing[k] = w == 1.0 ? b->ice_clearing[k]
-                                      : a->ice_clearing[k] +
-                                            (b->ice_clearing[k] - a->ice_clearing[k]) * w;
+        f->ice[k] = on_line(a->ice[k], b->ice[k], w);
+        f->ice_breaking[k] = on_line(a->ice_breaking[k], b->ice_breaking[k], w);
+        f->ice_buoyancy[k] = on_line(a->ice_buoyancy[k], b->ice_buoyancy[k], w);
+        f->ice_clearing[k] = on_line(a->ice_clearing[k], b->ice_clearing[k], w);
         f->total[k] += f->ice[k];
     }
     f->ice_contact_nodes = b->ice_contact_nodes, f->ice_failing_zones = b->ice_failing_zones;
@@ -199,12 +196,8 @@ int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_
     }
     stage_state(&c, s->st.t + dt, y1, nst);
     stage_az(&c, nst->t - s->st.t, naz);
-    for (int32_t i = 0; i < s->def.azimuth_count; i++)
-        if (s->az_mode[i] == IHI_PROPULSION_POWER) { /* the revolutions at the new state */
-            ihi__az_out o;
-            ihi__ship_azimuth_at(s, nst, naz, i, &o);
-            naz->rps[i] = o.n;
-        }
+    for (int32_t i = 0; i < s->def.azimuth_count; i++) /* power mode: n at the new state */
+        naz->rps[i] = ihi__ship_azimuth_rps(s, nst, naz, i);
     if (s->def.propeller.count > 0 && s->prop_mode != IHI_PROPULSION_RPS) {
         ihi__kinematics km = ihi__ship_kinematics(s, nst); /* n depends on the inflow only */
         double w, va;
