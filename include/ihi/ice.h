@@ -68,7 +68,7 @@ typedef struct ihi_ice_params {
     double crushing_gate_speed;   ///< v_g, m/s: crushing is plastic; a face takes the crushing force in proportion to its normal speed into the ice, v_n / v_g, all of it from v_n = v_g on, none at rest or moving out; default 0.05; a design value; 0 = a step at v_n = 0
     double opening_angle_radius;  ///< the edge opening angle theta is measured on a circle of this fraction of l_c (or half the zone's chord if longer); default 0.075 (a design value)
     double steep_depth;           ///< m: a face whose full thickness comes into contact within a penetration h / tan(phi) below this is steep: it touches the full thickness at once, and a commit clears its whole overlap; default 0.5; a design value; 0 = none is
-    double steep_contact_tolerance; ///< m: a steep face within this of the edge is in contact; default 0.01 (a design value)
+    double steep_contact_tolerance; ///< m: a steep face within this of the edge is in contact; default 0.01 (a design value); must lie below 3/16 of the distance field's band (0.375 m at the default cell), the depth at which open water is stored as a flag
     double crushing_eccentricity; ///< eta: the horizontal crushing force acts eta h off the sheet's middle plane, and its moment bends the edge as a vertical load F_H eta h / (e^(-pi/4) l_c) would (Hetenyi), in [0, 0.5]; default 1/6 (the middle-third limit); a design value; 0 = only the vertical force bends
     double pressure_area_gap;     ///< m: contact zones less than this apart along the waterline are one contact process, whose summed area the pressure-area law takes; default 3.0 (a design value, from the panel-length convergence study); 0 = each zone alone
 } ihi_ice_params;

@@ -51,6 +51,7 @@ int32_t ihi__channel_init(ihi__channel *ch, const ihi_allocator *a, double cell,
     ch->inv_c = 1.0 / cell;
     ch->W = band;
     ch->q = band / QMAX;
+    ch->deep = -IHI__CHANNEL_DEEP * band;
     ch->cap = 256;
     ch->slots = ihi__alloc(&ch->alloc, ch->cap * sizeof *ch->slots);
     if (!ch->slots)
@@ -117,7 +118,7 @@ static inline double tile_value(const ihi__channel *ch, const ihi__tile *t, int 
     if (!t)
         return base(ch, (double)i * ch->c, (double)j * ch->c);
     if (t->state == 1)
-        return -1.5 * ch->c;
+        return ch->deep;
     return t->v[b * IHI__TILE + a] * ch->q;
 }
 
@@ -129,7 +130,7 @@ static double grid_value(const ihi__channel *ch, int64_t i, int64_t j, ihi__look
     if (!t)
         return base(ch, (double)i * ch->c, (double)j * ch->c);
     if (t->state == 1)
-        return -1.5 * ch->c; /* a collapsed tile: every value was at most this */
+        return ch->deep; /* a collapsed tile: every value was at most this */
     int32_t a = (int32_t)(i - (int64_t)ti * IHI__TILE), b = (int32_t)(j - (int64_t)tj * IHI__TILE);
     return t->v[b * IHI__TILE + a] * ch->q;
 }
@@ -156,7 +157,7 @@ ALWAYS_INLINE void cell_corners(const ihi__channel *ch, int64_t i, int64_t j, ih
             v[0] = tv[0] * ch->q, v[1] = tv[1] * ch->q;
             v[2] = tv[IHI__TILE] * ch->q, v[3] = tv[IHI__TILE + 1] * ch->q;
         } else if (t) { /* collapsed */
-            v[0] = v[1] = v[2] = v[3] = -1.5 * ch->c;
+            v[0] = v[1] = v[2] = v[3] = ch->deep;
         } else { /* not stored: the base */
             double x0 = (double)i * ch->c, y0 = (double)j * ch->c;
             double x1 = (double)(i + 1) * ch->c, y1 = (double)(j + 1) * ch->c;
@@ -423,11 +424,12 @@ int32_t ihi__channel_union(ihi__channel *ch, double x0, double y0, double x1, do
     if (rs)
         return rs;
     int64_t i0 = rg.i0, i1 = rg.i1, j0 = rg.j0, j1 = rg.j1;
-    /* a tile whose every value lies more than 1.5 cells inside open water collapses to a flag.
-     * It then reads as -1.5 cells: an upper bound of what it held, so that a margin measured
-     * there can only be understated (the panel cache relies on margins never being overstated),
-     * and the sign of every value, the edge and the ice are unchanged */
-    const long collapse_q = qround(-1.5 * ch->c / ch->q);
+    /* a tile whose every value lies deeper than ch->deep inside open water (1.5 cells of the
+     * default band) collapses to a flag. It then reads as ch->deep: an upper bound of what it
+     * held, so that a margin measured there can only be understated (the panel cache relies on
+     * margins never being overstated), and the sign of every value, the edge and the ice are
+     * unchanged */
+    const long collapse_q = qround(ch->deep / ch->q);
     for (int32_t tj = rg.tj0; tj <= rg.tj1; tj++)
         for (int32_t ti = rg.ti0; ti <= rg.ti1; ti++) {
             if (!tile_reachable(ch, ti, tj, sd, shape))

@@ -6,8 +6,9 @@
  * stored as int16 in 16 x 16 tiles found through a hash of tile indices, so a
  * lookup costs O(1) whatever the channel's length. Tiles that are not stored
  * take the analytic base (all ice, or a half plane); tiles that lie wholly
- * more than 1.5 cells inside open water collapse to a flag (read as -1.5 cells), so memory follows the length of the edge,
- * not the broken area. Breaking is a CSG union with a shape S:
+ * deeper than 3/16 of the band inside open water (1.5 cells at the default
+ * cell) collapse to a flag, read as that depth, so memory follows the length
+ * of the edge, not the broken area. Breaking is a CSG union with a shape S:
  * psi <- min(psi, sd_S), which is exact outside both and needs no polygon
  * clipping: a ship may cross its own channel, several ships may share it. */
 #ifndef IHI_CHANNEL_H
@@ -18,6 +19,12 @@
 
 #define IHI__TILE 16
 
+/* A tile whose every value lies deeper than this fraction of the band W inside open water
+ * collapses to a flag and reads -IHI__CHANNEL_DEEP W: 1.5 cells of the default band of 8 cells,
+ * a length like the band (at a finer cell, 1.5 of its cells lay within a steep face's contact
+ * tolerance, and open water read as contact) */
+#define IHI__CHANNEL_DEEP 0.1875
+
 typedef struct ihi__tile {
     int32_t ti, tj;
     int32_t state; /* -1 empty slot, 0 stored values, 1 all open water */
@@ -27,6 +34,7 @@ typedef struct ihi__tile {
 typedef struct ihi__channel {
     ihi_allocator alloc;
     double c, inv_c, W, q; /* cell, 1/cell, band, quantum (W / 32767) */
+    double deep;           /* the value a collapsed tile reads: -IHI__CHANNEL_DEEP W */
     int32_t halfplane;
     double ex, ey, enx, eny;
     ihi__tile *slots;

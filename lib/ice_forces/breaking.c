@@ -322,7 +322,7 @@ int ihi__ice_changes_beyond(const ihi_ice_field *f, const ihi__panel_cache *c, u
     if (!c->valid || c->field != f || c->field_uid != f->uid || !(c->rlook > 0.0))
         return 0;
     /* A change lowered values only inside its logged boxes (its shapes grown by the band and two
-     * cells), and a tile it lowered may have collapsed, reading -1.5 cells wherever it held less:
+     * cells), and a tile it lowered may have collapsed, reading ch.deep wherever it held less:
      * within a tile's width of a box on either axis, sqrt(2) tiles on the diagonal. A stage reads
      * the corners of the cells of its panels and coverage samples, within rlook of midship and a
      * cell's diagonal more (the opening angle's samples are a commit's and a query's). */

@@ -100,6 +100,8 @@ static const ihi__field ice_fields[] = {
     IHI__FIELD_IN(ihi_ice_field_def, params.pressure_area_gap, 0.0, 1e3),
 };
 
+static double def_band(const ihi_ice_field_def *def);
+
 static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
 {
     if (!d)
@@ -214,6 +216,15 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
     TRY(ihi__check_nonneg(m, c, "params.clearing_ventilation", p->clearing_ventilation));
     TRY(ihi__check_range(m, c, "params.clearing_max_stem_angle", p->clearing_max_stem_angle, 0.0,
                          ihi__deg(85.0), 1, 0));
+    /* open water deeper than IHI__CHANNEL_DEEP of the band is stored as a flag reading that
+     * depth: a steep face within the tolerance of it would be in contact with open water */
+    double deep = IHI__CHANNEL_DEEP * def_band(d);
+    if (!(p->steep_contact_tolerance < deep))
+        return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
+                         "params.steep_contact_tolerance %g m must be below %g m (1.5 default "
+                         "cells), the depth beyond which open water is stored as a flag reading "
+                         "that depth: a larger tolerance would count open water as contact",
+                         p->steep_contact_tolerance, deep);
     return IHI_OK;
 }
 
@@ -336,7 +347,12 @@ uint64_t ihi__ice_field_fingerprint(const ihi_ice_field *f)
     h = ihi__fnv1a(h, ints, sizeof ints);
     h = ihi__fnv1a(h, &f->seed, sizeof f->seed);
     h = ihi__fnv1a(h, &f->ch.c, sizeof f->ch.c);
-    return ihi__fnv1a(h, &f->ch.W, sizeof f->ch.W);
+    h = ihi__fnv1a(h, &f->ch.W, sizeof f->ch.W);
+    /* the depth a collapsed tile reads, where it is not 1.5 cells (0.6.1 and earlier collapsed
+     * at 1.5 cells of any grid: their snapshots at a finer cell are refused) */
+    if (f->ch.deep != -1.5 * f->ch.c)
+        h = ihi__fnv1a(h, &f->ch.deep, sizeof f->ch.deep);
+    return h;
 }
 
 uint64_t ihi__ice_field_new_identity(const ihi_ice_field *f) { return instance_id(f); }

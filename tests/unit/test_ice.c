@@ -723,6 +723,47 @@ static void band_is_a_length_whatever_the_cell(void **state)
     }
 }
 
+/* Open water deep inside the channel is stored as a flag reading a fixed depth, 3/16 of the
+ * band (0.375 m): a length, not 1.5 cells, which at a fine cell lay within a steep face's contact
+ * tolerance, so that every steep panel in open water counted as in contact (at a quarter of the
+ * default cell and a tolerance of 10 cm, 0.6.1 put 176 of the Healy's panels in contact where it
+ * had just cleared the ice). A tolerance at or beyond that depth is refused. */
+static void open_water_is_no_contact_at_a_fine_cell(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("healy");
+    ihi_ice_field_def fd;
+    ice_def(&fd, 1.0); /* ice everywhere */
+    fd.cell_size = 0.0625;
+    fd.params.steep_contact_tolerance = 0.1;
+    ihi_ice_field *f = field_from(&fd);
+    ihi_state st = {.x0 = 20.0, .y0 = -10.0, .psi = 0.3, .u = 2.0, .r = 0.01};
+    ASSERT_OK(ihi_ice_field_clear_hull(f, h, &st, 2.0, NULL));
+    ihi_ice_field_stats s = {.struct_size = sizeof s};
+    ASSERT_OK(ihi_ice_field_get_stats(f, &s));
+    assert_true(s.broken_tiles > 100); /* the water under the hull is collapsed tiles */
+    ihi_ice_forces fr = {.struct_size = sizeof fr};
+    for (int k = 0; k < 3; k++) { /* there and half a metre aside, both ways */
+        ihi_state q = st;
+        q.y0 += 0.5 * (k - 1);
+        ASSERT_OK(ihi_ice_field_query(f, h, &q, &fr, NULL, 0));
+        assert_int_equal(fr.contact_nodes, 0);
+        ASSERT_NEAR(fr.breaking[0], 0.0, 0.0);
+    }
+    double d;
+    ASSERT_OK(ihi_ice_field_distance(f, st.x0, st.y0, &d));
+    ASSERT_NEAR(d, -0.375, 1e-12); /* the flag's depth: 1.5 default cells */
+    ihi_ice_field_destroy(f);
+    /* the tolerance must lie above that depth: refused at 0.375 m, taken at a 0.5 m cell */
+    char msg[256] = "";
+    fd.params.steep_contact_tolerance = 0.375;
+    assert_int_equal(ihi_ice_field_def_check(&fd, msg, sizeof msg), IHI_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(msg, "steep_contact_tolerance"));
+    fd.cell_size = 0.5; /* a band of 4 m: open water flagged at 0.75 m */
+    assert_int_equal(ihi_ice_field_def_check(&fd, msg, sizeof msg), IHI_OK);
+    ihi_hull_destroy(h);
+}
+
 /* A hull set down in intact ice is embedded (every panel in ice); clear_hull says so and opens
  * the water under it, grown by the margin and no further: afterwards the ship takes no ice force
  * there, the waterline's neighbourhood within the margin is water and the ice beyond it stands. */
@@ -1131,6 +1172,7 @@ int main(void)
         cmocka_unit_test(buoyancy_reproduces_lindqvist_submersion),
         cmocka_unit_test(steep_face_fails_by_its_edge_moment),
         cmocka_unit_test(band_is_a_length_whatever_the_cell),
+        cmocka_unit_test(open_water_is_no_contact_at_a_fine_cell),
         cmocka_unit_test(clear_hull_opens_a_start_in_intact_ice),
         cmocka_unit_test(strength_in_kpa_is_refused),
         cmocka_unit_test(polylines_follow_the_edge_with_the_ice_on_one_side),

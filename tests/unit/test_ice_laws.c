@@ -262,6 +262,32 @@ static void straight_run_converges_at_a_quarter_cell(void **state)
     }
 }
 
+/* The Healy's straight run in 0.6 m ice at 3.7 m/s, its shoulders in contact with the horns
+ * between cusps, at a sixteenth of the cell: within 5 % beyond two standard errors. Until 0.6.1
+ * open water deep in the channel read -1.5 cells, -2.3 cm at this cell: a zone's end panel
+ * whose neighbour lay in such water took the edge's crossing of the line between them as almost
+ * at the neighbour (the crossing is linear in psi), a horn tip's one-panel zone took several
+ * times its crushing force and broke early, and X fell by 16 % here (its breaking part by a
+ * third); that water reads 3/16 of the band now, 0.375 m (docs/validation.md 5.4). */
+static void straight_run_converges_at_a_sixteenth_cell(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    ihi_hull_destroy(h);
+    run_spec base = {"healy", 0.6, 3.7, 0.0, 2.5 * p.lpp, 0.25, 0.0, 0};
+    run_spec fine = base;
+    fine.cell = 0.015625;
+    enum { N = 4 };
+    stat a = over_seeds(base, N, 0), b = over_seeds(fine, N, 0);
+    print_message("healy straight in 0.6 m at 3.7 m/s, X: %.4g +- %.2g N (cell 0.25 m), "
+                  "%.4g +- %.2g N (0.015625 m, %+.1f %%)\n", a.mean, a.se, b.mean, b.se,
+                  100.0 * (b.mean / a.mean - 1.0));
+    assert_true(a.mean < 0.0 && b.mean < 0.0);
+    assert_true(fabs(b.mean - a.mean) - 2.0 * hypot(a.se, b.se) <= 0.05 * fabs(a.mean));
+}
+
 /* 1 m everywhere, counting the lookups (each evaluation of the ice forces makes some) */
 static double counted_metre(double x, double y, void *ud)
 {
@@ -370,6 +396,7 @@ int main(void)
         cmocka_unit_test(ice_coupling_linear_converges_to_stages),
         cmocka_unit_test(captive_turn_converges_in_cell_and_panel),
         cmocka_unit_test(straight_run_converges_at_a_quarter_cell),
+        cmocka_unit_test(straight_run_converges_at_a_sixteenth_cell),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
