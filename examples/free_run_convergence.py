@@ -3,8 +3,8 @@
 
 Runs examples/free_run_zigzag_ice (20/20 zig-zag: first and second overshoot) or
 examples/turning_in_ice (35 deg turn: advance, tactical diameter) for seeds 1..N at the
-library's default resolution, at half and a quarter of the channel cell and at half the panel
-length, and prints per metric the mean with its 95 % interval and each refinement's change as
+library's default resolution, at half, a quarter and an eighth of the channel cell and at half
+the panel length (the runs in parallel, one per processor), and prints per metric the mean with its 95 % interval and each refinement's change as
 the mean of the per-seed (paired) changes, in per cent of the default's mean, with its 95 %
 interval (Student t). A seed counts only if every resolution completed the metric (its valid
 bit). Last stdout line: JSON.
@@ -12,6 +12,7 @@ bit). Last stdout line: JSON.
   usage: free_run_convergence.py zigzag|turning N h_m [build_dir]
   e.g.   /usr/bin/python3 examples/free_run_convergence.py zigzag 48 0.3 build
 """
+import concurrent.futures
 import json
 import math
 import os
@@ -19,10 +20,11 @@ import subprocess
 import sys
 import tempfile
 
-# the library's defaults (docs/validation.md 5.4), their halves and a quarter of the cell
+# the library's defaults (docs/validation.md 5.4), their halves, a quarter and an eighth of the
+# cell
 CELL, PANEL = 0.25, 0.5
 RESOLUTIONS = [("default", 0.0, 0.0), ("half cell", CELL / 2, 0.0), ("quarter cell", CELL / 4, 0.0),
-               ("half panel", 0.0, PANEL / 2)]
+               ("eighth cell", CELL / 8, 0.0), ("half panel", 0.0, PANEL / 2)]
 
 # metric: (JSON key, valid bit, the run's valid key, unit)
 METRICS = {
@@ -52,7 +54,8 @@ def mean_ci(xs):
 
 
 def run(build, kind, seed, cell, panel, h, tmp):
-    a, b = os.path.join(tmp, "a.csv"), os.path.join(tmp, "b.csv")
+    tag = f"{seed}_{cell}_{panel}"
+    a, b = os.path.join(tmp, f"a{tag}.csv"), os.path.join(tmp, f"b{tag}.csv")
     exe = os.path.join(build, "examples", "free_run_zigzag_ice" if kind == "zigzag"
                        else "turning_in_ice")
     out = subprocess.run([exe, a, b, str(seed), str(cell), str(panel), str(h)],
@@ -68,9 +71,12 @@ def main():
     if nseeds < 2:
         sys.exit("N must be at least 2")
     res = {}
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as tmp, \
+            concurrent.futures.ThreadPoolExecutor(os.cpu_count() or 1) as pool:
+        jobs = {seed: [pool.submit(run, build, kind, seed, c, p, h, tmp)
+                       for _, c, p in RESOLUTIONS] for seed in range(1, nseeds + 1)}
         for seed in range(1, nseeds + 1):
-            res[seed] = [run(build, kind, seed, c, p, h, tmp) for _, c, p in RESOLUTIONS]
+            res[seed] = [j.result() for j in jobs[seed]]
             print(f"seed {seed}: " + " | ".join(
                 " ".join(f"{r[m[1]]:.3f}" for m in METRICS[kind]) for r in res[seed]),
                 file=sys.stderr)

@@ -17,7 +17,11 @@
  *   default paired seed by seed)
  *          validate_ice walls [seeds]
  *   (where a slow turn's ice yaw moment comes from, by region of the waterline, at the default
- *   cell, half and a quarter of it; 2-64 seeds, default 8) */
+ *   cell, half and a quarter of it; 2-64 seeds, default 8)
+ *          validate_ice fine [seeds]
+ *   (straight runs with the cell refined 32 times: the Healy in 0.6 m at 3.7 m/s, the Terry Fox
+ *   and the Agulhas II in 1 m at 2 m/s, and the seed's Mackinaw condition at 2.51 m/s; 2-64
+ *   seeds, default 6) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -344,6 +348,99 @@ static int walls(int n)
     return 0;
 }
 
+/* ---- straight runs on ever finer grids ---- */
+
+/* One straight captive run's mean X and its breaking part at a cell, N */
+static int fine_run(const ship_ctx *c, double h, double v, double sf, double mu, double cell,
+                    uint64_t seed, double *x, double *xb)
+{
+    ihi_ice_field_def fd;
+    level_ice_edge(&fd, h, sf, mu, seed, 0.0);
+    fd.cell_size = cell;
+    ihi_ice_field *f = NULL;
+    ihi_captive_def cd;
+    captive_window(&c->p, v, 0.0, 0.02, &cd);
+    ihi_captive_result r = {.struct_size = sizeof r};
+    int rc = ihi_ice_field_create(&fd, &f) != IHI_OK ||
+             ihi_captive_run(c->hull, f, &cd, &r) != IHI_OK;
+    if (rc)
+        fprintf(stderr, "validate_ice fine: cell %g m: %s\n", cell,
+                f ? ihi_ice_field_last_error(f) : ihi_last_error());
+    *x = r.mean[0], *xb = r.mean_breaking[0];
+    ihi_ice_field_destroy(f);
+    return rc;
+}
+
+#define NFINE 6
+static int fine(int n)
+{
+    static const struct {
+        const char *ship;
+        double h, v, sf, mu;
+        const char *what;
+    } cases[4] = {{"healy", 0.6, 3.7, 500e3, 0.1, "0.6 m, 3.7 m/s, 500 kPa"},
+                  {"terry_fox", 1.0, 2.0, 500e3, 0.1, "1 m, 2 m/s, 500 kPa"},
+                  {"agulhas_ii", 1.0, 2.0, 500e3, 0.1, "1 m, 2 m/s, 500 kPa"},
+                  {"mackinaw", 1.0, 2.51, 650e3, 0.05,
+                   "the seed's Fig. 8: 1 m, 2.51 m/s, 650 kPa, mu 0.05"}};
+    static const double cells[NFINE] = {0.25, 0.125, 0.0625, 0.03125, 0.015625, 0.0078125};
+    static double x[NFINE][CONV_MAX], xb[NFINE][CONV_MAX];
+    double m[4][NFINE][2], ci[4][NFINE][2], dm[4][NFINE], dci[4][NFINE];
+    printf("Straight captive runs (2.5 L of fresh ice, dt 0.02 s) on finer grids, %d seeds: mean "
+           "X kN (breaking part) +- 95 %%, and the change of X against the default cell, paired "
+           "seed by seed\n| ship | condition |", n);
+    for (int q = 0; q < NFINE; q++)
+        printf(" cell %g m |", cells[q]);
+    printf("\n|---|---|");
+    for (int q = 0; q < NFINE; q++)
+        printf("---|");
+    printf("\n");
+    for (int k = 0; k < 4; k++) {
+        ship_ctx c;
+        if (ship_open(cases[k].ship, &c))
+            return 1;
+        for (int q = 0; q < NFINE; q++) {
+            for (int s = 0; s < n; s++)
+                if (fine_run(&c, cases[k].h, cases[k].v, cases[k].sf, cases[k].mu, cells[q],
+                             (uint64_t)s + 1, &x[q][s], &xb[q][s])) {
+                    ihi_hull_destroy(c.hull);
+                    return 1;
+                }
+            mean_ci95(x[q], n, &m[k][q][0], &ci[k][q][0]);
+            mean_ci95(xb[q], n, &m[k][q][1], &ci[k][q][1]);
+            double d[CONV_MAX];
+            for (int s = 0; s < n; s++)
+                d[s] = 100.0 * (x[q][s] - x[0][s]) / m[k][0][0];
+            mean_ci95(d, n, &dm[k][q], &dci[k][q]);
+        }
+        ihi_hull_destroy(c.hull);
+        printf("| %s | %s |", cases[k].ship, cases[k].what);
+        for (int q = 0; q < NFINE; q++)
+            printf(" %.0f +- %.0f (%.0f) %+.1f +- %.1f %% |", -m[k][q][0] / 1e3,
+                   ci[k][q][0] / 1e3, -m[k][q][1] / 1e3, dm[k][q], dci[k][q]);
+        printf("\n");
+    }
+    printf("{\"fine\":{\"seeds\":%d,\"cells_m\":[", n);
+    for (int q = 0; q < NFINE; q++)
+        printf("%s%g", q ? "," : "", cells[q]);
+    printf("],\"runs\":{");
+    for (int k = 0; k < 4; k++) {
+        printf("%s\"%s\":{\"h_m\":%.2f,\"v_mps\":%.2f,\"X_kN\":[", k ? "," : "", cases[k].ship,
+               cases[k].h, cases[k].v);
+        for (int q = 0; q < NFINE; q++)
+            printf("%s[%.1f,%.1f]", q ? "," : "", -m[k][q][0] / 1e3, ci[k][q][0] / 1e3);
+        printf("],\"breaking_kN\":[");
+        for (int q = 0; q < NFINE; q++)
+            printf("%s[%.1f,%.1f]", q ? "," : "", -m[k][q][1] / 1e3, ci[k][q][1] / 1e3);
+        printf("],\"X_change_pct\":[");
+        for (int q = 0; q < NFINE; q++)
+            printf("%s[%.2f,%.2f]", q ? "," : "", dm[k][q], dci[k][q]);
+        printf("]}");
+    }
+    printf("}}}\n");
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     const char *only = argc > 1 && strcmp(argv[1], "all") != 0 ? argv[1] : NULL;
@@ -354,6 +451,14 @@ int main(int argc, char **argv)
             return 2;
         }
         return walls(n);
+    }
+    if (only && strcmp(only, "fine") == 0) { /* `validate_ice fine [seeds]` */
+        int n = argc > 2 ? atoi(argv[2]) : 6;
+        if (n < 2 || n > CONV_MAX) {
+            fprintf(stderr, "validate_ice fine: seeds must be 2..%d\n", CONV_MAX);
+            return 2;
+        }
+        return fine(n);
     }
     /* `validate_ice convergence [seeds]`: the convergence table alone, with up to CONV_MAX seeds */
     const int conv_only = only && strcmp(only, "convergence") == 0;
