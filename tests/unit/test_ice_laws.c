@@ -288,6 +288,67 @@ static void straight_run_converges_at_a_sixteenth_cell(void **state)
     assert_true(fabs(b.mean - a.mean) - 2.0 * hypot(a.se, b.se) <= 0.05 * fabs(a.mean));
 }
 
+/* The Healy's tactical diameter in a free 35 deg turn at full power in 0.6 m ice, from a short
+ * pre-broken dock (examples/turning_in_ice), seed by seed at the default cell and at an eighth
+ * of it. */
+static double free_turn_tactical(double cell, uint64_t seed)
+{
+    ihi_hull *hull = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(hull, &p));
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("healy", hull, &sd));
+    sd.initial.u = 4.0;
+    ihi_ship *ship;
+    ASSERT_OK(ihi_ship_create(&sd, &ship));
+    double P;
+    ASSERT_OK(ihi_preset_power("healy", &P));
+    ASSERT_OK(ihi_ship_set_propulsion(ship, IHI_PROPULSION_POWER, P));
+    ihi_ice_field_def fd;
+    ihi_ice_field_def_init(&fd);
+    fd.thickness = 0.6, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
+    fd.friction = 0.1, fd.seed = seed, fd.cell_size = cell;
+    double dock_x[2] = {-p.lpp, p.x_fwd - 1.0}, dock_y[2] = {0.0, 0.0};
+    fd.channel_x = dock_x, fd.channel_y = dock_y, fd.channel_points = 2;
+    fd.channel_width = p.beam + 2.0;
+    ihi_ice_field *f;
+    ASSERT_OK(ihi_ice_field_create(&fd, &f));
+    ihi_run_def rd;
+    ihi_run_def_init(&rd, IHI_MANOEUVRE_TURNING);
+    rd.dt = 0.02, rd.max_time = 3000.0, rd.approach_time = 60.0;
+    rd.heading_change = 3.2; /* just past 180 deg */
+    rd.ice = f;
+    ihi_run_result r = {.struct_size = sizeof r};
+    ASSERT_OK(ihi_ship_run(ship, &rd, &r));
+    assert_true(r.valid & IHI_METRIC_TACTICAL);
+    ihi_ice_field_destroy(f);
+    ihi_ship_destroy(ship);
+    ihi_hull_destroy(hull);
+    return r.tactical_diameter;
+}
+
+/* The free turn's tactical diameter at an eighth of the cell, paired seed by seed: within 5 %
+ * beyond two standard errors. On 0.6.1 (open water's flag at 1.5 cells, 4.7 cm at this cell)
+ * it shrank by 19.7 +- 2.5 % (32 seeds, 95 %); 0.6.2: -2.8 +- 2.7 % (docs/validation.md 7.2). */
+static void free_turn_converges_at_an_eighth_cell(void **state)
+{
+    (void)state;
+    enum { N = 12 };
+    double d[N], m = 0.0, v = 0.0, base = 0.0;
+    for (int s = 0; s < N; s++) {
+        double a = free_turn_tactical(0.0, (uint64_t)s + 1);
+        double b = free_turn_tactical(0.03125, (uint64_t)s + 1);
+        d[s] = b - a, m += d[s] / N, base += a / N;
+    }
+    for (int s = 0; s < N; s++)
+        v += (d[s] - m) * (d[s] - m) / (N - 1);
+    double se = sqrt(v / N);
+    print_message("healy free turn in 0.6 m: tactical diameter %.0f m at the default cell, "
+                  "change at an eighth of it %+.1f +- %.1f %% (1 SE)\n", base, 100.0 * m / base,
+                  100.0 * se / base);
+    assert_true(fabs(m) - 2.0 * se <= 0.05 * base);
+}
+
 /* 1 m everywhere, counting the lookups (each evaluation of the ice forces makes some) */
 static double counted_metre(double x, double y, void *ud)
 {
@@ -397,6 +458,7 @@ int main(void)
         cmocka_unit_test(captive_turn_converges_in_cell_and_panel),
         cmocka_unit_test(straight_run_converges_at_a_quarter_cell),
         cmocka_unit_test(straight_run_converges_at_a_sixteenth_cell),
+        cmocka_unit_test(free_turn_converges_at_an_eighth_cell),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
