@@ -21,8 +21,9 @@
 
 /* A tile whose every value lies deeper than this fraction of the band W inside open water
  * collapses to a flag and reads -IHI__CHANNEL_DEEP W: 1.5 cells of the default band of 8 cells,
- * a length like the band (at a finer cell, 1.5 of its cells lay within a steep face's contact
- * tolerance, and open water read as contact) */
+ * a length like the band. At 1.5 cells of a finer grid that water read close to the edge: a
+ * contact zone's end crossing, linear in psi, took nearly the whole panel beside it as in
+ * contact, and a steep face's contact tolerance could reach it (docs/theory.md 12) */
 #define IHI__CHANNEL_DEEP 0.1875
 
 typedef struct ihi__tile {

@@ -221,9 +221,10 @@ static int32_t validate(const ihi_ice_field_def *d, char *m, size_t c)
     double deep = IHI__CHANNEL_DEEP * def_band(d);
     if (!(p->steep_contact_tolerance < deep))
         return ihi__fail(m, c, IHI_ERR_OUT_OF_RANGE,
-                         "params.steep_contact_tolerance %g m must be below %g m (1.5 default "
-                         "cells), the depth beyond which open water is stored as a flag reading "
-                         "that depth: a larger tolerance would count open water as contact",
+                         "params.steep_contact_tolerance %g m must be below %g m (3/16 of the "
+                         "distance field's band), the depth beyond which open water is stored as "
+                         "a flag reading that depth: a larger tolerance would count open water "
+                         "as contact",
                          p->steep_contact_tolerance, deep);
     return IHI_OK;
 }
