@@ -4,9 +4,9 @@
 Runs examples/free_run_zigzag_ice (20/20 zig-zag: first and second overshoot) or
 examples/turning_in_ice (35 deg turn: advance, tactical diameter) for seeds 1..N at the
 library's default resolution, at half, a quarter and an eighth of the channel cell and at half
-the panel length (the runs in parallel, one per processor), and prints per metric the mean with its 95 % interval and each refinement's change as
-the mean of the per-seed (paired) changes, in per cent of the default's mean, with its 95 %
-interval (Student t). A seed counts only if every resolution completed the metric (its valid
+the panel length (the runs in parallel, one per processor), and prints per metric the mean with
+its 95 % interval and each refinement's change as the mean of the per-seed (paired) changes, in
+per cent of the default's mean, with its 95 % interval (Student t). A seed counts only if every resolution completed the metric (its valid
 bit). Last stdout line: JSON.
 
   usage: free_run_convergence.py zigzag|turning N h_m [build_dir]

@@ -754,7 +754,7 @@ static void open_water_is_no_contact_at_a_fine_cell(void **state)
     ASSERT_OK(ihi_ice_field_distance(f, st.x0, st.y0, &d));
     ASSERT_NEAR(d, -0.375, 1e-12); /* the flag's depth: 1.5 default cells */
     ihi_ice_field_destroy(f);
-    /* the tolerance must lie above that depth: refused at 0.375 m, taken at a 0.5 m cell */
+    /* the tolerance must lie below that depth: refused at 0.375 m, taken at a 0.5 m cell */
     char msg[256] = "";
     fd.params.steep_contact_tolerance = 0.375;
     assert_int_equal(ihi_ice_field_def_check(&fd, msg, sizeof msg), IHI_ERR_OUT_OF_RANGE);

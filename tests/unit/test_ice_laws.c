@@ -240,26 +240,30 @@ static void captive_turn_converges_in_cell_and_panel(void **state)
  * 8 cells of the grid, so a quarter cell also cut the deepest penetration the model could see
  * to 0.5 m, and X rose by 23 % (Healy) and 28 % (Agulhas II) on these runs (docs/validation.md
  * 5.4); the band is a length now (docs/theory.md 12). */
+/* A preset's straight run (2.5 L of fresh ice) in h at speed v, over seeds 1..n at the default
+ * cell and at `cell`: X within 5 % beyond two standard errors of the difference. */
+static void straight_x_converges(const char *ship, double h, double v, double cell, int n)
+{
+    ihi_hull *hull = preset_hull(ship);
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(hull, &p));
+    ihi_hull_destroy(hull);
+    run_spec base = {ship, h, v, 0.0, 2.5 * p.lpp, 0.25, 0.0, 0};
+    run_spec fine = base;
+    fine.cell = cell;
+    stat a = over_seeds(base, n, 0), b = over_seeds(fine, n, 0);
+    print_message("%-10s straight in %.1f m at %.1f m/s, X: %.4g +- %.2g N (cell 0.25 m), "
+                  "%.4g +- %.2g N (%g m, %+.1f %%)\n", ship, h, v, a.mean, a.se, b.mean, b.se,
+                  cell, 100.0 * (b.mean / a.mean - 1.0));
+    assert_true(a.mean < 0.0 && b.mean < 0.0);
+    assert_true(fabs(b.mean - a.mean) - 2.0 * hypot(a.se, b.se) <= 0.05 * fabs(a.mean));
+}
+
 static void straight_run_converges_at_a_quarter_cell(void **state)
 {
     (void)state;
-    const char *which[2] = {"healy", "agulhas_ii"};
-    for (int s = 0; s < 2; s++) {
-        ihi_hull *h = preset_hull(which[s]);
-        ihi_hull_particulars p = {.struct_size = sizeof p};
-        ASSERT_OK(ihi_hull_get_particulars(h, &p));
-        ihi_hull_destroy(h);
-        run_spec base = {which[s], 1.0, 2.0, 0.0, 2.5 * p.lpp, 0.25, 0.0, 0};
-        run_spec quarter = base;
-        quarter.cell = 0.0625;
-        enum { N = 8 };
-        stat a = over_seeds(base, N, 0), b = over_seeds(quarter, N, 0);
-        print_message("%-10s straight X: %.4g +- %.2g N (cell 0.25 m), %.4g +- %.2g N (0.0625 m, "
-                      "%+.1f %%)\n", which[s], a.mean, a.se, b.mean, b.se,
-                      100.0 * (b.mean / a.mean - 1.0));
-        assert_true(a.mean < 0.0 && b.mean < 0.0);
-        assert_true(fabs(b.mean - a.mean) - 2.0 * hypot(a.se, b.se) <= 0.05 * fabs(a.mean));
-    }
+    straight_x_converges("healy", 1.0, 2.0, 0.0625, 8);
+    straight_x_converges("agulhas_ii", 1.0, 2.0, 0.0625, 8);
 }
 
 /* The Healy's straight run in 0.6 m ice at 3.7 m/s, its shoulders in contact with the horns
@@ -272,20 +276,7 @@ static void straight_run_converges_at_a_quarter_cell(void **state)
 static void straight_run_converges_at_a_sixteenth_cell(void **state)
 {
     (void)state;
-    ihi_hull *h = preset_hull("healy");
-    ihi_hull_particulars p = {.struct_size = sizeof p};
-    ASSERT_OK(ihi_hull_get_particulars(h, &p));
-    ihi_hull_destroy(h);
-    run_spec base = {"healy", 0.6, 3.7, 0.0, 2.5 * p.lpp, 0.25, 0.0, 0};
-    run_spec fine = base;
-    fine.cell = 0.015625;
-    enum { N = 4 };
-    stat a = over_seeds(base, N, 0), b = over_seeds(fine, N, 0);
-    print_message("healy straight in 0.6 m at 3.7 m/s, X: %.4g +- %.2g N (cell 0.25 m), "
-                  "%.4g +- %.2g N (0.015625 m, %+.1f %%)\n", a.mean, a.se, b.mean, b.se,
-                  100.0 * (b.mean / a.mean - 1.0));
-    assert_true(a.mean < 0.0 && b.mean < 0.0);
-    assert_true(fabs(b.mean - a.mean) - 2.0 * hypot(a.se, b.se) <= 0.05 * fabs(a.mean));
+    straight_x_converges("healy", 0.6, 3.7, 0.015625, 4);
 }
 
 /* The Healy's tactical diameter in a free 35 deg turn at full power in 0.6 m ice, from a short
@@ -296,14 +287,7 @@ static double free_turn_tactical(double cell, uint64_t seed)
     ihi_hull *hull = preset_hull("healy");
     ihi_hull_particulars p = {.struct_size = sizeof p};
     ASSERT_OK(ihi_hull_get_particulars(hull, &p));
-    ihi_ship_def sd;
-    ASSERT_OK(ihi_preset_ship_def("healy", hull, &sd));
-    sd.initial.u = 4.0;
-    ihi_ship *ship;
-    ASSERT_OK(ihi_ship_create(&sd, &ship));
-    double P;
-    ASSERT_OK(ihi_preset_power("healy", &P));
-    ASSERT_OK(ihi_ship_set_propulsion(ship, IHI_PROPULSION_POWER, P));
+    ihi_ship *ship = power_ship("healy", hull, 4.0, 1.0);
     ihi_ice_field_def fd;
     ihi_ice_field_def_init(&fd);
     fd.thickness = 0.6, fd.flexural_strength = 500e3, fd.crushing_strength = 1.28e6;
