@@ -62,7 +62,7 @@ def run(build, kind, seed, cell, panel, dt, h, tmp):
                        else "turning_in_ice")
     # the step is the zig-zag's seventh argument, the turn's eighth (after its coupling)
     args = [exe, a, b, str(seed), str(cell), str(panel), str(h)]
-    args += [str(dt)] if kind == "zigzag" else ["stages", str(dt)]
+    args += [str(dt)] if kind == "zigzag" else ["stage_commits", str(dt)]
     out = subprocess.run(args, capture_output=True, text=True, check=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 

@@ -129,15 +129,15 @@ static int fig8_stat(const ihi_hull *hull, const ihi_hull_particulars *p, double
     return 0;
 }
 
-/* Where the breaking force acts: the same run stepped by hand (ihi_ice_field_query with the
- * panels' detail, then ihi_ice_field_commit, at each step's pose), and over the window, per
- * band of hull slope, the mean horizontal crushing resistance of the panels, F_cr sin(phi) n_x
- * (friction left out), and the mean number of panels in contact; breaking is the mean of the
- * breaking part, the check that the loop is the captive run's. The stem zone of a step is the
- * zone with the most panels sloped below 45 deg: the fraction of the steps that have one; of
- * those, the fraction in which one of its panels is in contact through the whole thickness
- * (d tan(phi) >= h, where a zone's vertical force can grow only by its length), the mean of its
- * F_V over its capacity P_f; and how often it fails, per second. */
+/* Where the breaking force acts: the same run stepped by hand (ihi_ice_field_commit, then
+ * ihi_ice_field_query with the panels' detail, at each step's pose, as ihi_captive_run does), and
+ * over the window, per band of hull slope, the mean horizontal crushing resistance of the panels,
+ * F_cr sin(phi) n_x (friction left out), and the mean number of panels in contact; breaking is the
+ * mean of the breaking part, the check that the loop is the captive run's. The stem zone of a step
+ * is the zone with the most panels sloped below 45 deg: the fraction of the steps that have one; of
+ * those, the fraction in which one of its panels is in contact through the whole thickness (d
+ * tan(phi) >= h, where a zone's vertical force can grow only by its length), the mean of its F_V
+ * over its capacity P_f; and how often it fails, per second. */
 #define NSLOPE 5
 static const double slope_deg[NSLOPE + 1] = {0.0, 45.0, 60.0, 70.0, 80.0, 90.01};
 
@@ -181,8 +181,8 @@ static int fig8_slopes(const ihi_hull *hull, const ihi_hull_particulars *p, doub
             s.t = (double)j * dt;
             ihi_ice_forces fo = {.struct_size = sizeof fo};
             ihi_ice_commit_result cr = {.struct_size = sizeof cr};
-            rc = ihi_ice_field_query(f, hull, &s, &fo, nd, np) != IHI_OK ||
-                 ihi_ice_field_commit(f, hull, &s, &cr) != IHI_OK;
+            rc = ihi_ice_field_commit(f, hull, &s, &cr) != IHI_OK ||
+                 ihi_ice_field_query(f, hull, &s, &fo, nd, np) != IHI_OK;
             if (rc || s.t < t0 - 1e-9)
                 continue;
             samples++;

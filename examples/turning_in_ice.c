@@ -6,8 +6,9 @@
  *          [dt_s]
  *   (seed of the cusp draws, default 1; the channel cell and the panel length, default the
  *   library's: give them to check the convergence of the metrics; 0 keeps the default; the
- *   ice thickness, default 1.0 m; the ice coupling, "stages" (default) or "linear", whose
- *   agreement docs/validation.md shows; the step, default 0.02 s, 0 keeps it)
+ *   ice thickness, default 1.0 m; the ice coupling, "stage_commits" (the library's default),
+ *   "stages" (0.6's) or "linear", whose agreement docs/validation.md shows; the step, default
+ *   0.02 s, 0 keeps it)
  * A result in ice is one draw of the random breaking: run several seeds for its spread. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,9 +35,22 @@ int main(int argc, char **argv)
     ihi_ship_def sd;
     ihi_preset_ship_def("healy", hull, &sd);
     sd.initial.u = 4.0;
-    if (argc > 7)
-        sd.ice_coupling = strcmp(argv[7], "linear") == 0 ? IHI_ICE_COUPLING_LINEAR
-                                                        : IHI_ICE_COUPLING_STAGES;
+    if (argc > 7) {
+        static const struct {
+            const char *name;
+            int32_t value;
+        } couplings[3] = {{"stage_commits", IHI_ICE_COUPLING_STAGE_COMMITS},
+                          {"stages", IHI_ICE_COUPLING_STAGES},
+                          {"linear", IHI_ICE_COUPLING_LINEAR}};
+        int k = 0;
+        while (k < 3 && strcmp(argv[7], couplings[k].name) != 0)
+            k++;
+        if (k == 3) {
+            fprintf(stderr, "coupling must be stage_commits, stages or linear, not %s\n", argv[7]);
+            return 2;
+        }
+        sd.ice_coupling = couplings[k].value;
+    }
     double dt = argc > 8 && atof(argv[8]) != 0.0 ? atof(argv[8]) : 0.02;
     if (!(dt >= 0.001) || !(dt <= 0.5)) {
         fprintf(stderr, "dt_s must lie in 0.001-0.5 s (0: 0.02 s)\n");

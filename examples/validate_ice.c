@@ -210,13 +210,13 @@ static int conv_run(const char *name, const conv_case *cc, double radius, uint64
 
 /* ---- where a slow turn's ice yaw moment comes from, at three cells ---- */
 
-/* The captive rotating arm of a free 35 deg turn in 0.6 m ice (the Healy's radius there, about
- * 6.6 L, at 3.7 m/s; 500 kPa, mu 0.1), averaged over 0.35-1.0 of a half turn as conv_run's
- * arm, and stepped by hand as ihi_captive_run steps it (ihi_ice_field_query with the panels'
- * detail, then ihi_ice_field_commit, the pose advanced by the midpoint rule), so that the mean
- * yaw moment is the captive run's to the last bit, which the caller checks. Per region of the
- * waterline: the yaw moment of the panels' horizontal crushing force (F_cr sin(phi) along the
- * normal, friction left out) and the mean number of panels in contact. */
+/* The captive rotating arm of a free 35 deg turn in 0.6 m ice (the Healy's radius there, about 6.6
+ * L, at 3.7 m/s; 500 kPa, mu 0.1), averaged over 0.35-1.0 of a half turn as conv_run's arm, and
+ * stepped by hand as ihi_captive_run steps it (ihi_ice_field_commit, then ihi_ice_field_query with
+ * the panels' detail, the pose advanced by the midpoint rule), so that the mean yaw moment is the
+ * captive run's to the last bit, which the caller checks. Per region of the waterline: the yaw
+ * moment of the panels' horizontal crushing force (F_cr sin(phi) along the normal, friction left
+ * out) and the mean number of panels in contact. */
 #define NWALL 5
 static const char *wall_region[NWALL] = {"bow", "mid-body port", "mid-body starboard",
                                          "stern port", "stern starboard"};
@@ -246,7 +246,8 @@ static int wall_run(const ihi_hull *hull, const ihi_hull_particulars *p, double 
         s.t = t, s.u = U, s.v = 0.0, s.r = r, s.psi = r * t;
         ihi_ice_forces fo = {.struct_size = sizeof fo};
         ihi_ice_commit_result cres = {.struct_size = sizeof cres};
-        rc = ihi_ice_field_query(f, hull, &s, &fo, nd, np) != IHI_OK;
+        rc = ihi_ice_field_commit(f, hull, &s, &cres) != IHI_OK; /* as ihi_captive_run */
+        rc = rc || ihi_ice_field_query(f, hull, &s, &fo, nd, np) != IHI_OK;
         if (!rc && t >= t0 - 1e-9) {
             nwin++;
             sum += fo.total[2];
@@ -261,7 +262,6 @@ static int wall_run(const ihi_hull *hull, const ihi_hull_particulars *p, double 
                 scr[g] += 1.0;
             }
         }
-        rc = rc || ihi_ice_field_commit(f, hull, &s, &cres) != IHI_OK;
         if (k < steps) {
             double pm = r * (t + 0.5 * dt);
             s.x0 += dt * (U * cos(pm) - 0.0 * sin(pm));
@@ -449,12 +449,14 @@ static int fine(int n)
 
 /* The Healy towed straight (fresh ice from the stem, 300 m of window once the hull is in the
  * channel), stepped by hand: a pose every dt / commits, ihi_ice_field_commit at each, and the
- * forces (ihi_ice_field_query with the panels' detail) sampled at every commits-th pose. Per
+ * forces (ihi_ice_field_query with the panels' detail) sampled at every commits-th pose, after
+ * its commit (after = 1, as ihi_captive_run and the stage commits do) or before it (0.6's
+ * order). Per
  * run: mean total, breaking, buoyancy and clearing X (N), panels in contact, failures per metre,
  * and the share of the breaking X carried by the panels of zones failing at the sample. */
 #define NSTEPV 7
 static int step_run(const ihi_hull *hull, const ihi_hull_particulars *p, double h, double v,
-                    double dt, int commits, uint64_t seed, double out[NSTEPV])
+                    double dt, int commits, int after, uint64_t seed, double out[NSTEPV])
 {
     int32_t np = ihi_hull_waterline_count(hull), got = 0;
     ihi_waterline_node *w = malloc((size_t)np * sizeof *w);
@@ -473,7 +475,13 @@ static int step_run(const ihi_hull *hull, const ihi_hull_particulars *p, double 
     s.x0 = -p->x_fwd - 1.0, s.u = v;
     for (long k = 0; !rc && k <= poses; k++) {
         s.t = (double)k * hs;
-        if (k % commits == 0 && s.t >= t0 - 1e-9) {
+        ihi_ice_commit_result cr = {.struct_size = sizeof cr};
+        if (after) {
+            rc = rc || ihi_ice_field_commit(f, hull, &s, &cr) != IHI_OK;
+            if (s.t >= t0 - 1e-9)
+                breaks += cr.breaks;
+        }
+        if (!rc && k % commits == 0 && s.t >= t0 - 1e-9) {
             ihi_ice_forces fo = {.struct_size = sizeof fo};
             rc = ihi_ice_field_query(f, hull, &s, &fo, nd, np) != IHI_OK;
             samples++;
@@ -483,10 +491,11 @@ static int step_run(const ihi_hull *hull, const ihi_hull_particulars *p, double 
                 if (nd[i].contact && nd[i].broken)
                     failing -= nd[i].crushing * sin(w[i].slope) * w[i].nx;
         }
-        ihi_ice_commit_result cr = {.struct_size = sizeof cr};
-        rc = rc || ihi_ice_field_commit(f, hull, &s, &cr) != IHI_OK;
-        if (s.t >= t0 - 1e-9)
-            breaks += cr.breaks;
+        if (!after) {
+            rc = rc || ihi_ice_field_commit(f, hull, &s, &cr) != IHI_OK;
+            if (s.t >= t0 - 1e-9)
+                breaks += cr.breaks;
+        }
         s.x0 += hs * v;
     }
     if (rc)
@@ -505,33 +514,38 @@ static int step_study(int n)
     static const struct {
         double h, v;
     } cases[2] = {{0.3, 6.6}, {1.0, 2.0}};
+    enum { NLINE = 7, REF = 3 }; /* the change is against the finest step, after the commit */
     static const struct {
         double dt;
-        int commits;
+        int commits, after;
         const char *label;
-    } lines[5] = {{0.02, 1, "dt 0.02 s"},
-                  {0.01, 1, "dt 0.01 s"},
-                  {0.005, 1, "dt 0.005 s"},
-                  {0.0025, 1, "dt 0.0025 s"},
-                  {0.01, 2, "sampled every 0.01 s, committed every 0.005 s"}};
+    } lines[NLINE] = {{0.02, 1, 1, "dt 0.02 s"},
+                      {0.01, 1, 1, "dt 0.01 s"},
+                      {0.005, 1, 1, "dt 0.005 s"},
+                      {0.0025, 1, 1, "dt 0.0025 s"},
+                      {0.02, 1, 0, "dt 0.02 s, sampled before the commit"},
+                      {0.01, 1, 0, "dt 0.01 s, sampled before the commit"},
+                      {0.01, 2, 0, "dt 0.01 s, sampled before the commit, committed every "
+                                   "0.005 s"}};
     static const char *what[NSTEPV] = {"X", "breaking", "buoyancy", "clearing", "contacts",
                                        "failures_per_m", "failing_share_pct"};
-    static double x[5][NSTEPV][CONV_MAX];
-    double m[2][5][NSTEPV], ci[2][5][NSTEPV], dm[2][5], dci[2][5];
+    static double x[NLINE][NSTEPV][CONV_MAX];
+    double m[2][NLINE][NSTEPV], ci[2][NLINE][NSTEPV], dm[2][NLINE], dci[2][NLINE];
     ship_ctx c;
     if (ship_open("healy", &c))
         return 1;
     printf("Healy towed straight, stepped by hand (a commit at every pose), %d seeds: mean +- 95 "
-           "%%; X and its parts in kN, the change of X against dt 0.01 s paired seed by seed\n"
+           "%%; X and its parts in kN, the change of X against dt 0.0025 s paired seed by seed; "
+           "the forces sampled after the commit at the pose unless said\n"
            "| ice | line | X | change | breaking | buoyancy | clearing | panels in contact | "
            "failures per m | breaking X on failing zones |\n|---|---|---|---|---|---|---|---|---|"
            "---|\n", n);
     for (int k = 0; k < 2; k++) {
-        for (int q = 0; q < 5; q++) {
+        for (int q = 0; q < NLINE; q++) {
             for (int sd = 0; sd < n; sd++) {
                 double o[NSTEPV];
                 if (step_run(c.hull, &c.p, cases[k].h, cases[k].v, lines[q].dt, lines[q].commits,
-                             (uint64_t)sd + 1, o)) {
+                             lines[q].after, (uint64_t)sd + 1, o)) {
                     ihi_hull_destroy(c.hull);
                     return 1;
                 }
@@ -541,10 +555,10 @@ static int step_study(int n)
             for (int j = 0; j < NSTEPV; j++)
                 mean_ci95(x[q][j], n, &m[k][q][j], &ci[k][q][j]);
         }
-        for (int q = 0; q < 5; q++) {
+        for (int q = 0; q < NLINE; q++) {
             double d[CONV_MAX];
             for (int sd = 0; sd < n; sd++)
-                d[sd] = 100.0 * (x[q][0][sd] - x[1][0][sd]) / m[k][1][0];
+                d[sd] = 100.0 * (x[q][0][sd] - x[REF][0][sd]) / m[k][REF][0];
             mean_ci95(d, n, &dm[k][q], &dci[k][q]);
             printf("| %.1f m, %.1f m/s | %s | %.1f +- %.1f | %+.1f +- %.1f %% | %.1f | %.1f | %.1f "
                    "| %.2f | %.2f | %.1f %% |\n", cases[k].h, cases[k].v, lines[q].label,
@@ -555,9 +569,11 @@ static int step_study(int n)
     ihi_hull_destroy(c.hull);
     printf("{\"step\":{\"ship\":\"healy\",\"seeds\":%d,\"runs\":[", n);
     for (int k = 0; k < 2; k++)
-        for (int q = 0; q < 5; q++) {
-            printf("%s{\"h_m\":%.1f,\"v_mps\":%.1f,\"dt_s\":%g,\"commits_per_sample\":%d",
-                   k + q ? "," : "", cases[k].h, cases[k].v, lines[q].dt, lines[q].commits);
+        for (int q = 0; q < NLINE; q++) {
+            printf("%s{\"h_m\":%.1f,\"v_mps\":%.1f,\"dt_s\":%g,\"commits_per_sample\":%d,"
+                   "\"sampled_after_commit\":%s",
+                   k + q ? "," : "", cases[k].h, cases[k].v, lines[q].dt, lines[q].commits,
+                   lines[q].after ? "true" : "false");
             for (int j = 0; j < NSTEPV; j++)
                 printf(",\"%s\":[%.4g,%.3g]", what[j], j < 4 ? -m[k][q][j] / 1e3 : m[k][q][j],
                        j < 4 ? ci[k][q][j] / 1e3 : ci[k][q][j]);

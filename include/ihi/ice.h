@@ -367,7 +367,9 @@ typedef struct ihi_captive_result {
 
 IHI_API void ihi_captive_def_init(ihi_captive_def *def, int32_t kind);
 /// Impose the motion on `hull` in `field`, stepping the channel geometry
-/// (one commit per step), and summarise the ice forces. On an error (a
+/// (one commit per step, at the step's pose), and summarise the ice forces,
+/// found at each pose after its commit (so that no force includes ice crushed
+/// or broken since the last step: docs/theory.md section 9). On an error (a
 /// callback's value, the grid's reach, a commit's budget) the commits of the
 /// steps before the failing one stay in the field, out->steps is the index of
 /// the failing step, out->breaks and out->recorded count what was done, and

@@ -189,7 +189,16 @@ enum {
     /// of the step), and taken linear in time through those two values at the other stages,
     /// while the ship's own forces are evaluated at each: one ice evaluation a step instead of
     /// three with RK4, second order in dt (docs/validation.md, "Ice coupling")
-    IHI_ICE_COUPLING_LINEAR = 1
+    IHI_ICE_COUPLING_LINEAR = 1,
+    /// evaluated at every stage, each time on a field committed at a state of that stage's
+    /// time: before a stage whose time is later than the last commit's, the breaks found at
+    /// the stage's state are committed (RK4: at t + dt/2 and t + dt, then at the accepted
+    /// state as always). No stage sees ice the hull crushed or broke since, which removes the
+    /// first-order error of one commit a step in thin ice at speed (docs/theory.md section 9;
+    /// docs/validation.md 7.2) for two commits more a step. The default since 0.7. A step that
+    /// fails after its middle leaves the ship's state unchanged but keeps the breaks committed
+    /// there; ihi_fleet_step commits once a step for all its ships (as IHI_ICE_COUPLING_STAGES)
+    IHI_ICE_COUPLING_STAGE_COMMITS = 2
 };
 
 typedef struct ihi_ship_def {
@@ -206,7 +215,7 @@ typedef struct ihi_ship_def {
     ihi_state initial;      ///< initial state (time, pose, velocities, actuators)
     ihi_external_force_fn external_force; ///< optional
     void *external_user_data;
-    int32_t ice_coupling;   ///< IHI_ICE_COUPLING_*; default IHI_ICE_COUPLING_STAGES
+    int32_t ice_coupling;   ///< IHI_ICE_COUPLING_*; default IHI_ICE_COUPLING_STAGE_COMMITS
     int32_t azimuth_count;  ///< azimuthing units, [0, IHI_MAX_AZIMUTHS]; with them, propeller and rudder may be 0
     ihi_azimuth_def azimuth[IHI_MAX_AZIMUTHS]; ///< the units (ihi_ship_def_init fills the defaults)
 } ihi_ship_def;
@@ -371,25 +380,29 @@ IHI_API int32_t ihi_ship_restore(ihi_ship *ship, const void *buffer, size_t size
 IHI_API int32_t ihi_ship_clone(const ihi_ship *ship, ihi_ship **out);
 
 /// Advance the ship by dt in an ice field (NULL: open water). Every RK stage
-/// evaluates the ice force at that stage's state without changing the field;
-/// after the step is accepted, the breaks found at the accepted state are
-/// committed to the field once. On failure neither the ship nor the field
-/// changes. The ship and the field are held during the step: a callback
-/// (thickness_fn, strength_fn, external_force) that calls a function on
-/// either gets IHI_ERR_BUSY, and so does another thread; a callback may
-/// destroy them, which takes effect when the step returns.
+/// evaluates the ice force at that stage's state; with the default
+/// IHI_ICE_COUPLING_STAGE_COMMITS the field is first committed at the states
+/// of the stage times within the step (RK4: t + dt/2 and t + dt), with
+/// IHI_ICE_COUPLING_STAGES and _LINEAR the stages leave it as it was. After the
+/// step is accepted, the breaks found at the accepted state are committed. On
+/// failure the ship does not change, nor does the field, but for the breaks
+/// committed within the step before the failure (stage commits only). The
+/// ship and the field are held during the step: a callback (thickness_fn,
+/// strength_fn, external_force) that calls a function on either gets
+/// IHI_ERR_BUSY, and so does another thread; a callback may destroy them,
+/// which takes effect when the step returns.
 IHI_API int32_t ihi_ship_step_in_ice(ihi_ship *ship, ihi_ice_field *field, double dt);
 
-/// Advance several ships by dt in one field. Every ship's stages see the field
-/// as it was at the start of the step; the breaks of all ships are collected
-/// against that same field and then applied together, so the result does not
-/// depend on the order of the ships (with cusp scatter on, the random draws
-/// follow that order). All ships step, or none (the first failure is returned,
-/// its message naming the ship as "ships[i]", and nothing changes); on success
-/// every ship's last error is cleared. At most 64 ships; a ship listed twice,
-/// or ships whose clocks differ (by more than 1e-9 s + 1e-12 |t|), is
-/// IHI_ERR_INCONSISTENT; a ship or the field in use elsewhere is IHI_ERR_BUSY.
-/// Ships do not collide: each sees the others only through the ice they break.
+/// Advance several ships by dt in one field. Every ship's stages see the field as it was at the
+/// start of the step, whatever its ice_coupling (a ship with IHI_ICE_COUPLING_STAGE_COMMITS steps
+/// here as with IHI_ICE_COUPLING_STAGES: commits within the step would make the ships' order
+/// matter); the breaks of all ships are collected against that same field and then applied
+/// together, so the result does not depend on the order of the ships (with cusp scatter on, the
+/// random draws follow that order). All ships step, or none (the first failure is returned, its
+/// message naming the ship as "ships[i]", and nothing changes); on success every ship's last error
+/// is cleared. At most 64 ships; a ship listed twice, or ships whose clocks differ (by more than
+/// 1e-9 s + 1e-12 |t|), is IHI_ERR_INCONSISTENT; a ship or the field in use elsewhere is
+/// IHI_ERR_BUSY. Ships do not collide: each sees the others only through the ice they break.
 IHI_API int32_t ihi_fleet_step(ihi_ship *const *ships, int32_t count, ihi_ice_field *field,
                                double dt);
 

@@ -1,6 +1,7 @@
 /* Captive runs (seed: "captive run conditions"): the ship's motion is
- * imposed, as on a planar motion mechanism; the ice forces are recorded and
- * the channel grows (one commit per step), with no force feedback. */
+ * imposed, as on a planar motion mechanism; the channel grows (one commit per
+ * step, at the step's pose) and the ice forces there are recorded after it,
+ * with no force feedback. */
 #include <math.h>
 #include <string.h>
 
@@ -216,6 +217,16 @@ static int32_t captive_steps(const ihi_hull *hull, ihi_ice_field *f, const ihi_c
                 s.psi = psi;
         }
         s.t = t;
+        /* the breaks at this pose first, then the forces on the field so committed: no force
+         * includes ice the hull crushed or broke since the last step (theory 9) */
+        ihi_ice_commit_result cr = {.struct_size = sizeof cr};
+        st = ihi__ice_commit_cached(f, hull, &s, cache, &cr);
+        if (st) {
+            out->steps = (int32_t)k;
+            return ihi__fail(NULL, 0, st, "the commit of step %lld at t = %g s: %s", (long long)k,
+                             t, ihi__thread_msg());
+        }
+        out->breaks += cr.breaks;
         ihi_ice_forces fr = {.struct_size = sizeof fr};
         /* as ihi_ice_field_query (which also checks the grid's reach) */
         st = ihi__ice_query(f, hull, &s, cache, IHI__EVAL_QUERY, &fr);
@@ -240,14 +251,6 @@ static int32_t captive_steps(const ihi_hull *hull, ihi_ice_field *f, const ihi_c
                     bsum[(k - k0) / per][i] += fr.total[i];
             nwin++;
         }
-        ihi_ice_commit_result cr = {.struct_size = sizeof cr};
-        st = ihi__ice_commit_cached(f, hull, &s, cache, &cr);
-        if (st) {
-            out->steps = (int32_t)k;
-            return ihi__fail(NULL, 0, st, "the commit of step %lld at t = %g s: %s", (long long)k,
-                             t, ihi__thread_msg());
-        }
-        out->breaks += cr.breaks;
         out->steps = (int32_t)k;
         if (k == nsteps)
             break;

@@ -50,6 +50,7 @@ void ihi_ship_def_init(ihi_ship_def *def)
     r->max_angle = ihi__deg(35.0);
     r->rate = ihi__deg(2.32);
     def->integrator = IHI_INTEGRATOR_RK4;
+    def->ice_coupling = IHI_ICE_COUPLING_STAGE_COMMITS;
     for (int i = 0; i < IHI_MAX_AZIMUTHS; i++) {
         ihi_azimuth_def *a = &def->azimuth[i];
         a->kind = IHI_AZIMUTH_PULLING;
@@ -520,10 +521,11 @@ static int32_t validate(const ihi_ship_def *d, char *m, size_t c)
     if (!ihi__stepper_by_id(d->integrator))
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND, "integrator %d is not known",
                          (int)d->integrator);
-    if (d->ice_coupling != IHI_ICE_COUPLING_STAGES && d->ice_coupling != IHI_ICE_COUPLING_LINEAR)
+    if (d->ice_coupling != IHI_ICE_COUPLING_STAGES && d->ice_coupling != IHI_ICE_COUPLING_LINEAR &&
+        d->ice_coupling != IHI_ICE_COUPLING_STAGE_COMMITS)
         return ihi__fail(m, c, IHI_ERR_INVALID_KIND,
                          "ice_coupling %d is not known (IHI_ICE_COUPLING_STAGES 0, "
-                         "IHI_ICE_COUPLING_LINEAR 1)",
+                         "IHI_ICE_COUPLING_LINEAR 1, IHI_ICE_COUPLING_STAGE_COMMITS 2)",
                          (int)d->ice_coupling);
     TRY(ihi__check_nonneg(m, c, "low_speed_floor", d->low_speed_floor));
     TRY(ihi__check_nonneg(m, c, "max_dt", d->max_dt));

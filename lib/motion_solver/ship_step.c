@@ -1,6 +1,6 @@
 /* The time step of the motion solver: the actuators move toward their orders at their rates,
  * the integrator advances the state, and a step in ice commits the breaks found at the
- * accepted state once. */
+ * accepted state (with IHI_ICE_COUPLING_STAGE_COMMITS also at the stage times within it). */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -31,7 +31,33 @@ typedef struct step_ctx {
     double t_mid;
     ihi_forces lin[2];
     ihi__az_act az0; /* the azimuthing units' actuators at the step's start */
+    /* IHI_ICE_COUPLING_STAGE_COMMITS: the field committed at stage states (NULL: none, as in a
+     * fleet) and the time of its last commit */
+    ihi_ice_field *commit;
+    double t_commit;
 } step_ctx;
+
+/* Commit the breaks found at a stage's state before its forces are found there, so that the
+ * stage sees no ice that the hull has crushed or broken since the last commit (theory 9) */
+static int32_t stage_commit(step_ctx *c, const ihi_state *st)
+{
+    ihi_ice_field *ice = c->commit;
+    ihi_ice_commit_result res = {.struct_size = sizeof res};
+    ice->nshapes = 0;
+    int32_t rc = ihi__ice_collect(ice, c->s->hull, st, &c->s->cache, &res);
+    if (rc == IHI_OK)
+        rc = ihi__ice_apply(ice);
+    if (rc) { /* (every failure above has set the thread's message) */
+        char why[IHI__MSG_CAP];
+        (void)snprintf(why, sizeof why, "%s", ihi__thread_msg());
+        ice->nshapes = 0;
+        return ihi__fail(NULL, 0, rc, "the commit at the stage at t = %g s failed: %s", st->t,
+                         why);
+    }
+    ice->breaks += res.breaks;
+    c->t_commit = st->t;
+    return IHI_OK;
+}
 
 /* The azimuthing units' actuators tau into the step: each angle toward its order at its rate,
  * the revolutions of a unit in rps mode toward their order at rps_rate */
@@ -116,8 +142,10 @@ static int32_t deriv(double t, const double *y, double *dy, void *ctx)
         stage_az(c, t - c->base.t, &az);
         c->s->az_stage = &az; /* (the evaluations below read it; reset before returning) */
     }
-    int32_t rc = IHI_OK;
-    if (t == c->base.t && last_holds(c->s, c->ice, &st)) {
+    int32_t rc = c->commit && t > c->t_commit ? stage_commit(c, &st) : IHI_OK;
+    if (rc) {
+        /* (stage_commit has written the message) */
+    } else if (t == c->base.t && last_holds(c->s, c->ice, &st)) {
         f = c->s->last; /* found at the end of the last step, at this very state */
     } else if (c->nlin == 2) {
         /* the ship's own forces here, the ice forces on the line through the two found */
@@ -169,11 +197,18 @@ int32_t ihi__ship_check_dt(ihi_ship *s, double dt)
     return IHI_OK;
 }
 
-/* Integrate one step into *nst without changing the ship or the field. */
-int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_state *nst,
-                          ihi__az_act *naz)
+/* Integrate one step into *nst without changing the ship, nor the field unless it is given as
+ * commit (stage commits) */
+static int32_t advance(ihi_ship *s, const ihi_ice_field *ice, ihi_ice_field *commit, double dt,
+                       ihi_state *nst, ihi__az_act *naz)
 {
-    step_ctx c = {.s = s, .ice = ice, .base = s->st, .pitch_target = s->pitch_order, .az0 = s->az};
+    step_ctx c = {.s = s,
+                  .ice = ice,
+                  .base = s->st,
+                  .pitch_target = s->pitch_order,
+                  .az0 = s->az,
+                  .commit = commit,
+                  .t_commit = s->st.t};
     /* the load control's power per propeller: max_power, and in power mode the order (the
      * smaller of the two) */
     double cap = ihi__ship_cpp(s) ? s->def.propeller.max_power : 0.0;
@@ -229,6 +264,12 @@ int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_
     return IHI_OK;
 }
 
+int32_t ihi__ship_advance(ihi_ship *s, const ihi_ice_field *ice, double dt, ihi_state *nst,
+                          ihi__az_act *naz)
+{
+    return advance(s, ice, NULL, dt, nst, naz);
+}
+
 /* (the caller holds the ship as its writer; the field is taken here, for this step) */
 int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
 {
@@ -245,7 +286,8 @@ int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
     ihi__panel_cache_bind(&s->cache, ice);
     ihi_state nst;
     ihi__az_act naz;
-    int32_t rc = ihi__ship_advance(s, ice, dt, &nst, &naz);
+    const int stage_commits = s->def.ice_coupling == IHI_ICE_COUPLING_STAGE_COMMITS;
+    int32_t rc = advance(s, ice, stage_commits ? ice : NULL, dt, &nst, &naz);
     if (rc == IHI_OK) {
         /* the breaks found at the accepted state, committed once */
         ihi_ice_commit_result res = {.struct_size = sizeof res};

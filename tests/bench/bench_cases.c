@@ -1,19 +1,20 @@
 /* bench_cases: the cost of what users run, beside bench_ice's straight hour. Each case sails the
- * USCGC Healy preset (sigma_f 500 kPa, sigma_c 1.28 MPa, mu 0.1, RK4, dt 0.01 s, one commit per
- * step) for `seconds` of simulated time (default 600) and reports the real-time factor on
- * process CPU time and the cost per step, and for the free runs the channel's memory per km
- * sailed:
+ * USCGC Healy preset (sigma_f 500 kPa, sigma_c 1.28 MPa, mu 0.1, RK4, dt 0.01 s, the default ice
+ * coupling: stage commits) for `seconds` of simulated time (default 600) and reports the real-time
+ * factor on process CPU time and the cost per step, and for the free runs the channel's memory per
+ * km sailed:
  *   straight_1m      full power straight ahead into 1.0 m ice (bench_ice's case)
  *   turning_fresh    a 5 deg rudder in 1.0 m ice: a circle of some 2 km, fresh ice all the way
  *   zigzag_1m        a 10/10 zig-zag in 1.0 m ice
  *   straight_0.3m    full power in 0.3 m ice (the thin ice, where the cell is finer)
  *   straight_2m      full power against 2.0 m ice, which the Healy cannot break (it stops)
  *   captive_1m       a captive straight tow at 2 m/s in 1.0 m ice (ihi_captive_run)
- *   query_1m         the same tow by a caller's loop: ihi_ice_field_query, then
- *                    ihi_ice_field_commit, at each step's pose (what a simulator that integrates
- *                    its own motion does)
+ *   query_1m         the same tow by a caller's loop: ihi_ice_field_commit, then
+ *                    ihi_ice_field_query, at each step's pose (what a simulator that integrates
+ *                    its own motion does, in ihi_captive_run's order)
  *   convoy_16        16 Healys abreast, 60 m apart, in one field (ihi_fleet_step), against the
- *                    same 16 each in its own field: the ratio says what sharing costs
+ *                    same 16 each in its own field, all with IHI_ICE_COUPLING_STAGES (a fleet
+ *                    commits once a step): the ratio says what sharing costs
  *   *_linear         the straight, fresh-turn and 0.3 m cases with IHI_ICE_COUPLING_LINEAR (the
  *                    option that evaluates the ice once a step; docs/theory.md 9)
  * Figures, never a failure on a slow machine. Last stdout line: JSON.
@@ -127,8 +128,8 @@ static double query_loop(const ihi_hull *hull, double x_fwd, double seconds, dou
     for (int k = 0; k <= steps; k++) {
         s.t = k * DT, s.x0 = 2.0 * s.t;
         ihi_ice_forces fr = IHI_OUT_INIT(ihi_ice_forces);
-        if (ihi_ice_field_query(f, hull, &s, &fr, NULL, 0) != IHI_OK ||
-            ihi_ice_field_commit(f, hull, &s, NULL) != IHI_OK)
+        if (ihi_ice_field_commit(f, hull, &s, NULL) != IHI_OK ||
+            ihi_ice_field_query(f, hull, &s, &fr, NULL, 0) != IHI_OK)
             return -1.0;
     }
     double cpu = cpu_now() - t0;
@@ -183,7 +184,7 @@ int main(int argc, char **argv)
     ihi_hull_particulars p = IHI_OUT_INIT(ihi_hull_particulars);
     ihi_hull_get_particulars(hull, &p);
     enum { NCASE = 12 };
-    const int32_t S = IHI_ICE_COUPLING_STAGES, L = IHI_ICE_COUPLING_LINEAR;
+    const int32_t S = IHI_ICE_COUPLING_STAGE_COMMITS, L = IHI_ICE_COUPLING_LINEAR;
     double us[NCASE], rtf[NCASE], kib[5];
     rtf[0] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 0.0, S, &us[0]), kib[0] = last_kib_per_km;
     rtf[1] = free_run(hull, p.x_fwd, 1.0, seconds, 0, 5.0, S, &us[1]), kib[1] = last_kib_per_km;

@@ -91,7 +91,11 @@ static int run(const char *what, int turning, int coupling, double duration, res
     out->km = pr.dist / 1000.0;
     out->bytes = (double)s.bytes;
     out->steps = r.steps;
-    out->panels = (double)r.steps * 5.0 * ihi_hull_waterline_count(hull);
+    /* evaluations of every panel per step: RK4's stages 2-4, the commit and the settle at the
+     * accepted state (whose forces are stage 1's of the next step), and with stage commits the
+     * commits at t + dt/2 and t + dt */
+    const double evals = coupling == IHI_ICE_COUPLING_STAGE_COMMITS ? 7.0 : 5.0;
+    out->panels = (double)r.steps * evals * ihi_hull_waterline_count(hull);
     printf("%s: %.0f s simulated in %.2f s of CPU: real-time factor %.0f; mean speed %.2f m/s "
            "(%.2f kn); %.2f km of channel, %d breaks, channel memory %.0f KiB (%.0f KiB/km); "
            "first/last tenth %.3f/%.3f s (ratio %.3f)\n",
@@ -133,17 +137,19 @@ int main(int argc, char **argv)
         return 2;
     result a, b, c;
     printf("USCGC Healy preset, 1.0 m level ice (sigma_f 500 kPa, sigma_c 1.28 MPa), full power, "
-           "RK4, dt 0.01 s, one ice commit per step\n");
-    if (best_of("straight", 0, IHI_ICE_COUPLING_STAGES, duration, repeats, &a) ||
-        best_of("turning 35 deg", 1, IHI_ICE_COUPLING_STAGES, duration, repeats, &b) ||
+           "RK4, dt 0.01 s, the default ice coupling (stage commits)\n");
+    const int32_t S = IHI_ICE_COUPLING_STAGE_COMMITS;
+    if (best_of("straight", 0, S, duration, repeats, &a) ||
+        best_of("turning 35 deg", 1, S, duration, repeats, &b) ||
         best_of("straight, ice coupling linear (the option)", 0, IHI_ICE_COUPLING_LINEAR,
                 duration, repeats, &c))
         return 1;
     double rss = peak_rss_mib();
     double km = a.km + b.km;
-    /* 5 evaluations of every panel per step (4 RK stages and the commit), cached or not */
+    /* per evaluation of a panel, cached or not (7 a step with stage commits) */
     double ns = 1e9 * (a.wall + b.wall) / (a.panels + b.panels);
-    printf("ns per panel evaluation (4 RK stages + 1 commit per step, open-water panels cached): "
+    printf("ns per panel evaluation (7 a step: 3 RK stages, 3 commits, the settle; open-water "
+           "panels cached): "
            "%.2f; peak RSS %.1f MiB\n",
            ns, rss);
     printf("{\"rtf_straight\":%.0f,\"rtf_turning\":%.0f,\"cost_ratio_straight\":%.3f,"

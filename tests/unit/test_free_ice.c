@@ -156,34 +156,50 @@ static void cache_follows_the_field(void **state)
     ihi_hull_destroy(h);
 }
 
-static void one_commit_per_step_and_queries_do_not(void **state)
+/* Queries leave the field as it was; a step commits once with IHI_ICE_COUPLING_STAGES and
+ * _LINEAR, and with the default stage commits before RK4's stages at t + dt/2 and t + dt and at
+ * the accepted state: three times */
+static void commits_per_step_and_queries_do_not(void **state)
 {
     (void)state;
+    static const struct {
+        int32_t coupling, per_step;
+    } cases[3] = {{IHI_ICE_COUPLING_STAGES, 1},
+                  {IHI_ICE_COUPLING_LINEAR, 1},
+                  {IHI_ICE_COUPLING_STAGE_COMMITS, 3}};
     ihi_hull *h = preset_hull("mackinaw");
     ihi_hull_particulars p = {.struct_size = sizeof p};
     ihi_hull_get_particulars(h, &p);
-    ihi_ship *s = preset_ship("mackinaw", h, 1.5, 0.0, 1);
-    ihi_ice_field *f = level_ice(0.5, p.x_fwd - 2.0); /* the bow already in the ice */
-    ihi_ice_field_stats a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
-    ihi_forces fo = {.struct_size = sizeof fo};
-    ASSERT_OK(ihi_ship_query_forces_in_ice(s, f, NULL, &fo)); /* its scratch, once */
-    ASSERT_OK(ihi_ice_field_get_stats(f, &a));
-    for (int k = 0; k < 20; k++) { /* queries, as the RK stages do: no change */
-        ihi_state st;
-        ihi_ship_get_state(s, &st);
-        st.x0 += 0.05 * k, st.v = 0.1;
-        ASSERT_OK(ihi_ship_query_forces_in_ice(s, f, &st, &fo));
+    for (int c = 0; c < 3; c++) {
+        ihi_ship_def sd;
+        ASSERT_OK(ihi_preset_ship_def("mackinaw", h, &sd));
+        assert_int_equal(sd.ice_coupling, IHI_ICE_COUPLING_STAGE_COMMITS); /* the default */
+        sd.initial.u = 1.5;
+        sd.ice_coupling = cases[c].coupling;
+        ihi_ship *s = NULL;
+        ASSERT_OK(ihi_ship_create(&sd, &s));
+        ihi_ice_field *f = level_ice(0.5, p.x_fwd - 2.0); /* the bow already in the ice */
+        ihi_ice_field_stats a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
+        ihi_forces fo = {.struct_size = sizeof fo};
+        ASSERT_OK(ihi_ship_query_forces_in_ice(s, f, NULL, &fo)); /* its scratch, once */
+        ASSERT_OK(ihi_ice_field_get_stats(f, &a));
+        for (int k = 0; k < 20; k++) { /* queries, as the RK stages do: no change */
+            ihi_state st;
+            ihi_ship_get_state(s, &st);
+            st.x0 += 0.05 * k, st.v = 0.1;
+            ASSERT_OK(ihi_ship_query_forces_in_ice(s, f, &st, &fo));
+        }
+        ASSERT_OK(ihi_ice_field_get_stats(f, &b));
+        assert_memory_equal(&a, &b, sizeof a);
+        assert_true(fo.ice_contact_nodes > 0 && fo.ice[0] < 0.0);
+        for (int k = 0; k < 150; k++)
+            ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
+        ASSERT_OK(ihi_ice_field_get_stats(f, &b));
+        assert_int_equal(b.commits - a.commits, 150 * cases[c].per_step);
+        assert_true(b.breaks > a.breaks);
+        ihi_ice_field_destroy(f);
+        ihi_ship_destroy(s);
     }
-    ASSERT_OK(ihi_ice_field_get_stats(f, &b));
-    assert_memory_equal(&a, &b, sizeof a);
-    assert_true(fo.ice_contact_nodes > 0 && fo.ice[0] < 0.0);
-    for (int k = 0; k < 150; k++)
-        ASSERT_OK(ihi_ship_step_in_ice(s, f, 0.02));
-    ASSERT_OK(ihi_ice_field_get_stats(f, &b));
-    assert_int_equal(b.commits - a.commits, 150); /* four stages, one commit per step */
-    assert_true(b.breaks > a.breaks);
-    ihi_ice_field_destroy(f);
-    ihi_ship_destroy(s);
     ihi_hull_destroy(h);
 }
 
@@ -329,6 +345,37 @@ static void follower_meets_less_ice(void **state)
                   speed[1]);
     assert_true(speed[1] > 1.1 * speed[0]);
     ihi_ice_field_destroy(f);
+    ihi_hull_destroy(h);
+}
+
+/* A fleet commits once a step for all its ships: a ship with the default stage commits steps
+ * there as one with IHI_ICE_COUPLING_STAGES does alone (the same bits), and alone it steps
+ * differently (its stages see fresher ice) */
+static void fleet_steps_ships_with_one_commit(void **state)
+{
+    (void)state;
+    ihi_hull *h = preset_hull("mackinaw");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ihi_hull_get_particulars(h, &p);
+    ihi_state fin[3];
+    for (int k = 0; k < 3; k++) {
+        ihi_ship_def sd;
+        ASSERT_OK(ihi_preset_ship_def("mackinaw", h, &sd));
+        sd.initial.u = 1.5;
+        if (k == 1)
+            sd.ice_coupling = IHI_ICE_COUPLING_STAGES;
+        ihi_ship *s = NULL;
+        ASSERT_OK(ihi_ship_create(&sd, &s));
+        ihi_ice_field *f = level_ice(0.5, p.x_fwd + 0.5);
+        for (int i = 0; i < 500; i++)
+            ASSERT_OK(k == 0 ? ihi_fleet_step(&s, 1, f, 0.02) : ihi_ship_step_in_ice(s, f, 0.02));
+        ihi_ship_get_state(s, &fin[k]);
+        ihi_ice_field_destroy(f);
+        ihi_ship_destroy(s);
+    }
+    assert_memory_equal(&fin[0], &fin[1], sizeof fin[0]);
+    assert_true(memcmp(&fin[0], &fin[2], sizeof fin[0]) != 0);
+    assert_true(fin[2].x0 > 5.0 && fin[2].u > 0.0);
     ihi_hull_destroy(h);
 }
 
@@ -491,12 +538,13 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(cache_never_changes_a_result),
         cmocka_unit_test(cache_follows_the_field),
-        cmocka_unit_test(one_commit_per_step_and_queries_do_not),
+        cmocka_unit_test(commits_per_step_and_queries_do_not),
         cmocka_unit_test(field_locked_during_a_step),
         cmocka_unit_test(thicker_ice_stops_sooner),
         cmocka_unit_test(stalled_turn_reports_no_steady_state),
         cmocka_unit_test(follower_meets_less_ice),
         cmocka_unit_test(fleet_order_does_not_matter),
+        cmocka_unit_test(fleet_steps_ships_with_one_commit),
         cmocka_unit_test(last_step_forces_are_the_query_at_no_cost),
         cmocka_unit_test(seeded_and_finite_over_a_long_run),
     };

@@ -482,6 +482,78 @@ static void ice_coupling_linear_converges_to_stages(void **state)
     ihi_hull_destroy(h);
 }
 
+/* The Healy's mean speed at full power over 60 s of 0.3 m ice from 6.6 m/s, in a field of
+ * seed `seed`, stepped at dt with `coupling`. */
+static double thin_ice_speed(const ihi_hull *h, double x_fwd, int32_t coupling, double dt,
+                             uint64_t seed)
+{
+    ihi_ice_field_def fd;
+    level_ice_def(&fd, 0.3);
+    fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = x_fwd + 0.5, fd.seed = seed;
+    ihi_ice_field *f;
+    ASSERT_OK(ihi_ice_field_create(&fd, &f));
+    ihi_ship *s = coupled_healy(h, coupling, 6.6, 0.0);
+    const long entry = llround(20.0 / dt), steps = llround(80.0 / dt); /* the hull in at 20 s */
+    double sum = 0.0;
+    for (long i = 1; i <= steps; i++) {
+        ASSERT_OK(ihi_ship_step_in_ice(s, f, dt));
+        ihi_state st;
+        ASSERT_OK(ihi_ship_get_state(s, &st));
+        if (i > entry)
+            sum += st.u;
+    }
+    ihi_ship_destroy(s);
+    ihi_ice_field_destroy(f);
+    return sum / (double)(steps - entry);
+}
+
+/* Thin ice at speed, where the hull advances far in a step. Until 0.7 the forces at RK4's
+ * stages (and a captive run's) were found on the field of the last commit, which kept what the
+ * hull had crushed or broken since, and both converged in dt at first order: the Healy's mean
+ * speed at full power in 0.3 m ice 1.6 % low at dt 0.02 s against 0.005 s, a captive tow's X at
+ * 6.6 m/s 11 % high. Now every stage is evaluated on a field committed at a state of its time
+ * (IHI_ICE_COUPLING_STAGE_COMMITS, the default) and a captive run commits at its pose before the
+ * forces there: the free run's speed within 0.6 % and the tow's X within 5 % between the two
+ * steps, beyond two standard errors of the paired differences (docs/validation.md 7.2). */
+static void thin_ice_at_speed_converges_in_the_step(void **state)
+{
+    (void)state;
+    enum { N = 8 };
+    ihi_hull *h = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    static const int32_t coupling[2] = {IHI_ICE_COUPLING_STAGE_COMMITS, IHI_ICE_COUPLING_STAGES};
+    double rel[2];
+    for (int c = 0; c < 2; c++) {
+        double d[N], u = 0.0;
+        for (int q = 0; q < N; q++) {
+            double a = thin_ice_speed(h, p.x_fwd, coupling[c], 0.02, (uint64_t)q + 1);
+            double b = thin_ice_speed(h, p.x_fwd, coupling[c], 0.005, (uint64_t)q + 1);
+            d[q] = a - b, u += b / N;
+        }
+        const stat dc = mean_se(d, N);
+        rel[c] = (fabs(dc.mean) - 2.0 * dc.se) / u;
+        print_message("%s: mean speed %.4f m/s at dt 0.005 s, at 0.02 s %+.2f +- %.2f %% (1 SE, "
+                      "%d seeds)\n", c ? "stages (0.6)" : "stage commits (default)", u,
+                      100.0 * dc.mean / u, 100.0 * dc.se / u, N);
+    }
+    assert_true(rel[0] <= 0.006);
+    ihi_hull_destroy(h);
+    /* the captive tow: X at dt 0.02 s against 0.005 s */
+    run_spec a = {"healy", 0.3, 6.6, 0.0, 300.0, 0.25, 0.0, 0, 0.0, 0.0, 0.02}, b = a;
+    b.dt = 0.005;
+    double d[N], x = 0.0;
+    for (int q = 0; q < N; q++) {
+        a.seed = b.seed = (uint64_t)q + 1;
+        double xa = captive(&a).mean[0], xb = captive(&b).mean[0];
+        d[q] = xa - xb, x += xb / N;
+    }
+    const stat dc = mean_se(d, N);
+    print_message("captive tow: X %.4g N at dt 0.005 s, at 0.02 s %+.1f +- %.1f %% (1 SE)\n", x,
+                  100.0 * dc.mean / x, 100.0 * dc.se / fabs(x));
+    assert_true(fabs(dc.mean) - 2.0 * dc.se <= 0.05 * fabs(x));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -489,6 +561,7 @@ int main(void)
         cmocka_unit_test(straight_runs_have_no_mean_sway_or_yaw),
         cmocka_unit_test(ice_never_does_work_on_the_ship),
         cmocka_unit_test(ice_coupling_linear_converges_to_stages),
+        cmocka_unit_test(thin_ice_at_speed_converges_in_the_step),
         cmocka_unit_test(captive_turn_converges_in_cell_and_panel),
         cmocka_unit_test(straight_run_converges_at_a_quarter_cell),
         cmocka_unit_test(straight_run_converges_at_a_sixteenth_cell),

@@ -9,7 +9,7 @@ A scenario (TOML, read with tomllib; SI units, angles in degrees where the key s
     preset = "healy"          # a preset (python -m ihi presets)
     u = 2.0                   # initial surge, m/s
     power_fraction = 1.0      # of the preset's full power (icebreakers)
-    ice_coupling = "stages"   # or "linear"
+    ice_coupling = "stage_commits"  # the default; or "stages", "linear"
 
     [ice]                     # omit for open water
     thickness = 1.0           # m
@@ -81,11 +81,13 @@ def load(path):
 def build(sc):
     """The ship and ice field (or None) of a scenario."""
     s = sc["ship"]
-    coupling = {"stages": ihi._core.lib.IHI_ICE_COUPLING_STAGES,
+    coupling = {"stage_commits": ihi._core.lib.IHI_ICE_COUPLING_STAGE_COMMITS,
+                "stages": ihi._core.lib.IHI_ICE_COUPLING_STAGES,
                 "linear": ihi._core.lib.IHI_ICE_COUPLING_LINEAR}
-    cp = s.get("ice_coupling", "stages")
+    cp = s.get("ice_coupling", "stage_commits")
     if cp not in coupling:
-        raise ScenarioError("[ship] ice_coupling must be \"stages\" or \"linear\", got %r" % cp)
+        raise ScenarioError("[ship] ice_coupling must be \"stage_commits\", \"stages\" or "
+                            "\"linear\", got %r" % cp)
     ship = ihi.Ship.preset(s["preset"], initial__u=float(s.get("u", 0.0)),
                            ice_coupling=coupling[cp])
     if "power_fraction" in s:
