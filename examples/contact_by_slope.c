@@ -42,7 +42,8 @@ int main(int argc, char **argv)
     ihi_state s = {.x0 = -61.8, .u = V};
     for (long k = 0; k < (long)(300.0 / V / dt); k++) {
         ihi_ice_forces fr = {.struct_size = sizeof fr};
-        if (ihi_ice_field_query(f, hull, &s, &fr, nodes, n))
+        if (ihi_ice_field_commit(f, hull, &s, NULL) || /* at the pose, then the forces there */
+            ihi_ice_field_query(f, hull, &s, &fr, nodes, n))
             return 1;
         if (s.x0 > 70.0) { /* the whole hull in the channel */
             steps++, zones += fr.zones, contact += fr.contact_nodes;
@@ -53,8 +54,6 @@ int main(int argc, char **argv)
                     panels[b] += 1.0, force[b] += nodes[i].crushing;
                 }
         }
-        if (ihi_ice_field_commit(f, hull, &s, NULL))
-            return 1;
         s.x0 += V * dt, s.t += dt;
     }
     printf("h %.2f m, V %.2f m/s: mean %.1f zones, %.1f panels in contact\n", h, V,

@@ -134,10 +134,11 @@ static int fig8_stat(const ihi_hull *hull, const ihi_hull_particulars *p, double
  * over the window, per band of hull slope, the mean horizontal crushing resistance of the panels,
  * F_cr sin(phi) n_x (friction left out), and the mean number of panels in contact; breaking is the
  * mean of the breaking part, the check that the loop is the captive run's. The stem zone of a step
- * is the zone with the most panels sloped below 45 deg: the fraction of the steps that have one; of
- * those, the fraction in which one of its panels is in contact through the whole thickness (d
- * tan(phi) >= h, where a zone's vertical force can grow only by its length), the mean of its F_V
- * over its capacity P_f; and how often it fails, per second. */
+ * (as loaded at the pose, queried before its commit) is the zone with the most panels sloped below
+ * 45 deg: the fraction of the steps that have one; of those, the fraction in which one of its
+ * panels is in contact through the whole thickness (d tan(phi) >= h, where a zone's vertical force
+ * can grow only by its length), the mean of its F_V over its capacity P_f; and how often it fails,
+ * per second. */
 #define NSLOPE 5
 static const double slope_deg[NSLOPE + 1] = {0.0, 45.0, 60.0, 70.0, 80.0, 90.01};
 
@@ -179,11 +180,35 @@ static int fig8_slopes(const ihi_hull *hull, const ihi_hull_particulars *p, doub
         s.x0 = cd.x0, s.u = V;
         for (long j = 0; !rc && j <= steps; j++, s.x0 += dt * V) {
             s.t = (double)j * dt;
+            const int in = s.t >= t0 - 1e-9;
+            /* the stem zone as loaded at this pose, before its breaks are committed */
+            ihi_ice_forces fp = {.struct_size = sizeof fp};
+            rc = in && ihi_ice_field_query(f, hull, &s, &fp, nd, np) != IHI_OK;
+            int stem = -1, most = 0;
+            for (int32_t z = 0; in && !rc && z < fp.zones; z++) {
+                int c = 0;
+                for (int32_t i = 0; i < np; i++)
+                    c += nd[i].zone == z && band[i] == 0;
+                if (c > most)
+                    most = c, stem = z;
+            }
+            if (stem >= 0) {
+                double fv = 0.0, pf = 0.0;
+                int full = 0, broken = 0;
+                for (int32_t i = 0; i < np; i++)
+                    if (nd[i].zone == stem) {
+                        fv += nd[i].vertical, pf = nd[i].capacity, broken = nd[i].broken;
+                        full |= nd[i].penetration * tan(w[i].slope) >= h;
+                    }
+                present++, saturated += full, breaks += broken;
+                ratio += pf > 0.0 ? fv / pf : 0.0;
+            }
+            /* then the captive run's step: the commit, and the forces after it */
             ihi_ice_forces fo = {.struct_size = sizeof fo};
             ihi_ice_commit_result cr = {.struct_size = sizeof cr};
-            rc = ihi_ice_field_commit(f, hull, &s, &cr) != IHI_OK ||
+            rc = rc || ihi_ice_field_commit(f, hull, &s, &cr) != IHI_OK ||
                  ihi_ice_field_query(f, hull, &s, &fo, nd, np) != IHI_OK;
-            if (rc || s.t < t0 - 1e-9)
+            if (rc || !in)
                 continue;
             samples++;
             brk -= fo.breaking[0];
@@ -191,25 +216,6 @@ static int fig8_slopes(const ihi_hull *hull, const ihi_hull_particulars *p, doub
                 sum[band[i]] += nd[i].crushing * sin(w[i].slope) * w[i].nx;
                 cnt[band[i]] += nd[i].contact;
             }
-            int stem = -1, most = 0;
-            for (int32_t z = 0; z < fo.zones; z++) {
-                int c = 0;
-                for (int32_t i = 0; i < np; i++)
-                    c += nd[i].zone == z && band[i] == 0;
-                if (c > most)
-                    most = c, stem = z;
-            }
-            if (stem < 0)
-                continue;
-            double fv = 0.0, pf = 0.0;
-            int full = 0, broken = 0;
-            for (int32_t i = 0; i < np; i++)
-                if (nd[i].zone == stem) {
-                    fv += nd[i].vertical, pf = nd[i].capacity, broken = nd[i].broken;
-                    full |= nd[i].penetration * tan(w[i].slope) >= h;
-                }
-            present++, saturated += full, breaks += broken;
-            ratio += pf > 0.0 ? fv / pf : 0.0;
         }
         ihi_ice_field_destroy(f);
     }

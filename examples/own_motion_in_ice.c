@@ -2,9 +2,10 @@
  * ice forces from libihi, as a third-party ship-handling simulator would link it. Its ship is
  * the Healy hull in surge alone: a thrust line of its own (2.4 MN at rest, none at 9 m/s), the
  * library's Holtrop resistance in open water, a 5 % surge added mass, semi-implicit Euler at
- * dt 0.01 s. Each step asks ihi_ice_field_query for the ice forces at the ship's pose, then
- * ihi_ice_field_commit at the same pose breaks the ice there (the commit takes the query's
- * evaluation: one evaluation a step), then moves the ship.
+ * dt 0.01 s. Each step breaks the ice at the ship's pose with ihi_ice_field_commit, then asks
+ * ihi_ice_field_query for the ice forces there (in that order, as ihi_captive_run: forces found
+ * before the commit would include ice the hull has broken since the last step, docs/theory.md
+ * 9), then moves the ship.
  *
  * After 900 s in 1 m level ice it reports the mean speed and the mean ice resistance over the
  * last 600 s with a 95 % interval (10 batch means of 60 s, some 1.3 hull lengths each, Student
@@ -70,8 +71,8 @@ int main(int argc, char **argv)
         ihi_ice_forces ice = IHI_OUT_INIT(ihi_ice_forces);
         ihi_ice_commit_result cr = IHI_OUT_INIT(ihi_ice_commit_result);
         ihi_holtrop_result ow = IHI_OUT_INIT(ihi_holtrop_result);
-        if (ihi_ice_field_query(field, hull, &s, &ice, NULL, 0) != IHI_OK ||
-            ihi_ice_field_commit(field, hull, &s, &cr) != IHI_OK ||
+        if (ihi_ice_field_commit(field, hull, &s, &cr) != IHI_OK ||
+            ihi_ice_field_query(field, hull, &s, &ice, NULL, 0) != IHI_OK ||
             ihi_holtrop_resistance(hull, IHI_RESISTANCE_HOLTROP_1984, NULL, NULL, s.u, &ow) !=
                 IHI_OK) {
             fprintf(stderr, "step %d: %s\n", k, ihi_ice_field_last_error(field));

@@ -215,6 +215,10 @@ IHI_API int32_t ihi_ice_field_query(const ihi_ice_field *field, const ihi_hull *
 /// and clear ice crushed through its full thickness. out may be NULL. At the
 /// very pose (and hull) of the query just made on the field, with no change in
 /// between, the commit takes that query's zones instead of evaluating again.
+/// A caller that integrates its own motion should commit at a pose before it
+/// queries the forces there, as ihi_captive_run does: forces found before the
+/// commit include ice the hull has crushed or broken since the last one, an
+/// error first order in the step (docs/theory.md section 9).
 IHI_API int32_t ihi_ice_field_commit(ihi_ice_field *field, const ihi_hull *hull,
                                      const ihi_state *state, ihi_ice_commit_result *out);
 
