@@ -23,6 +23,15 @@ typedef struct ctx {
     int calls;
 } ctx;
 
+/* Whether `cost` of ice work fits in what is left of *budget (then taken from it) */
+static int afford(double *budget, double cost)
+{
+    if (cost > *budget)
+        return 0;
+    *budget -= cost;
+    return 1;
+}
+
 static void expect_message(const char *fn, int32_t st)
 {
     const char *m = ihi_last_error();
@@ -186,12 +195,20 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     c.field = field, c.other = other;
 
+    /* The ice work an input may ask for, in panel evaluations: a step costs about seven per
+     * panel (RK4's stages and its commits, docs/theory.md 9), up to 1.3 us each under the
+     * sanitizers in thin ice, and a hull at the raw spacing bound has some 1e5 panels (2 mm),
+     * whose 600 steps of runs took 24 s. The budget, about 3 s of that, lets such a hull step
+     * three times and a preset's hull (500-1000 panels) make several runs; an operation beyond
+     * what is left is skipped, not the input */
+    const double panels = (double)ihi_hull_waterline_count(hull);
+    double budget = 2.5e6;
     for (int op = 0; op < 12 && s.i < s.n && c.ship; op++) {
         uint8_t code = take_byte(&s);
         double a = take_double(&s, 1.0);
         switch (code % 6) {
         case 0:
-            if (c.field) {
+            if (c.field && afford(&budget, 7.0 * panels)) {
                 st = ihi_ship_step_in_ice(c.ship, c.field, 0.02 * (1.0 + a));
                 expect_message("ihi_ship_step_in_ice", st);
             }
@@ -201,6 +218,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             ihi_run_def_init(&d, code / 6 % 2 ? IHI_MANOEUVRE_TURNING : IHI_MANOEUVRE_STRAIGHT);
             d.dt = 0.02 * (1.0 + fabs(a)), d.max_time = 1.0, d.ice = c.field;
             d.observer = observer, d.user_data = &c;
+            if (c.field && !afford(&budget, 7.0 * panels * (d.max_time / d.dt + 1.0)))
+                break;
             c.run = &d;
             ihi_run_result r = {.struct_size = sizeof r};
             ihi_ship *held = c.ship;
@@ -229,7 +248,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             }
             break;
         case 4:
-            if (c.field) {
+            /* (its 6 steps, two evaluations each, and a panel cache of its own: 6.7 s for 1e5
+             * panels, as much as 50 evaluations of a ship's) */
+            if (c.field && afford(&budget, 50.0 * panels)) {
                 ihi_captive_def cd;
                 ihi_captive_def_init(&cd, IHI_CAPTIVE_ROTATING_ARM);
                 cd.speed = 2.0, cd.radius = 300.0 * a, cd.dt = 0.1, cd.duration = 0.5;
