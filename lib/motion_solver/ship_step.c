@@ -41,20 +41,13 @@ typedef struct step_ctx {
  * stage sees no ice that the hull has crushed or broken since the last commit (theory 9) */
 static int32_t stage_commit(step_ctx *c, const ihi_state *st)
 {
-    ihi_ice_field *ice = c->commit;
-    ihi_ice_commit_result res = {.struct_size = sizeof res};
-    ice->nshapes = 0;
-    int32_t rc = ihi__ice_collect(ice, c->s->hull, st, &c->s->cache, &res);
-    if (rc == IHI_OK)
-        rc = ihi__ice_apply(ice);
-    if (rc) { /* (every failure above has set the thread's message) */
+    int32_t rc = ihi__ice_commit_cached(c->commit, c->s->hull, st, &c->s->cache, NULL);
+    if (rc) { /* (every failure there has set the thread's message) */
         char why[IHI__MSG_CAP];
         (void)snprintf(why, sizeof why, "%s", ihi__thread_msg());
-        ice->nshapes = 0;
         return ihi__fail(NULL, 0, rc, "the commit at the stage at t = %g s failed: %s", st->t,
                          why);
     }
-    ice->breaks += res.breaks;
     c->t_commit = st->t;
     return IHI_OK;
 }
@@ -289,18 +282,12 @@ int32_t ihi__ship_step(ihi_ship *s, ihi_ice_field *ice, double dt)
     const int stage_commits = s->def.ice_coupling == IHI_ICE_COUPLING_STAGE_COMMITS;
     int32_t rc = advance(s, ice, stage_commits ? ice : NULL, dt, &nst, &naz);
     if (rc == IHI_OK) {
-        /* the breaks found at the accepted state, committed once */
-        ihi_ice_commit_result res = {.struct_size = sizeof res};
-        ice->nshapes = 0;
-        rc = ihi__ice_collect(ice, s->hull, &nst, &s->cache, &res);
-        if (rc == IHI_OK)
-            rc = ihi__ice_apply(ice);
+        /* the breaks found at the accepted state */
+        rc = ihi__ice_commit_cached(ice, s->hull, &nst, &s->cache, NULL);
         if (rc) {
-            ice->nshapes = 0;
             (void)ihi__fail(s->err, sizeof s->err, rc, "the ice commit failed: %s",
                             ice->err);
         } else {
-            ice->breaks += res.breaks;
             s->st = nst, s->az = naz;
             ihi__ship_settle(s, ice); /* while the field is still held */
         }
