@@ -455,6 +455,18 @@ static int fine(int n)
  * run: mean total, breaking, buoyancy and clearing X (N), panels in contact, failures per metre,
  * and the share of the breaking X carried by the panels of zones failing at the sample. */
 #define NSTEPV 7
+/* Commit at pose s; its breaks counted once the window has begun (t0) */
+static int step_commit(ihi_ice_field *f, const ihi_hull *hull, const ihi_state *s, double t0,
+                       long *breaks)
+{
+    ihi_ice_commit_result cr = {.struct_size = sizeof cr};
+    if (ihi_ice_field_commit(f, hull, s, &cr) != IHI_OK)
+        return 1;
+    if (s->t >= t0 - 1e-9)
+        *breaks += cr.breaks;
+    return 0;
+}
+
 static int step_run(const ihi_hull *hull, const ihi_hull_particulars *p, double h, double v,
                     double dt, int commits, int after, uint64_t seed, double out[NSTEPV])
 {
@@ -475,12 +487,8 @@ static int step_run(const ihi_hull *hull, const ihi_hull_particulars *p, double 
     s.x0 = -p->x_fwd - 1.0, s.u = v;
     for (long k = 0; !rc && k <= poses; k++) {
         s.t = (double)k * hs;
-        ihi_ice_commit_result cr = {.struct_size = sizeof cr};
-        if (after) {
-            rc = rc || ihi_ice_field_commit(f, hull, &s, &cr) != IHI_OK;
-            if (s.t >= t0 - 1e-9)
-                breaks += cr.breaks;
-        }
+        if (after)
+            rc = step_commit(f, hull, &s, t0, &breaks);
         if (!rc && k % commits == 0 && s.t >= t0 - 1e-9) {
             ihi_ice_forces fo = {.struct_size = sizeof fo};
             rc = ihi_ice_field_query(f, hull, &s, &fo, nd, np) != IHI_OK;
@@ -491,11 +499,8 @@ static int step_run(const ihi_hull *hull, const ihi_hull_particulars *p, double 
                 if (nd[i].contact && nd[i].broken)
                     failing -= nd[i].crushing * sin(w[i].slope) * w[i].nx;
         }
-        if (!after) {
-            rc = rc || ihi_ice_field_commit(f, hull, &s, &cr) != IHI_OK;
-            if (s.t >= t0 - 1e-9)
-                breaks += cr.breaks;
-        }
+        if (!after)
+            rc = rc || step_commit(f, hull, &s, t0, &breaks);
         s.x0 += hs * v;
     }
     if (rc)

@@ -25,6 +25,18 @@ static ihi_ship *preset_ship(const char *name, ihi_hull *h, double u, double y0,
     return s;
 }
 
+/* The preset's ship at u with the given ice coupling (no power order) */
+static ihi_ship *coupled_ship(const char *name, ihi_hull *h, double u, int32_t coupling)
+{
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def(name, h, &sd));
+    sd.initial.u = u;
+    sd.ice_coupling = coupling;
+    ihi_ship *s = NULL;
+    ASSERT_OK(ihi_ship_create(&sd, &s));
+    return s;
+}
+
 static ihi_ice_field *level_ice(double h, double edge_x)
 {
     ihi_ice_field_def fd;
@@ -170,14 +182,11 @@ static void commits_per_step_and_queries_do_not(void **state)
     ihi_hull *h = preset_hull("mackinaw");
     ihi_hull_particulars p = {.struct_size = sizeof p};
     ihi_hull_get_particulars(h, &p);
+    ihi_ship_def sd;
+    ASSERT_OK(ihi_preset_ship_def("mackinaw", h, &sd));
+    assert_int_equal(sd.ice_coupling, IHI_ICE_COUPLING_STAGE_COMMITS); /* the default */
     for (int c = 0; c < 3; c++) {
-        ihi_ship_def sd;
-        ASSERT_OK(ihi_preset_ship_def("mackinaw", h, &sd));
-        assert_int_equal(sd.ice_coupling, IHI_ICE_COUPLING_STAGE_COMMITS); /* the default */
-        sd.initial.u = 1.5;
-        sd.ice_coupling = cases[c].coupling;
-        ihi_ship *s = NULL;
-        ASSERT_OK(ihi_ship_create(&sd, &s));
+        ihi_ship *s = coupled_ship("mackinaw", h, 1.5, cases[c].coupling);
         ihi_ice_field *f = level_ice(0.5, p.x_fwd - 2.0); /* the bow already in the ice */
         ihi_ice_field_stats a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
         ihi_forces fo = {.struct_size = sizeof fo};
@@ -359,13 +368,9 @@ static void fleet_steps_ships_with_one_commit(void **state)
     ihi_hull_get_particulars(h, &p);
     ihi_state fin[3];
     for (int k = 0; k < 3; k++) {
-        ihi_ship_def sd;
-        ASSERT_OK(ihi_preset_ship_def("mackinaw", h, &sd));
-        sd.initial.u = 1.5;
-        if (k == 1)
-            sd.ice_coupling = IHI_ICE_COUPLING_STAGES;
-        ihi_ship *s = NULL;
-        ASSERT_OK(ihi_ship_create(&sd, &s));
+        ihi_ship *s = coupled_ship("mackinaw", h, 1.5,
+                                   k == 1 ? IHI_ICE_COUPLING_STAGES
+                                          : IHI_ICE_COUPLING_STAGE_COMMITS);
         ihi_ice_field *f = level_ice(0.5, p.x_fwd + 0.5);
         for (int i = 0; i < 500; i++)
             ASSERT_OK(k == 0 ? ihi_fleet_step(&s, 1, f, 0.02) : ihi_ship_step_in_ice(s, f, 0.02));
