@@ -93,6 +93,9 @@ if(IHI_BUILD_TESTS)
   set_tests_properties(example_validate_ice_panel PROPERTIES PASS_REGULAR_EXPRESSION "\"panel\":\\{\"ship\":\"healy\",\"seeds\":2,\"steep_contact_tolerance_m\":0.01,\"runs\":\\[\\{\"h_m\":0.3" LABELS long)
   add_test(NAME example_validate_ice_contact COMMAND validate_ice contact 2)
   set_tests_properties(example_validate_ice_contact PROPERTIES PASS_REGULAR_EXPRESSION "\"contact\":\\{\"ship\":\"healy\".*\"resolution\":\"quarter cell\",\"N_MNm\":\\[-[0-9.]+.*\"overlap_area_m2\":\\[0\\.[0-9]+" LABELS long)
+  # the joint study with both steep parameters given: the JSON must name both
+  add_test(NAME example_validate_ice_joint COMMAND validate_ice joint 2 0.02 0.05)
+  set_tests_properties(example_validate_ice_joint PROPERTIES PASS_REGULAR_EXPRESSION "\"joint\":\\{\"ship\":\"healy\",\"seeds\":2,\"steep_contact_tolerance_m\":0.02,\"steep_clear_depth_m\":0.05,.*\"N_half_step\":\\[-[0-9.e+]+" LABELS long)
 endif()
 
 ihi_example(cpp_constant_rpm)

@@ -30,14 +30,18 @@
  *   (two Healys abreast in one fleet at full power from 6.6 m/s into 0.3 m ice at three steps,
  *   with stage commits and with one commit a step: the fleet's step error; 2-64 seeds,
  *   default 8)
- *          validate_ice panel [seeds] [steep_contact_tolerance]
+ *          validate_ice panel [seeds] [steep_contact_tolerance] [steep_clear_depth]
  *   (the Healy's captive straight tow and rotating arm in 0.3, 0.6 and 1.0 m ice at the default
  *   panel length, half and a quarter of it; 2-64 seeds, default 8; the tolerance in m, default
- *   the library's)
- *          validate_ice contact [seeds] [steep_contact_tolerance]
+ *   the library's, and the clearing depth in m, default the library's)
+ *          validate_ice contact [seeds] [steep_contact_tolerance] [steep_clear_depth]
  *   (the 0.3 m arm of the panel study at the default panel, half and a quarter of it and a
  *   quarter of the cell: the aft body's crushing and contact area against the overlap of the
- *   hull's own segments with the ice; 2-64 seeds, default 16) */
+ *   hull's own segments with the ice; 2-64 seeds, default 16)
+ *          validate_ice joint [seeds] [steep_contact_tolerance] [steep_clear_depth]
+ *   (the panel study's 0.3 m straight tow and arm at the default resolution, half and a quarter
+ *   of the panel, half and a quarter of the cell and half the step: the steep faces' two
+ *   parameters studied together with the resolution; 2-64 seeds, default 16) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -54,6 +58,7 @@ static const char *ships[NS] = {"healy", "terry_fox", "pierre_radisson", "mackin
 static const double H[3] = {0.5, 1.0, 1.5}, V[3] = {1.0, 2.0, 3.0};
 static double cusp_length; /* 0: the library's default */
 static double steep_touch; /* steep_contact_tolerance of the panel study's ice (0: the default) */
+static double steep_clear = -1.0; /* its steep_clear_depth (negative: the default) */
 
 typedef struct ship_ctx {
     ihi_hull *hull;
@@ -224,6 +229,8 @@ static int conv_run_at(const char *name, const conv_case *cc, double h, double v
     level_ice_edge(&fd, h, 500e3, 0.1, seed, 0.0);
     if (steep_touch > 0.0)
         fd.params.steep_contact_tolerance = steep_touch;
+    if (steep_clear >= 0.0)
+        fd.params.steep_clear_depth = steep_clear;
     ihi_ice_field *field = NULL;
     if (cell_times(&fd, cc->cell_factor) || ihi_ice_field_create(&fd, &field) != IHI_OK) {
         ihi_hull_destroy(hull);
@@ -662,21 +669,24 @@ static int step_study(int n)
     return 0;
 }
 
-/* ---- the panel length, by thickness ---- */
+/* ---- the panel length, by thickness; the joint study of the steep faces' parameters ---- */
 
-/* The Healy's captive straight tow and rotating arm (R = 2.5 L) in 0.3, 0.6 and 1.0 m ice at
- * 3.0, 2.5 and 2.0 m/s, at the default panel length, half and a quarter of it: mean X (and the
- * arm's N), and each one's change paired seed by seed, in % of the default's mean. */
-static int panel_study(int n)
+typedef struct ice_case {
+    double h, v;
+} ice_case;
+#define RES_CASES 3 /* ice cases of a resolution table, at most */
+#define RES_LINES 6 /* resolutions of a resolution table, at most */
+
+/* The Healy's captive straight tow and rotating arm (R = 2.5 L) in each ice case, at each
+ * resolution of lines (lines[0] the reference): mean X (and the arm's N), and each one's change
+ * paired seed by seed, in % of the reference's mean; the JSON object is named name, its
+ * resolutions keys[]. */
+static int resolution_table(const char *name, const ice_case *cases, int nc,
+                            const conv_case *lines, const char *const *keys, int nl, int n)
 {
-    static const struct {
-        double h, v;
-    } cases[3] = {{0.3, 3.0}, {0.6, 2.5}, {1.0, 2.0}};
-    static const conv_case pc[3] = {{"default", 1.0, 1.0, 1.0},
-                                    {"half panel", 1.0, 0.5, 1.0},
-                                    {"quarter panel", 1.0, 0.25, 1.0}};
-    static double x[3][2][CONV_MAX];
-    double m[3][3][2][2], ci[3][3][2][2], dm[3][3][2][2], dci[3][3][2][2];
+    static double x[RES_LINES][2][CONV_MAX];
+    double m[RES_CASES][RES_LINES][2][2], ci[RES_CASES][RES_LINES][2][2];
+    double dm[RES_CASES][RES_LINES][2][2], dci[RES_CASES][RES_LINES][2][2];
     ship_ctx c;
     if (ship_open("healy", &c))
         return 1;
@@ -685,17 +695,25 @@ static int panel_study(int n)
     ihi_ice_field_def dd;
     ihi_ice_field_def_init(&dd);
     const double touch = steep_touch > 0.0 ? steep_touch : dd.params.steep_contact_tolerance;
-    printf("Healy, captive runs (dt 0.02 s, the default cell, steep_contact_tolerance %g m), %d "
-           "seeds: X (kN) and N (MN m), mean +- 95 %%, and the change against the default panel "
-           "length paired seed by seed\n"
-           "| ice | run | force | default | half panel | quarter panel |\n|---|---|---|---|---|---|"
-           "\n", touch, n);
-    for (int k = 0; k < 3; k++)
+    const double clear = steep_clear >= 0.0 ? steep_clear : dd.params.steep_clear_depth;
+    printf("Healy, captive runs (dt 0.02 s, the default cell, steep_contact_tolerance %g m", touch);
+    if (steep_clear >= 0.0)
+        printf(", steep_clear_depth %g m", clear);
+    printf("), %d seeds: X (kN) and N (MN m), mean +- 95 %%, and the change against the default "
+           "%s paired seed by seed\n| ice | run | force |", n,
+           strcmp(name, "panel") == 0 ? "panel length" : "resolution");
+    for (int q = 0; q < nl; q++)
+        printf(" %s |", lines[q].label);
+    printf("\n|---|---|---|");
+    for (int q = 0; q < nl; q++)
+        printf("---|");
+    printf("\n");
+    for (int k = 0; k < nc; k++)
         for (int a = 0; a < 2; a++) {
-            for (int q = 0; q < 3; q++) {
+            for (int q = 0; q < nl; q++) {
                 for (int sd = 0; sd < n; sd++) {
                     double o[3];
-                    if (conv_run_at("healy", &pc[q], cases[k].h, cases[k].v, a ? R : 0.0,
+                    if (conv_run_at("healy", &lines[q], cases[k].h, cases[k].v, a ? R : 0.0,
                                     (uint64_t)sd + 1, o))
                         return 1;
                     x[q][0][sd] = o[0], x[q][1][sd] = o[2];
@@ -703,7 +721,7 @@ static int panel_study(int n)
                 for (int f = 0; f < 2; f++)
                     mean_ci95(x[q][f], n, &m[k][q][a][f], &ci[k][q][a][f]);
             }
-            for (int q = 0; q < 3; q++)
+            for (int q = 0; q < nl; q++)
                 for (int f = 0; f < 2; f++) {
                     double d[CONV_MAX];
                     for (int sd = 0; sd < n; sd++)
@@ -715,27 +733,56 @@ static int panel_study(int n)
                 printf("| %.1f m, %.1f m/s | %s | %s | %.1f +- %.1f |", cases[k].h, cases[k].v,
                        a ? "arm R 2.5 L" : "straight", f ? "N" : "X", m[k][0][a][f] / u,
                        ci[k][0][a][f] / u);
-                for (int q = 1; q < 3; q++)
+                for (int q = 1; q < nl; q++)
                     printf(" %.1f +- %.1f (%+.1f +- %.1f %%) |", m[k][q][a][f] / u,
                            ci[k][q][a][f] / u, dm[k][q][a][f], dci[k][q][a][f]);
                 printf("\n");
+                fflush(stdout);
             }
         }
-    printf("{\"panel\":{\"ship\":\"healy\",\"seeds\":%d,\"steep_contact_tolerance_m\":%g,"
-           "\"runs\":[", n, touch);
-    for (int k = 0; k < 3; k++)
+    printf("{\"%s\":{\"ship\":\"healy\",\"seeds\":%d,\"steep_contact_tolerance_m\":%g,", name,
+           n, touch);
+    if (steep_clear >= 0.0)
+        printf("\"steep_clear_depth_m\":%g,", clear);
+    printf("\"runs\":[");
+    for (int k = 0; k < nc; k++)
         for (int a = 0; a < 2; a++) {
             printf("%s{\"h_m\":%.1f,\"v_mps\":%.1f,\"radius_L\":%s", k + a ? "," : "",
                    cases[k].h, cases[k].v, a ? "2.5" : "0");
             for (int f = 0; f < 1 + a; f++)
-                for (int q = 0; q < 3; q++)
-                    printf(",\"%s_%s\":[%.4g,%.3g,%.2f,%.2f]", f ? "N" : "X",
-                           q == 0 ? "default" : q == 1 ? "half" : "quarter", m[k][q][a][f],
-                           ci[k][q][a][f], dm[k][q][a][f], dci[k][q][a][f]);
+                for (int q = 0; q < nl; q++)
+                    printf(",\"%s_%s\":[%.4g,%.3g,%.2f,%.2f]", f ? "N" : "X", keys[q],
+                           m[k][q][a][f], ci[k][q][a][f], dm[k][q][a][f], dci[k][q][a][f]);
             printf("}");
         }
     printf("]}}\n");
     return 0;
+}
+
+/* The panel length by thickness: 0.3, 0.6 and 1.0 m ice at 3.0, 2.5 and 2.0 m/s, at the default
+ * panel length, half and a quarter of it. */
+static int panel_study(int n)
+{
+    static const ice_case cases[3] = {{0.3, 3.0}, {0.6, 2.5}, {1.0, 2.0}};
+    static const conv_case pc[3] = {{"default", 1.0, 1.0, 1.0},
+                                    {"half panel", 1.0, 0.5, 1.0},
+                                    {"quarter panel", 1.0, 0.25, 1.0}};
+    static const char *const keys[3] = {"default", "half", "quarter"};
+    return resolution_table("panel", cases, 3, pc, keys, 3, n);
+}
+
+/* The joint study of steep_contact_tolerance and steep_clear_depth (the third and fourth
+ * arguments) in thin ice: 0.3 m at 3 m/s, at the default resolution, half and a quarter of the
+ * panel, half and a quarter of the cell, and half the step. */
+static int joint_study(int n)
+{
+    static const ice_case cases[1] = {{0.3, 3.0}};
+    static const conv_case jc[6] = {{"default", 1.0, 1.0, 1.0},      {"half panel", 1.0, 0.5, 1.0},
+                                    {"quarter panel", 1.0, 0.25, 1.0}, {"half cell", 0.5, 1.0, 1.0},
+                                    {"quarter cell", 0.25, 1.0, 1.0}, {"half step", 1.0, 1.0, 0.5}};
+    static const char *const keys[6] = {"default",   "half_panel",   "quarter_panel",
+                                        "half_cell", "quarter_cell", "half_step"};
+    return resolution_table("joint", cases, 1, jc, keys, 6, n);
 }
 
 /* ---- where the thin-ice arm's panel change lies: the aft body's contact ---- */
@@ -803,6 +850,8 @@ static int contact_run(double pf, double cf, double touch, uint64_t seed, double
     ihi_ice_field_def fd;
     level_ice_edge(&fd, c.h, 500e3, 0.1, seed, 0.0);
     fd.params.steep_contact_tolerance = touch;
+    if (steep_clear >= 0.0)
+        fd.params.steep_clear_depth = steep_clear;
     rc = rc || cell_times(&fd, cf);
     ihi_captive_def cd;
     captive_window(&p, 3.0, 2.5 * p.lpp, 0.02, &cd);
@@ -830,12 +879,15 @@ static int contact_study(int n)
     ihi_ice_field_def_init(&dd);
     const double touch = steep_touch > 0.0 ? steep_touch : dd.params.steep_contact_tolerance;
     printf("Healy, captive arm R 2.5 L in 0.3 m ice at 3 m/s (dt 0.02 s, steep_contact_tolerance "
-           "%g m), %d seeds, mean per pose +- 95 %%; the aft body's sides (x < 0, slope above 60 "
+           "%g m", touch);
+    if (steep_clear >= 0.0)
+        printf(", steep_clear_depth %g m", steep_clear);
+    printf("), %d seeds, mean per pose +- 95 %%; the aft body's sides (x < 0, slope above 60 "
            "deg): the model's crushing N and contact, and the overlap of the hull's own segments "
            "with the ice where they advance (16 samples a panel)\n"
            "| resolution | ice N, MN m (change, paired) | aft sides' crushing N, MN m | model's "
            "contact area, m^2 | panels in contact | overlap area, m^2 | overlap within the "
-           "tolerance, m^2 |\n|---|---|---|---|---|---|---|\n", touch, n);
+           "tolerance, m^2 |\n|---|---|---|---|---|---|---|\n", n);
     for (int q = 0; q < 4; q++) {
         for (int sd = 0; sd < n; sd++) {
             double o[6];
@@ -858,7 +910,10 @@ static int contact_study(int n)
         fflush(stdout);
     }
     printf("{\"contact\":{\"ship\":\"healy\",\"h_m\":0.3,\"v_mps\":3.0,\"radius_L\":2.5,"
-           "\"seeds\":%d,\"steep_contact_tolerance_m\":%g,\"runs\":[", n, touch);
+           "\"seeds\":%d,\"steep_contact_tolerance_m\":%g,", n, touch);
+    if (steep_clear >= 0.0)
+        printf("\"steep_clear_depth_m\":%g,", steep_clear);
+    printf("\"runs\":[");
     for (int q = 0; q < 4; q++)
         printf("%s{\"resolution\":\"%s\",\"N_MNm\":[%.3f,%.3f],\"N_change_pct\":[%.2f,%.2f],"
                "\"aft_crushing_N_MNm\":[%.3f,%.3f],"
@@ -962,25 +1017,33 @@ static int fleet_study(int n)
 int main(int argc, char **argv)
 {
     const char *only = argc > 1 && strcmp(argv[1], "all") != 0 ? argv[1] : NULL;
-    /* `validate_ice walls|step|fine|fleet|panel [seeds]`: one study alone, 2..CONV_MAX seeds */
+    /* `validate_ice walls|step|fine|fleet|panel|contact|joint [seeds]`: one study alone,
+     * 2..CONV_MAX seeds; panel, contact and joint take the steep faces' tolerance and clearing
+     * depth after it */
     static const struct {
         const char *name;
-        int seeds;
+        int seeds, steep;
         int (*run)(int);
-    } studies[] = {{"walls", 8, walls},
-                   {"step", 8, step_study},
-                   {"fine", 6, fine},
-                   {"fleet", 8, fleet_study},
-                   {"panel", 8, panel_study},
-                   {"contact", 16, contact_study}};
+    } studies[] = {{"walls", 8, 0, walls},          {"step", 8, 0, step_study},
+                   {"fine", 6, 0, fine},            {"fleet", 8, 0, fleet_study},
+                   {"panel", 8, 1, panel_study},    {"contact", 16, 1, contact_study},
+                   {"joint", 16, 1, joint_study}};
     for (size_t k = 0; only && k < sizeof studies / sizeof studies[0]; k++) {
         if (strcmp(only, studies[k].name) != 0)
             continue;
         int n = argc > 2 ? atoi(argv[2]) : studies[k].seeds;
-        if ((studies[k].run == panel_study || studies[k].run == contact_study) && argc > 3) {
+        if (studies[k].steep && argc > 3) {
             steep_touch = atof(argv[3]);
             if (!(steep_touch > 0.0 && steep_touch <= 1.0)) {
                 fprintf(stderr, "validate_ice %s: the tolerance must be in (0, 1] m\n",
+                        studies[k].name);
+                return 2;
+            }
+        }
+        if (studies[k].steep && argc > 4) {
+            steep_clear = atof(argv[4]);
+            if (!(steep_clear >= 0.0 && steep_clear <= 1.0)) {
+                fprintf(stderr, "validate_ice %s: the clearing depth must be in [0, 1] m\n",
                         studies[k].name);
                 return 2;
             }
