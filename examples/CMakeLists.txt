@@ -96,6 +96,8 @@ if(IHI_BUILD_TESTS)
   # the joint study with both steep parameters given: the JSON must name both
   add_test(NAME example_validate_ice_joint COMMAND validate_ice joint 2 0.02 0.05)
   set_tests_properties(example_validate_ice_joint PROPERTIES PASS_REGULAR_EXPRESSION "\"joint\":\\{\"ship\":\"healy\",\"seeds\":2,\"steep_contact_tolerance_m\":0.02,\"steep_clear_depth_m\":0.05,.*\"N_half_step\":\\[-[0-9.e+]+" LABELS long)
+  add_test(NAME example_validate_ice_path COMMAND validate_ice path 2)
+  set_tests_properties(example_validate_ice_path PROPERTIES PASS_REGULAR_EXPRESSION "\"path\":\\{\"ship\":\"healy\",\"h_m\":0.3,\"seeds\":2,.*\"N_r_half_step\":\\[-[0-9.e+]+" LABELS long)
 endif()
 
 ihi_example(cpp_constant_rpm)

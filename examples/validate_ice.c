@@ -41,7 +41,11 @@
  *          validate_ice joint [seeds] [steep_contact_tolerance] [steep_clear_depth]
  *   (the panel study's 0.3 m straight tow and arm at the default resolution, half and a quarter
  *   of the panel, half and a quarter of the cell and half the step: the steep faces' two
- *   parameters studied together with the resolution; 2-64 seeds, default 16) */
+ *   parameters studied together with the resolution; 2-64 seeds, default 16)
+ *          validate_ice path [seeds] [steep_contact_tolerance] [steep_clear_depth]
+ *   (the Healy's free 20/20 zig-zag in 0.3 m ice at the default resolution, its motion replayed
+ *   captive at the lines of `joint`: the ice resistance and yaw damping on one path, free of the
+ *   chaos that a changed path brings into a free run's paired change; 2-64 seeds, default 16) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -785,6 +789,179 @@ static int joint_study(int n)
     return resolution_table("joint", cases, 1, jc, keys, 6, n);
 }
 
+/* ---- the free zig-zag's own path, replayed captive ---- */
+
+#define PATH_CAP 120000 /* states of a zig-zag at dt 0.02 s: 2400 s */
+#define PATH_SETTLE 60.0 /* s at full power before the first rudder order, out of every mean */
+
+/* The Healy's free 20/20 zig-zag in 0.3 m ice at full power (free_run_zigzag_ice's run, every
+ * step kept) into path[]; its overshoots into os[2], deg. Returns the states kept, 0 on a
+ * failure. */
+static int32_t zigzag_path(uint64_t seed, ihi_state *path, double os[2])
+{
+    ihi_hull *hull;
+    ihi_hull_particulars p;
+    if (preset_hull_at("healy", 1.0, &hull, &p))
+        return 0;
+    ihi_ship_def sd;
+    ihi_preset_ship_def("healy", hull, &sd);
+    sd.initial.u = 4.0;
+    ihi_ship *ship = NULL;
+    ihi_ice_field *field = NULL;
+    ihi_ice_field_def fd;
+    level_ice_edge(&fd, 0.3, 500e3, 0.1, seed, p.x_fwd + 0.5);
+    if (steep_touch > 0.0)
+        fd.params.steep_contact_tolerance = steep_touch;
+    if (steep_clear >= 0.0)
+        fd.params.steep_clear_depth = steep_clear;
+    double P;
+    ihi_run_result rr = {.struct_size = sizeof rr};
+    int ok = ihi_ship_create(&sd, &ship) == IHI_OK && ihi_preset_power("healy", &P) == IHI_OK &&
+             ihi_ship_set_propulsion(ship, IHI_PROPULSION_POWER, P) == IHI_OK &&
+             ihi_ice_field_create(&fd, &field) == IHI_OK;
+    if (ok) {
+        ihi_run_def rd;
+        ihi_run_def_init(&rd, IHI_MANOEUVRE_ZIGZAG); /* 20/20 */
+        rd.dt = 0.02, rd.max_time = 2000.0, rd.approach_time = PATH_SETTLE, rd.executes = 4;
+        rd.ice = field, rd.buffer = path, rd.capacity = PATH_CAP, rd.stride = 1;
+        ok = ihi_ship_run(ship, &rd, &rr) == IHI_OK && (rr.valid & 24) == 24;
+    }
+    os[0] = rr.overshoot1 / IHI_DEG, os[1] = rr.overshoot2 / IHI_DEG;
+    ihi_ice_field_destroy(field);
+    ihi_ship_destroy(ship);
+    ihi_hull_destroy(hull);
+    return ok ? rr.samples : 0;
+}
+
+/* The path's (u, v, r) imposed on the hull at resolution cc in a fresh field of the same ice:
+ * over the path after PATH_SETTLE, o[0] the mean ice X and o[1] the ice's yaw damping, the
+ * least-squares N_r of N = N_r r (sum N r / sum r^2, N m s). */
+static int path_replay(const conv_case *cc, uint64_t seed, const ihi_state *path, int32_t n,
+                       double *buf, ihi_ice_forces *rec, double o[2])
+{
+    ihi_hull *hull;
+    ihi_hull_particulars p;
+    if (preset_hull_at("healy", cc->panel_factor, &hull, &p))
+        return 1;
+    double *t = buf, *u = buf + n, *v = buf + 2 * n, *r = buf + 3 * n;
+    for (int32_t i = 0; i < n; i++)
+        t[i] = path[i].t - path[0].t, u[i] = path[i].u, v[i] = path[i].v, r[i] = path[i].r;
+    ihi_ice_field_def fd;
+    level_ice_edge(&fd, 0.3, 500e3, 0.1, seed, p.x_fwd + 0.5);
+    if (steep_touch > 0.0)
+        fd.params.steep_contact_tolerance = steep_touch;
+    if (steep_clear >= 0.0)
+        fd.params.steep_clear_depth = steep_clear;
+    ihi_ice_field *field = NULL;
+    int rc = cell_times(&fd, cc->cell_factor) || ihi_ice_field_create(&fd, &field) != IHI_OK;
+    ihi_captive_def cd;
+    ihi_captive_def_init(&cd, IHI_CAPTIVE_VELOCITIES);
+    cd.x0 = path[0].x0, cd.y0 = path[0].y0, cd.psi0 = path[0].psi;
+    cd.dt = 0.02 * cc->dt_factor, cd.duration = t[n - 1], cd.window_start = PATH_SETTLE;
+    cd.series_t = t, cd.series_a = u, cd.series_b = v, cd.series_c = r, cd.series_count = n;
+    const int32_t cap = 2 * PATH_CAP + 8;
+    for (int32_t k = 0; k < cap; k++)
+        rec[k] = (ihi_ice_forces){.struct_size = sizeof rec[k]};
+    cd.record = rec, cd.record_capacity = cap;
+    ihi_captive_result cr = {.struct_size = sizeof cr};
+    rc = rc || ihi_captive_run(hull, field, &cd, &cr) != IHI_OK;
+    double sx = 0.0, snr = 0.0, srr = 0.0;
+    long m = 0;
+    for (int32_t k = 0; !rc && k < cr.recorded; k++) {
+        double tk = (k + 1) * cd.dt; /* record k holds the forces at the pose after step k */
+        if (tk < PATH_SETTLE)
+            continue;
+        /* the path's r at tk, linear between its samples (every 0.02 s) */
+        double fi = tk / 0.02;
+        int32_t i = (int32_t)fi;
+        double rk = i + 1 < n ? r[i] + (fi - i) * (r[i + 1] - r[i]) : r[n - 1];
+        sx += rec[k].total[0];
+        snr += rec[k].total[2] * rk, srr += rk * rk;
+        m++;
+    }
+    rc = rc || m == 0 || !(srr > 0.0);
+    o[0] = rc ? 0.0 : sx / (double)m, o[1] = rc ? 0.0 : snr / srr;
+    ihi_ice_field_destroy(field);
+    ihi_hull_destroy(hull);
+    return rc;
+}
+
+/* The 0.3 m zig-zag's ice forces on its own path: each seed's free run at the default
+ * resolution, its motion replayed captive at the default, half and a quarter of the panel and
+ * of the cell and at half the step. A free run's paired change with the resolution carries the
+ * chaos of the ice it meets on a changed path; on one path the force's change is the
+ * resolution's alone. */
+static int path_study(int n)
+{
+    static const conv_case lines[6] = {{"default", 1.0, 1.0, 1.0},
+                                       {"half panel", 1.0, 0.5, 1.0},
+                                       {"quarter panel", 1.0, 0.25, 1.0},
+                                       {"half cell", 0.5, 1.0, 1.0},
+                                       {"quarter cell", 0.25, 1.0, 1.0},
+                                       {"half step", 1.0, 1.0, 0.5}};
+    static const char *const keys[6] = {"default",   "half_panel",   "quarter_panel",
+                                        "half_cell", "quarter_cell", "half_step"};
+    static double x[6][2][CONV_MAX], os[2][CONV_MAX];
+    ihi_state *path = malloc(PATH_CAP * sizeof *path);
+    double *buf = malloc(4 * (size_t)PATH_CAP * sizeof *buf);
+    ihi_ice_forces *rec = malloc((2 * (size_t)PATH_CAP + 8) * sizeof *rec);
+    int rc = !path || !buf || !rec;
+    for (int sd = 0; !rc && sd < n; sd++) {
+        double o2[2] = {0.0, 0.0};
+        int32_t np = zigzag_path((uint64_t)sd + 1, path, o2);
+        rc = np < 2;
+        os[0][sd] = o2[0], os[1][sd] = o2[1];
+        for (int q = 0; !rc && q < 6; q++) {
+            double o[2] = {0.0, 0.0};
+            rc = path_replay(&lines[q], (uint64_t)sd + 1, path, np, buf, rec, o);
+            x[q][0][sd] = o[0], x[q][1][sd] = o[1];
+        }
+    }
+    free(path);
+    free(buf);
+    free(rec);
+    if (rc) {
+        fprintf(stderr, "validate_ice path: a run failed\n");
+        return 1;
+    }
+    ihi_ice_field_def dd;
+    ihi_ice_field_def_init(&dd);
+    double mo[2], co[2], m[6][2], ci[6][2], dm[6][2], dci[6][2];
+    for (int j = 0; j < 2; j++)
+        mean_ci95(os[j], n, &mo[j], &co[j]);
+    for (int q = 0; q < 6; q++)
+        for (int j = 0; j < 2; j++) {
+            double d[CONV_MAX];
+            mean_ci95(x[q][j], n, &m[q][j], &ci[q][j]);
+            for (int sd = 0; sd < n; sd++)
+                d[sd] = 100.0 * (x[q][j][sd] - x[0][j][sd]) / fabs(m[0][j]);
+            mean_ci95(d, n, &dm[q][j], &dci[q][j]);
+        }
+    const double touch = steep_touch > 0.0 ? steep_touch : dd.params.steep_contact_tolerance;
+    const double clear = steep_clear >= 0.0 ? steep_clear : dd.params.steep_clear_depth;
+    printf("Healy, free 20/20 zig-zag in 0.3 m ice at full power (dt 0.02 s, "
+           "steep_contact_tolerance %g m, steep_clear_depth %g m), %d seeds: overshoots %.3f +- "
+           "%.3f and %.3f +- %.3f deg; its (u, v, r) replayed captive after the first %.0f s, "
+           "mean +- 95 %%, and the change against the default paired seed by seed (negative: more "
+           "resistance, more damping)\n| resolution | ice resistance, kN | ice yaw damping -N_r, "
+           "GN m s |\n|---|---|---|\n", touch, clear, n, mo[0], co[0], mo[1], co[1], PATH_SETTLE);
+    for (int q = 0; q < 6; q++)
+        printf("| %s | %.1f +- %.1f (%+.1f +- %.1f %%) | %.3f +- %.3f (%+.1f +- %.1f %%) |\n",
+               lines[q].label, -m[q][0] / 1e3, ci[q][0] / 1e3, dm[q][0], dci[q][0],
+               -m[q][1] / 1e9, ci[q][1] / 1e9, dm[q][1], dci[q][1]);
+    printf("{\"path\":{\"ship\":\"healy\",\"h_m\":0.3,\"seeds\":%d,"
+           "\"steep_contact_tolerance_m\":%g,\"steep_clear_depth_m\":%g,"
+           "\"overshoot1_deg\":[%.4f,%.4f],\"overshoot2_deg\":[%.4f,%.4f]",
+           n, touch, clear, mo[0], co[0], mo[1], co[1]);
+    static const char *const what[2] = {"X", "N_r"};
+    for (int q = 0; q < 6; q++)
+        for (int j = 0; j < 2; j++)
+            printf(",\"%s_%s\":[%.5g,%.3g,%.2f,%.2f]", what[j], keys[q], m[q][j], ci[q][j],
+                   dm[q][j], dci[q][j]);
+    printf("}}\n");
+    return 0;
+}
+
 /* ---- where the thin-ice arm's panel change lies: the aft body's contact ---- */
 
 /* The Healy's captive arm of R 2.5 L in 0.3 m ice at 3 m/s (the panel study's), stepped by hand
@@ -1027,7 +1204,7 @@ int main(int argc, char **argv)
     } studies[] = {{"walls", 8, 0, walls},          {"step", 8, 0, step_study},
                    {"fine", 6, 0, fine},            {"fleet", 8, 0, fleet_study},
                    {"panel", 8, 1, panel_study},    {"contact", 16, 1, contact_study},
-                   {"joint", 16, 1, joint_study}};
+                   {"joint", 16, 1, joint_study},   {"path", 16, 1, path_study}};
     for (size_t k = 0; only && k < sizeof studies / sizeof studies[0]; k++) {
         if (strcmp(only, studies[k].name) != 0)
             continue;
