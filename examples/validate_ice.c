@@ -868,7 +868,7 @@ static int path_replay(const conv_case *cc, uint64_t seed, const ihi_state *path
     double sx = 0.0, snr = 0.0, srr = 0.0;
     long m = 0;
     for (int32_t k = 0; !rc && k < cr.recorded; k++) {
-        double tk = (k + 1) * cd.dt; /* record k holds the forces at the pose after step k */
+        double tk = k * cd.dt; /* record k: the forces at t = k dt, after that pose's commit */
         if (tk < PATH_SETTLE)
             continue;
         /* the path's r at tk, linear between its samples (every 0.02 s) */

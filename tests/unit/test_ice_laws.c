@@ -7,7 +7,8 @@
  *   under ahead power is not pushed astern, and one at rest against the ice does not drift;
  * - the mean forces of a captive turn change by at most 5 % (beyond their uncertainty) when
  *   the channel cell or the panel length is halved, and a straight run's resistance when the
- *   cell is quartered. */
+ *   cell is quartered; so do the ice resistance and yaw damping along a free thin-ice
+ *   zig-zag's own path at half the panel. */
 #include "test_util.h"
 
 #define NSHIP 6
@@ -426,6 +427,120 @@ static void free_turn_converges_at_an_eighth_cell(void **state)
     assert_true(fabs(m) - 2.0 * se <= 0.05 * base);
 }
 
+/* The Healy's free 20/20 zig-zag in 0.3 m ice at full power (dt 0.02 s, every step kept in
+ * path[], at most cap states); returns the states kept. */
+static int32_t thin_ice_zigzag(uint64_t seed, ihi_state *path, int32_t cap)
+{
+    ihi_hull *hull = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(hull, &p));
+    ihi_ship *ship = power_ship("healy", hull, 4.0, 1.0);
+    ihi_ice_field_def fd;
+    level_ice_def(&fd, 0.3);
+    fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 0.5, fd.seed = seed;
+    ihi_ice_field *f;
+    ASSERT_OK(ihi_ice_field_create(&fd, &f));
+    ihi_run_def rd;
+    ihi_run_def_init(&rd, IHI_MANOEUVRE_ZIGZAG);
+    rd.dt = 0.02, rd.max_time = 2000.0, rd.approach_time = 60.0, rd.executes = 4;
+    rd.ice = f, rd.buffer = path, rd.capacity = cap, rd.stride = 1;
+    ihi_run_result r = {.struct_size = sizeof r};
+    ASSERT_OK(ihi_ship_run(ship, &rd, &r));
+    assert_true(r.samples > 1 && r.samples < cap);
+    ihi_ice_field_destroy(f);
+    ihi_ship_destroy(ship);
+    ihi_hull_destroy(hull);
+    return r.samples;
+}
+
+/* The path's (u, v, r) imposed on the Healy with panels `spacing` in fresh 0.3 m ice of the
+ * seed: after its first 60 s, o[0] the mean ice X and o[1] the least-squares yaw damping N_r of
+ * N = N_r r, N m s. */
+static void zigzag_replay(uint64_t seed, const ihi_state *path, int32_t n, double spacing,
+                          double o[2])
+{
+    ihi_hull_def hd;
+    ASSERT_OK(ihi_preset_hull_def("healy", &hd));
+    hd.node_spacing = spacing;
+    ihi_hull *hull;
+    ASSERT_OK(ihi_hull_create(&hd, &hull));
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(hull, &p));
+    ihi_ice_field_def fd;
+    level_ice_def(&fd, 0.3);
+    fd.extent = IHI_ICE_HALF_PLANE, fd.edge_x = p.x_fwd + 0.5, fd.seed = seed;
+    ihi_ice_field *f;
+    ASSERT_OK(ihi_ice_field_create(&fd, &f));
+    double *t = malloc(4 * (size_t)n * sizeof *t), *u = t + n, *v = t + 2 * n, *r = t + 3 * n;
+    ihi_ice_forces *rec = calloc((size_t)n + 8, sizeof *rec);
+    assert_non_null(t);
+    assert_non_null(rec);
+    for (int32_t i = 0; i < n; i++)
+        t[i] = path[i].t - path[0].t, u[i] = path[i].u, v[i] = path[i].v, r[i] = path[i].r;
+    for (int32_t k = 0; k < n + 8; k++)
+        rec[k].struct_size = sizeof rec[k];
+    ihi_captive_def cd;
+    ihi_captive_def_init(&cd, IHI_CAPTIVE_VELOCITIES);
+    cd.x0 = path[0].x0, cd.y0 = path[0].y0, cd.psi0 = path[0].psi;
+    cd.dt = 0.02, cd.duration = t[n - 1], cd.window_start = 60.0;
+    cd.series_t = t, cd.series_a = u, cd.series_b = v, cd.series_c = r, cd.series_count = n;
+    cd.record = rec, cd.record_capacity = n + 8;
+    ihi_captive_result res = {.struct_size = sizeof res};
+    ASSERT_OK(ihi_captive_run(hull, f, &cd, &res));
+    double sx = 0.0, snr = 0.0, srr = 0.0;
+    long m = 0;
+    for (int32_t k = 0; k < res.recorded; k++) { /* record k: the forces at t = k dt */
+        int32_t i = k < n ? k : n - 1;           /* the path's sample at that time */
+        if (t[i] < 60.0)
+            continue;
+        sx += rec[k].total[0], snr += rec[k].total[2] * r[i], srr += r[i] * r[i];
+        m++;
+    }
+    assert_true(m > 0 && srr > 0.0);
+    o[0] = sx / (double)m, o[1] = snr / srr;
+    free(t);
+    free(rec);
+    ihi_ice_field_destroy(f);
+    ihi_hull_destroy(hull);
+}
+
+/* The free thin-ice zig-zag's own motion replayed captive at half the panel length, paired seed
+ * by seed over 8 seeds: the ice resistance and yaw damping within 5 % of the default's beyond two
+ * standard errors. A free run's paired change carries the chaos of the ice a changed path meets
+ * (its overshoots' per-seed change has a spread of 14-17 %); on one path the change is the
+ * resolution's alone: X -0.4 +- 0.4 %, N_r -3.4 +- 1.5 % (95 %, 32 seeds: validate_ice path 32,
+ * docs/validation.md 5.4) */
+static void zigzag_path_forces_converge_in_the_panel(void **state)
+{
+    (void)state;
+    enum { N = 8, CAP = 120000 };
+    ihi_state *path = malloc(CAP * sizeof *path);
+    assert_non_null(path);
+    ihi_hull *h = preset_hull("healy");
+    ihi_hull_particulars p = {.struct_size = sizeof p};
+    ASSERT_OK(ihi_hull_get_particulars(h, &p));
+    ihi_hull_destroy(h);
+    double d[2][N], m[2] = {0.0, 0.0};
+    for (int q = 0; q < N; q++) {
+        const uint64_t seed = (uint64_t)q + 1;
+        int32_t n = thin_ice_zigzag(seed, path, CAP);
+        double a[2], b[2];
+        zigzag_replay(seed, path, n, p.node_spacing, a);
+        zigzag_replay(seed, path, n, 0.5 * p.node_spacing, b);
+        for (int k = 0; k < 2; k++)
+            d[k][q] = b[k] - a[k], m[k] += a[k] / N;
+    }
+    free(path);
+    for (int k = 0; k < 2; k++) {
+        const stat dc = mean_se(d[k], N);
+        print_message("0.3 m zig-zag's path, %s at half the panel: %+.1f +- %.1f %% (1 SE, "
+                      "paired, %d seeds; default %.4g)\n", k ? "yaw damping N_r" : "X",
+                      100.0 * dc.mean / fabs(m[k]), 100.0 * dc.se / fabs(m[k]), N, m[k]);
+        assert_true(m[k] < 0.0); /* resistance, and damping: N against r */
+        assert_true(fabs(dc.mean) - 2.0 * dc.se <= 0.05 * fabs(m[k]));
+    }
+}
+
 /* 1 m everywhere, counting the lookups (each evaluation of the ice forces makes some) */
 static double counted_metre(double x, double y, void *ud)
 {
@@ -615,6 +730,7 @@ int main(void)
         cmocka_unit_test(captive_turn_converges_in_cell_and_panel),
         cmocka_unit_test(thin_ice_arm_converges_in_the_panel),
         cmocka_unit_test(thin_ice_arm_converges_in_the_cell),
+        cmocka_unit_test(zigzag_path_forces_converge_in_the_panel),
         cmocka_unit_test(straight_run_converges_at_a_quarter_cell),
         cmocka_unit_test(straight_run_converges_at_a_sixteenth_cell),
         cmocka_unit_test(stem_crushing_converges_at_an_eighth_cell),
