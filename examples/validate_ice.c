@@ -42,10 +42,11 @@
  *   (the panel study's 0.3 m straight tow and arm at the default resolution, half and a quarter
  *   of the panel, half and a quarter of the cell and half the step: the steep faces' two
  *   parameters studied together with the resolution; 2-64 seeds, default 16)
- *          validate_ice path [seeds] [steep_contact_tolerance] [steep_clear_depth]
- *   (the Healy's free 20/20 zig-zag in 0.3 m ice at the default resolution, its motion replayed
- *   captive at the lines of `joint`: the ice resistance and yaw damping on one path, free of the
- *   chaos that a changed path brings into a free run's paired change; 2-64 seeds, default 16) */
+ *          validate_ice path [seeds] [steep_contact_tolerance] [steep_clear_depth] [h_m]
+ *   (the Healy's free 20/20 zig-zag in 0.3 m ice, or h_m of 0.1-2 m, at the default resolution,
+ *   its motion replayed captive at the lines of `joint`: the ice resistance and yaw damping on
+ *   one path, free of the chaos that a changed path brings into a free run's paired change; 2-64
+ *   seeds, default 16; a tolerance of 0 keeps the library's) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -792,9 +793,10 @@ static int joint_study(int n)
 /* ---- the free zig-zag's own path, replayed captive ---- */
 
 #define PATH_CAP 120000 /* states of a zig-zag at dt 0.02 s: 2400 s */
+static double path_h = 0.3; /* the ice of the path study, m (its fifth argument) */
 #define PATH_SETTLE 60.0 /* s at full power before the first rudder order, out of every mean */
 
-/* The Healy's free 20/20 zig-zag in 0.3 m ice at full power (free_run_zigzag_ice's run, every
+/* The Healy's free 20/20 zig-zag in path_h ice at full power (free_run_zigzag_ice's run, every
  * step kept) into path[]; its overshoots into os[2], deg. Returns the states kept, 0 on a
  * failure. */
 static int32_t zigzag_path(uint64_t seed, ihi_state *path, double os[2])
@@ -809,7 +811,7 @@ static int32_t zigzag_path(uint64_t seed, ihi_state *path, double os[2])
     ihi_ship *ship = NULL;
     ihi_ice_field *field = NULL;
     ihi_ice_field_def fd;
-    level_ice_edge(&fd, 0.3, 500e3, 0.1, seed, p.x_fwd + 0.5);
+    level_ice_edge(&fd, path_h, 500e3, 0.1, seed, p.x_fwd + 0.5);
     if (steep_touch > 0.0)
         fd.params.steep_contact_tolerance = steep_touch;
     if (steep_clear >= 0.0)
@@ -847,7 +849,7 @@ static int path_replay(const conv_case *cc, uint64_t seed, const ihi_state *path
     for (int32_t i = 0; i < n; i++)
         t[i] = path[i].t - path[0].t, u[i] = path[i].u, v[i] = path[i].v, r[i] = path[i].r;
     ihi_ice_field_def fd;
-    level_ice_edge(&fd, 0.3, 500e3, 0.1, seed, p.x_fwd + 0.5);
+    level_ice_edge(&fd, path_h, 500e3, 0.1, seed, p.x_fwd + 0.5);
     if (steep_touch > 0.0)
         fd.params.steep_contact_tolerance = steep_touch;
     if (steep_clear >= 0.0)
@@ -886,7 +888,7 @@ static int path_replay(const conv_case *cc, uint64_t seed, const ihi_state *path
     return rc;
 }
 
-/* The 0.3 m zig-zag's ice forces on its own path: each seed's free run at the default
+/* The zig-zag's ice forces on its own path (in path_h ice): each seed's free run at the default
  * resolution, its motion replayed captive at the default, half and a quarter of the panel and
  * of the cell and at half the step. A free run's paired change with the resolution carries the
  * chaos of the ice it meets on a changed path; on one path the force's change is the
@@ -939,20 +941,21 @@ static int path_study(int n)
         }
     const double touch = steep_touch > 0.0 ? steep_touch : dd.params.steep_contact_tolerance;
     const double clear = steep_clear >= 0.0 ? steep_clear : dd.params.steep_clear_depth;
-    printf("Healy, free 20/20 zig-zag in 0.3 m ice at full power (dt 0.02 s, "
+    printf("Healy, free 20/20 zig-zag in %g m ice at full power (dt 0.02 s, "
            "steep_contact_tolerance %g m, steep_clear_depth %g m), %d seeds: overshoots %.3f +- "
            "%.3f and %.3f +- %.3f deg; its (u, v, r) replayed captive after the first %.0f s, "
            "mean +- 95 %%, and the change against the default paired seed by seed (negative: more "
            "resistance, more damping)\n| resolution | ice resistance, kN | ice yaw damping -N_r, "
-           "GN m s |\n|---|---|---|\n", touch, clear, n, mo[0], co[0], mo[1], co[1], PATH_SETTLE);
+           "GN m s |\n|---|---|---|\n", path_h, touch, clear, n, mo[0], co[0], mo[1], co[1],
+           PATH_SETTLE);
     for (int q = 0; q < 6; q++)
         printf("| %s | %.1f +- %.1f (%+.1f +- %.1f %%) | %.3f +- %.3f (%+.1f +- %.1f %%) |\n",
                lines[q].label, -m[q][0] / 1e3, ci[q][0] / 1e3, dm[q][0], dci[q][0],
                -m[q][1] / 1e9, ci[q][1] / 1e9, dm[q][1], dci[q][1]);
-    printf("{\"path\":{\"ship\":\"healy\",\"h_m\":0.3,\"seeds\":%d,"
+    printf("{\"path\":{\"ship\":\"healy\",\"h_m\":%g,\"seeds\":%d,"
            "\"steep_contact_tolerance_m\":%g,\"steep_clear_depth_m\":%g,"
            "\"overshoot1_deg\":[%.4f,%.4f],\"overshoot2_deg\":[%.4f,%.4f]",
-           n, touch, clear, mo[0], co[0], mo[1], co[1]);
+           path_h, n, touch, clear, mo[0], co[0], mo[1], co[1]);
     static const char *const what[2] = {"X", "N_r"};
     for (int q = 0; q < 6; q++)
         for (int j = 0; j < 2; j++)
@@ -1210,10 +1213,10 @@ int main(int argc, char **argv)
             continue;
         int n = argc > 2 ? atoi(argv[2]) : studies[k].seeds;
         if (studies[k].steep && argc > 3) {
-            steep_touch = atof(argv[3]);
-            if (!(steep_touch > 0.0 && steep_touch <= 1.0)) {
-                fprintf(stderr, "validate_ice %s: the tolerance must be in (0, 1] m\n",
-                        studies[k].name);
+            steep_touch = atof(argv[3]); /* (0: the library's) */
+            if (!(steep_touch >= 0.0 && steep_touch <= 1.0)) {
+                fprintf(stderr, "validate_ice %s: the tolerance must be in (0, 1] m, or 0 for "
+                                "the library's\n", studies[k].name);
                 return 2;
             }
         }
@@ -1222,6 +1225,13 @@ int main(int argc, char **argv)
             if (!(steep_clear >= 0.0 && steep_clear <= 1.0)) {
                 fprintf(stderr, "validate_ice %s: the clearing depth must be in [0, 1] m\n",
                         studies[k].name);
+                return 2;
+            }
+        }
+        if (studies[k].run == path_study && argc > 5) {
+            path_h = atof(argv[5]);
+            if (!(path_h >= 0.1 && path_h <= 2.0)) {
+                fprintf(stderr, "validate_ice path: the ice must be 0.1-2 m thick\n");
                 return 2;
             }
         }
