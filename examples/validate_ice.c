@@ -826,7 +826,9 @@ static int32_t zigzag_path(uint64_t seed, ihi_state *path, double os[2])
         ihi_run_def_init(&rd, IHI_MANOEUVRE_ZIGZAG); /* 20/20 */
         rd.dt = 0.02, rd.max_time = 2000.0, rd.approach_time = PATH_SETTLE, rd.executes = 4;
         rd.ice = field, rd.buffer = path, rd.capacity = PATH_CAP, rd.stride = 1;
-        ok = ihi_ship_run(ship, &rd, &rr) == IHI_OK && (rr.valid & 24) == 24;
+        const int32_t both = IHI_METRIC_OVERSHOOT1 | IHI_METRIC_OVERSHOOT2;
+        ok = ihi_ship_run(ship, &rd, &rr) == IHI_OK && (rr.valid & both) == both &&
+             rr.samples < PATH_CAP; /* (a full buffer would have lost the run's end) */
     }
     os[0] = rr.overshoot1 / IHI_DEG, os[1] = rr.overshoot2 / IHI_DEG;
     ihi_ice_field_destroy(field);
