@@ -65,6 +65,25 @@ static double cusp_length; /* 0: the library's default */
 static double steep_touch; /* steep_contact_tolerance of the panel study's ice (0: the default) */
 static double steep_clear = -1.0; /* its steep_clear_depth (negative: the default) */
 
+/* The steep faces' parameters of the studies that take them (panel, contact, joint, path) set
+ * on fd: those given on the command line, the library's otherwise. */
+static void study_steep(ihi_ice_field_def *fd)
+{
+    if (steep_touch > 0.0)
+        fd->params.steep_contact_tolerance = steep_touch;
+    if (steep_clear >= 0.0)
+        fd->params.steep_clear_depth = steep_clear;
+}
+
+/* Their values, as the studies' ice has them. */
+static void study_steep_values(double *touch, double *clear)
+{
+    ihi_ice_field_def dd;
+    ihi_ice_field_def_init(&dd);
+    study_steep(&dd);
+    *touch = dd.params.steep_contact_tolerance, *clear = dd.params.steep_clear_depth;
+}
+
 typedef struct ship_ctx {
     ihi_hull *hull;
     ihi_hull_particulars p;
@@ -232,10 +251,7 @@ static int conv_run_at(const char *name, const conv_case *cc, double h, double v
         return 1;
     ihi_ice_field_def fd;
     level_ice_edge(&fd, h, 500e3, 0.1, seed, 0.0);
-    if (steep_touch > 0.0)
-        fd.params.steep_contact_tolerance = steep_touch;
-    if (steep_clear >= 0.0)
-        fd.params.steep_clear_depth = steep_clear;
+    study_steep(&fd);
     ihi_ice_field *field = NULL;
     if (cell_times(&fd, cc->cell_factor) || ihi_ice_field_create(&fd, &field) != IHI_OK) {
         ihi_hull_destroy(hull);
@@ -697,10 +713,8 @@ static int resolution_table(const char *name, const ice_case *cases, int nc,
         return 1;
     const double R = 2.5 * c.p.lpp;
     ihi_hull_destroy(c.hull);
-    ihi_ice_field_def dd;
-    ihi_ice_field_def_init(&dd);
-    const double touch = steep_touch > 0.0 ? steep_touch : dd.params.steep_contact_tolerance;
-    const double clear = steep_clear >= 0.0 ? steep_clear : dd.params.steep_clear_depth;
+    double touch, clear;
+    study_steep_values(&touch, &clear);
     printf("Healy, captive runs (dt 0.02 s, the default cell, steep_contact_tolerance %g m", touch);
     if (steep_clear >= 0.0)
         printf(", steep_clear_depth %g m", clear);
@@ -812,10 +826,7 @@ static int32_t zigzag_path(uint64_t seed, ihi_state *path, double os[2])
     ihi_ice_field *field = NULL;
     ihi_ice_field_def fd;
     level_ice_edge(&fd, path_h, 500e3, 0.1, seed, p.x_fwd + 0.5);
-    if (steep_touch > 0.0)
-        fd.params.steep_contact_tolerance = steep_touch;
-    if (steep_clear >= 0.0)
-        fd.params.steep_clear_depth = steep_clear;
+    study_steep(&fd);
     double P;
     ihi_run_result rr = {.struct_size = sizeof rr};
     int ok = ihi_ship_create(&sd, &ship) == IHI_OK && ihi_preset_power("healy", &P) == IHI_OK &&
@@ -852,10 +863,7 @@ static int path_replay(const conv_case *cc, uint64_t seed, const ihi_state *path
         t[i] = path[i].t - path[0].t, u[i] = path[i].u, v[i] = path[i].v, r[i] = path[i].r;
     ihi_ice_field_def fd;
     level_ice_edge(&fd, path_h, 500e3, 0.1, seed, p.x_fwd + 0.5);
-    if (steep_touch > 0.0)
-        fd.params.steep_contact_tolerance = steep_touch;
-    if (steep_clear >= 0.0)
-        fd.params.steep_clear_depth = steep_clear;
+    study_steep(&fd);
     ihi_ice_field *field = NULL;
     int rc = cell_times(&fd, cc->cell_factor) || ihi_ice_field_create(&fd, &field) != IHI_OK;
     ihi_captive_def cd;
@@ -863,10 +871,7 @@ static int path_replay(const conv_case *cc, uint64_t seed, const ihi_state *path
     cd.x0 = path[0].x0, cd.y0 = path[0].y0, cd.psi0 = path[0].psi;
     cd.dt = 0.02 * cc->dt_factor, cd.duration = t[n - 1], cd.window_start = PATH_SETTLE;
     cd.series_t = t, cd.series_a = u, cd.series_b = v, cd.series_c = r, cd.series_count = n;
-    const int32_t cap = 2 * PATH_CAP + 8;
-    for (int32_t k = 0; k < cap; k++)
-        rec[k] = (ihi_ice_forces){.struct_size = sizeof rec[k]};
-    cd.record = rec, cd.record_capacity = cap;
+    cd.record = rec, cd.record_capacity = 2 * PATH_CAP + 8; /* (written whole by the run) */
     ihi_captive_result cr = {.struct_size = sizeof cr};
     rc = rc || ihi_captive_run(hull, field, &cd, &cr) != IHI_OK;
     double sx = 0.0, snr = 0.0, srr = 0.0;
@@ -928,8 +933,6 @@ static int path_study(int n)
         fprintf(stderr, "validate_ice path: a run failed\n");
         return 1;
     }
-    ihi_ice_field_def dd;
-    ihi_ice_field_def_init(&dd);
     double mo[2], co[2], m[6][2], ci[6][2], dm[6][2], dci[6][2];
     for (int j = 0; j < 2; j++)
         mean_ci95(os[j], n, &mo[j], &co[j]);
@@ -941,8 +944,8 @@ static int path_study(int n)
                 d[sd] = 100.0 * (x[q][j][sd] - x[0][j][sd]) / fabs(m[0][j]);
             mean_ci95(d, n, &dm[q][j], &dci[q][j]);
         }
-    const double touch = steep_touch > 0.0 ? steep_touch : dd.params.steep_contact_tolerance;
-    const double clear = steep_clear >= 0.0 ? steep_clear : dd.params.steep_clear_depth;
+    double touch, clear;
+    study_steep_values(&touch, &clear);
     printf("Healy, free 20/20 zig-zag in %g m ice at full power (dt 0.02 s, "
            "steep_contact_tolerance %g m, steep_clear_depth %g m), %d seeds: overshoots %.3f +- "
            "%.3f and %.3f +- %.3f deg; its (u, v, r) replayed captive after the first %.0f s, "
@@ -1031,9 +1034,7 @@ static int contact_run(double pf, double cf, double touch, uint64_t seed, double
     int rc = !w || ihi_hull_get_waterline(hull, w, np, &got) != IHI_OK;
     ihi_ice_field_def fd;
     level_ice_edge(&fd, c.h, 500e3, 0.1, seed, 0.0);
-    fd.params.steep_contact_tolerance = touch;
-    if (steep_clear >= 0.0)
-        fd.params.steep_clear_depth = steep_clear;
+    study_steep(&fd); /* (its tolerance is touch) */
     rc = rc || cell_times(&fd, cf);
     ihi_captive_def cd;
     captive_window(&p, 3.0, 2.5 * p.lpp, 0.02, &cd);
@@ -1057,13 +1058,12 @@ static int contact_study(int n)
                {"quarter cell", 1.0, 0.25}};
     static double x[4][6][CONV_MAX];
     double m[4][6], ci[4][6], dm[4] = {0}, dci[4] = {0};
-    ihi_ice_field_def dd;
-    ihi_ice_field_def_init(&dd);
-    const double touch = steep_touch > 0.0 ? steep_touch : dd.params.steep_contact_tolerance;
+    double touch, clear;
+    study_steep_values(&touch, &clear);
     printf("Healy, captive arm R 2.5 L in 0.3 m ice at 3 m/s (dt 0.02 s, steep_contact_tolerance "
            "%g m", touch);
     if (steep_clear >= 0.0)
-        printf(", steep_clear_depth %g m", steep_clear);
+        printf(", steep_clear_depth %g m", clear);
     printf("), %d seeds, mean per pose +- 95 %%; the aft body's sides (x < 0, slope above 60 "
            "deg): the model's crushing N and contact, and the overlap of the hull's own segments "
            "with the ice where they advance (16 samples a panel)\n"
@@ -1094,7 +1094,7 @@ static int contact_study(int n)
     printf("{\"contact\":{\"ship\":\"healy\",\"h_m\":0.3,\"v_mps\":3.0,\"radius_L\":2.5,"
            "\"seeds\":%d,\"steep_contact_tolerance_m\":%g,", n, touch);
     if (steep_clear >= 0.0)
-        printf("\"steep_clear_depth_m\":%g,", steep_clear);
+        printf("\"steep_clear_depth_m\":%g,", clear);
     printf("\"runs\":[");
     for (int q = 0; q < 4; q++)
         printf("%s{\"resolution\":\"%s\",\"N_MNm\":[%.3f,%.3f],\"N_change_pct\":[%.2f,%.2f],"

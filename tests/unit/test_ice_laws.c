@@ -477,8 +477,6 @@ static void zigzag_replay(uint64_t seed, const ihi_state *path, int32_t n, doubl
     assert_non_null(rec);
     for (int32_t i = 0; i < n; i++)
         t[i] = path[i].t - path[0].t, u[i] = path[i].u, v[i] = path[i].v, r[i] = path[i].r;
-    for (int32_t k = 0; k < n + 8; k++)
-        rec[k].struct_size = sizeof rec[k];
     ihi_captive_def cd;
     ihi_captive_def_init(&cd, IHI_CAPTIVE_VELOCITIES);
     cd.x0 = path[0].x0, cd.y0 = path[0].y0, cd.psi0 = path[0].psi;
